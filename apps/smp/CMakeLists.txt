@@ -1,9 +1,10 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc describe.cc plot.cc run.cc validate.cc)
+add_executable(smp_cli main.cc describe.cc plot.cc run.cc sweep.cc validate.cc)
+find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
-target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt)
+target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(smp_cli PRIVATE -Wall -Wextra)
 install(TARGETS smp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(SMP_BUILD_TESTS)
@@ -19,4 +20,11 @@ if(SMP_BUILD_TESTS)
                    -DSKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_9pin.yaml
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin -DEXPECT_SEATED=ON
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+endif()
+if(SMP_BUILD_TESTS)
+  add_test(NAME smp_sweep_same_results_for_any_jobs
+           COMMAND ${CMAKE_COMMAND} -DSMP=$<TARGET_FILE:smp_cli>
+                   -DSWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.cmake)
 endif()

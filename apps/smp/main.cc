@@ -1,5 +1,6 @@
-// smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp validate` (skill
-// files), `smp plot` (the paper's figures from a trace), `smp describe` (the primitive reference).
+// smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
+// trials of one, with sampled parameters), `smp validate` (skill files), `smp plot` (the
+// paper's figures from a trace), `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
@@ -7,6 +8,7 @@
 #include "describe.h"
 #include "plot.h"
 #include "run.h"
+#include "sweep.h"
 #include "validate.h"
 
 int main(int argc, char** argv) {
@@ -27,6 +29,9 @@ int main(int argc, char** argv) {
   smp::cli::RunArgs run_args;
   CLI::App* run = smp::cli::add_run(app, run_args);
 
+  smp::cli::SweepArgs sweep_args;
+  CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
+
   smp::cli::PlotArgs plot_args;
   CLI::App* plot = smp::cli::add_plot(app, plot_args);
 
@@ -42,6 +47,14 @@ int main(int argc, char** argv) {
       return smp::cli::run(run_args);
     } catch (const std::exception& e) {
       fmt::print(stderr, "smp run: error: {}\n", e.what());
+      return 2;
+    }
+  }
+  if (sweep->parsed()) {
+    try {
+      return smp::cli::sweep(sweep_args);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "smp sweep: error: {}\n", e.what());
       return 2;
     }
   }

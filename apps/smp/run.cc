@@ -2,13 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 
-#include "smp/control/lockstep.h"
 #include "smp/report/figures.h"
-#include "smp/sim/cell.h"
+#include "smp/sim/cell_run.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
 #include "smp/trace/summary.h"
@@ -25,6 +24,14 @@ std::string default_out() {
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
   return (fs::path("runs") / stamp).string();
 }
+
+}  // namespace
+
+std::string default_world(const std::string& skill_path, const std::string& skill_name) {
+  return (fs::path(skill_path).parent_path().parent_path() / "worlds" / (skill_name + ".yaml")).string();
+}
+
+namespace {
 
 bool print_errors(const Diagnostics& d) {
   for (const Diagnostic& m : d.all()) fmt::print(stderr, "{}\n", m.text());
@@ -60,66 +67,49 @@ int run(const RunArgs& a) {
   if (print_errors(loaded.diagnostics)) return 2;
   SkillDefinition def = std::move(*loaded.skill);
 
-  const std::string world_path =
-      !a.world.empty() ? a.world
-                       : (fs::path(a.skill).parent_path().parent_path() / "worlds" / (def.name + ".yaml")).string();
+  const std::string world_path = !a.world.empty() ? a.world : default_world(a.skill, def.name);
   sim::WorldLoad world = sim::load_world_file(world_path, world_sets);
   if (print_errors(world.diagnostics)) return 2;
   if (a.seed >= 0) world.world->seed = static_cast<std::uint64_t>(a.seed);
-  if (std::abs(world.world->physics.control_period - def.control_period) > 1e-12) {
-    fmt::print(stderr, "smp run: error: the skill's control period {:g} s differs from the world's {:g} s\n",
-               def.control_period, world.world->physics.control_period);
-    return 2;
-  }
 
   const std::string out = a.out.empty() ? default_out() : a.out;
+  std::unique_ptr<sim::CellRun> run;
+  try {
+    run = std::make_unique<sim::CellRun>(std::move(def), *world.world);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "smp run: error: {}\n", e.what());
+    return 2;
+  }
   fs::create_directories(out);
-  sim::Cell cell(*world.world);
-  SensingChain sensing(def.sensing);
-  SkillMachine skill(std::move(def));
-  ControlCycle cycle(cell, sensing, skill);
-  double depth = 0.0, seated = 0.0;
+  const SkillMachine& skill = run->skill();
+  double depth = 0.0, seated = 0.0;  // m, 0/1: ground truth columns of the trace
   TraceWriter trace((fs::path(out) / "trace.csv").string(), skill,
                     {{"truth.depth", &depth}, {"truth.seated", &seated}});
   if (!a.quiet) {
     fmt::print("{} in {} (seed {}), output in {}\n", skill.definition().name, world_path,
                world.world->seed, out);
   }
-  double peak_force = 0.0;
   std::size_t reported = 0;
-  std::size_t last_state = skill.definition().initial;
   bool announced_start = false;
-  const LockstepResult r = run_lockstep(cycle, cell, a.max_time, [&](const ControlCycle& c) {
+  RunSummary summary = run->run(a.max_time, [&](const ControlCycle& c, const sim::Cell& cell) {
     depth = cell.insertion_depth();
     seated = cell.seated() ? 1.0 : 0.0;
     trace.write(c);
-    if (c.phase() == CyclePhase::kSettling) return;
-    peak_force = std::max(peak_force, skill.bus().wrench.force().norm());
-    if (!announced_start && !a.quiet) {
+    if (c.phase() == CyclePhase::kSettling || a.quiet) return;
+    const SkillDefinition& d = skill.definition();
+    if (!announced_start) {
       fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
-                 skill.definition().states[last_state].name, c.skill_start_time());
+                 d.states[d.initial].name, c.skill_start_time());
+      announced_start = true;
     }
-    announced_start = true;
     const auto records = skill.transitions();
     for (; reported < records.size(); ++reported) {
       const TransitionRecord& t = records[reported];
-      const SkillDefinition& d = skill.definition();
-      if (!a.quiet) {
-        fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name, d.states[t.to].name,
-                   d.instances[t.instance].name, event_name(t.event));
-      }
-      last_state = t.to;
+      fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name, d.states[t.to].name,
+                 d.instances[t.instance].name, event_name(t.event));
     }
   });
   trace.flush();
-
-  RunSummary summary = summarize(skill);
-  summary.seed = world.world->seed;
-  summary.sim_time_s = skill.bus().t;
-  summary.wall_time_s = r.wall_time;
-  summary.seated = cell.seated();
-  summary.insertion_depth_m = cell.insertion_depth();
-  summary.peak_force_n = peak_force;
   write_summary((fs::path(out) / "summary.json").string(), summary);
   if (a.figures) {
     try {
@@ -132,8 +122,8 @@ int run(const RunArgs& a) {
   fmt::print("{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
              "{:.1f}x real time\n",
              summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
-             cell.seated() ? "yes" : "no", cell.insertion_depth() * 1e3, peak_force,
-             r.sim_time / std::max(r.wall_time, 1e-9));
+             *summary.seated ? "yes" : "no", *summary.insertion_depth_m * 1e3, summary.peak_force_n,
+             run->cycle().time() / std::max(summary.wall_time_s, 1e-9));
   return skill.succeeded() ? 0 : 1;
 }
 

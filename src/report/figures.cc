@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <stdlib.h>    // mkdtemp (POSIX)
-#include <sys/wait.h>  // WIFEXITED
 
 #include <algorithm>
 #include <charconv>
@@ -53,53 +52,10 @@ std::string_view trim(std::string_view s) {
 
 // ---- figure helpers ------------------------------------------------------------------------
 
-// A string in a gnuplot script: single quotes take everything literally but '' for a quote.
-std::string gq(std::string_view s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+using gnuplot::find_terminal;
+using gnuplot::Terminal;
 
-// A word for /bin/sh.
-std::string shell_quote(std::string_view s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct CommandResult {
-  int status = -1;  // the shell's exit status; 127: not found
-  std::string output;
-};
-
-CommandResult run_command(const std::string& command) {
-  CommandResult r;
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.status = (status >= 0 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-struct Terminal {
-  std::string name;  // "pngcairo" or "png"
-  bool unicode;      // π and ² render
-};
-
-Terminal find_terminal(const std::string& gnuplot) {
-  const CommandResult r = run_command(shell_quote(gnuplot) + " -e " + shell_quote("set terminal"));
-  if (r.status == 127 || r.status == -1 || r.output.find("png") == std::string::npos) {
-    throw GnuplotError(fmt::format(
-        "cannot draw figures: '{}' {} (gnuplot is a dependency of the figures: install it, on "
-        "Debian the package gnuplot-nox)",
-        gnuplot, r.status == 127 || r.status == -1 ? "was not found" : "has no PNG terminal"));
-  }
-  if (r.output.find("pngcairo") != std::string::npos) return {"pngcairo", true};
-  return {"png", false};
-}
+std::string gq(std::string_view s) { return gnuplot::quoted(s); }
 
 // A temporary folder removed when this goes out of scope (unless released).
 class WorkDir {
@@ -239,15 +195,7 @@ std::string free_text(const Context& c) {
 
 // Runs a script in the work folder (kept scripts name their files relative to it).
 void run_gnuplot(const Context& c, const fs::path& script, const fs::path& png) {
-  std::error_code ignored;
-  fs::remove(png, ignored);
-  const CommandResult r =
-      run_command("cd " + shell_quote(c.work.string()) + " && " + shell_quote(c.options.gnuplot) +
-                  " " + shell_quote(script.filename().string()));
-  if (r.status != 0 || !fs::exists(png) || fs::file_size(png) == 0) {
-    throw GnuplotError(fmt::format("gnuplot failed to draw {} (exit status {}): {}",
-                                   png.filename().string(), r.status, r.output));
-  }
+  gnuplot::draw(c.options.gnuplot, c.work, script, png);
 }
 
 void write_text(const fs::path& path, const std::string& text) {

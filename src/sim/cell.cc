@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -27,7 +28,14 @@ mjModel* load_model(const std::string& xml) {
   const int file = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  // MuJoCo 2.2's XML loader keeps the last parsed model in a global (for mj_saveLastXML): one
+  // load at a time, so that cells can be built on several threads (smp sweep).
+  static std::mutex loader;
+  mjModel* m = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(loader);
+    m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  }
   mj_deleteVFS(vfs.get());
   if (m == nullptr)
     throw std::runtime_error(std::string("MuJoCo refused the cell's model: ") + error);

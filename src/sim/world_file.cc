@@ -25,10 +25,26 @@ Reader quantity(double& field, Quantity q) {
   };
 }
 
+// A 3-vector: [x, y, z], or a mapping of some of x, y, z that changes only those components
+// (what a component override `start.position_error.y=1 mm` makes of a field the file omits).
 Reader vec3(Vec3& field, Quantity q) {
   return [&field, q](ValueReader& r, const YAML::Node& n, const std::string& what) {
+    if (n.IsMap()) {
+      const auto entries = r.mapping(n, what);
+      if (!entries) return false;
+      r.unknown_keys(*entries, {"x", "y", "z"}, what);
+      bool ok = true;
+      for (const MapEntry& e : *entries) {
+        const int i = e.key == "x" ? 0 : e.key == "y" ? 1 : e.key == "z" ? 2 : -1;
+        if (i < 0) continue;
+        const auto v = r.quantity(e.value, q, what + "." + e.key);
+        if (v) field[i] = *v;
+        ok = ok && v.has_value();
+      }
+      return ok;
+    }
     if (!n.IsSequence() || n.size() != 3) {
-      r.error(n, fmt::format("{}: expected a 3-vector [x, y, z]", what));
+      r.error(n, fmt::format("{}: expected a 3-vector [x, y, z] or a mapping of x, y, z", what));
       return false;
     }
     bool ok = true;
@@ -199,11 +215,36 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
     }
     try {
       YAML::Node value = YAML::Load(o.value);
-      YAML::Node section = (*root)[o.name.substr(0, dot)];
-      if (!section.IsDefined() || section.IsNull())
-        (*root)[o.name.substr(0, dot)] = YAML::Node(YAML::NodeType::Map);
-      (*root)[o.name.substr(0, dot)][o.name.substr(dot + 1)] = value;
-      override_origin[o.name] = origin;
+      const std::string section = o.name.substr(0, dot);
+      std::string field = o.name.substr(dot + 1);
+      if (!(*root)[section].IsDefined() || (*root)[section].IsNull())
+        (*root)[section] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node fields_node = (*root)[section];
+      const auto dot2 = field.find('.');
+      if (dot2 == std::string::npos) {
+        fields_node[field] = value;
+      } else {  // one component of a 3-vector: SECTION.FIELD.x|y|z
+        const std::string component = field.substr(dot2 + 1);
+        field.resize(dot2);
+        const int i = component == "x" ? 0 : component == "y" ? 1 : component == "z" ? 2 : -1;
+        if (i < 0) {
+          d.error({origin, 0, 0},
+                  fmt::format("'{}': a component of a 3-vector field is .x, .y or .z", o.name));
+          continue;
+        }
+        YAML::Node target = fields_node[field];
+        if (target.IsSequence() && target.size() == 3)
+          target[static_cast<std::size_t>(i)] = value;
+        else if (target.IsMap())
+          target[component] = value;
+        else if (!target.IsDefined() || target.IsNull())
+          fields_node[field][component] = value;
+        else {
+          d.error({origin, 0, 0}, fmt::format("'{}': {}.{} is not a 3-vector", o.name, section, field));
+          continue;
+        }
+      }
+      override_origin[section + "." + field] = origin;
     } catch (const YAML::Exception& e) {
       d.error({origin, 0, 0}, fmt::format("the value '{}' is not valid YAML ({})", o.value, e.msg));
     }

@@ -39,5 +39,31 @@ TEST(WorldFile, OverridesNameFieldsByTheirDottedNameAndRulesAreChecked) {
             "--set connector.clearance=-1 mm: error: connector.clearance must be > 0 m, is -0.001");
 }
 
+TEST(WorldFile, AComponentOverrideChangesOneComponentOfAVectorAndKeepsTheOthers) {
+  const std::string text = "world: w\nstart:\n  position: [0, -12 mm, -2 mm]\n";
+  const WorldLoad w = load_world_text(
+      text, "w.yaml", {{"start.position.z", "1 mm"}, {"start.rotation_error.x", "0.5 deg"}});
+  ASSERT_TRUE(w.world) << w.diagnostics.text();
+  EXPECT_DOUBLE_EQ(w.world->start.position.y(), -12e-3);
+  EXPECT_DOUBLE_EQ(w.world->start.position.z(), 1e-3);
+  EXPECT_DOUBLE_EQ(w.world->start.rotation_error.x(), 0.5 * 3.14159265358979323846 / 180.0);
+  EXPECT_DOUBLE_EQ(w.world->start.rotation_error.y(), 0.0);
+
+  const WorldLoad mapped = load_world_text("world: w\nstart:\n  position: {y: 3 mm}\n", "w.yaml");
+  ASSERT_TRUE(mapped.world) << mapped.diagnostics.text();
+  EXPECT_DOUBLE_EQ(mapped.world->start.position.y(), 3e-3);
+  EXPECT_DOUBLE_EQ(mapped.world->start.position.z(), PlugStartConfig{}.position.z());  // default kept
+
+  const WorldLoad bad_component = load_world_text(text, "w.yaml", {{"start.position.w", "1 mm"}});
+  ASSERT_FALSE(bad_component.world);
+  EXPECT_EQ(bad_component.diagnostics.all()[0].text(),
+            "--set start.position.w=1 mm: error: 'start.position.w': a component of a 3-vector field is .x, .y or .z");
+  const WorldLoad not_vector = load_world_text("world: w\nconnector: {clearance: 0.2 mm}\n", "w.yaml",
+                                               {{"connector.clearance.x", "1 mm"}});
+  ASSERT_FALSE(not_vector.world);
+  EXPECT_EQ(not_vector.diagnostics.all()[0].text(),
+            "--set connector.clearance.x=1 mm: error: 'connector.clearance.x': connector.clearance is not a 3-vector");
+}
+
 }  // namespace
 }  // namespace smp::sim

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "smp/report/gnuplot.h"
+
 namespace smp {
 
 // A trace read back: every column by its header name. Numeric columns hold NaN for empty cells
@@ -52,12 +54,6 @@ struct FigureOptions {
 // no such column); else `mated.value` if present; else the first `*.value` column whose
 // instance name mentions "corr"; else the first `*.value` column; else empty.
 std::string correlation_column(const Trace& trace, const FigureOptions& options);
-
-// gnuplot missing, without a PNG terminal, or failing on a figure (not a fault of the trace).
-class GnuplotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Writes the figures into out_dir (created when missing) and returns the files written, PNGs
 // first. The correlation figures are left out when the trace has no correlation column and

@@ -1,0 +1,26 @@
+#pragma once
+// `smp sweep FILE [-j N] [--trials N] [--out DIR]`: runs a sweep file's trials (docs/sweeps.md)
+// in the simulated cell on N threads (default: every core) with a progress line, and writes
+// results.csv, summary.json and success_vs_<parameter>.png into DIR (default
+// runs/<sweep>-<timestamp>/). Every trial's values are checked before the first one runs. The
+// results are the same whatever N is. Exit 0 when every trial ran (whatever their results), 1
+// when a trial could not run or the sweep was interrupted (Ctrl-C: the trials done are
+// written), 2 for bad input.
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace smp::cli {
+
+struct SweepArgs {
+  std::string file;
+  int jobs = 0;     // 0: every core
+  int trials = 0;   // 0: the file's
+  std::string out;  // empty: runs/<sweep>-<timestamp>
+  bool figures = true;
+  bool quiet = false;
+};
+
+CLI::App* add_sweep(CLI::App& app, SweepArgs& args);
+int sweep(const SweepArgs& args);
+
+}  // namespace smp::cli

@@ -1,0 +1,42 @@
+#pragma once
+// One run of a skill in a freshly built simulated cell, from the tare to a final state or the
+// time limit: what `smp run` does once and `smp sweep` once per trial. The pieces are built in
+// the constructor (setup: may throw) so that a caller can attach a trace to them before run().
+#include <functional>
+#include <memory>
+
+#include "smp/control/cycle.h"
+#include "smp/sim/cell.h"
+#include "smp/skill/definition.h"
+#include "smp/trace/summary.h"
+
+namespace smp::sim {
+
+class CellRun {
+ public:
+  // @throw std::invalid_argument when the skill's control period is not the world's, or what
+  // Cell and SkillMachine throw for a bad world or skill.
+  CellRun(SkillDefinition skill, const WorldConfig& world);
+  CellRun(const CellRun&) = delete;
+  CellRun& operator=(const CellRun&) = delete;
+
+  // Called after every cycle, before the physics advances (settling cycles included).
+  using Observer = std::function<void(const ControlCycle&, const Cell&)>;
+
+  // Runs in lockstep until the skill finishes or max_time (s, simulated, tare included) passes,
+  // and summarizes: the skill's result and transitions, the seed, times, ground truth (seated,
+  // insertion depth at the end) and the peak |f| of the conditioned wrench while the skill ran.
+  RunSummary run(double max_time, const Observer& observe = {});
+
+  Cell& cell() noexcept { return cell_; }
+  const SkillMachine& skill() const noexcept { return skill_; }
+  const ControlCycle& cycle() const noexcept { return cycle_; }
+
+ private:
+  Cell cell_;
+  SensingChain sensing_;
+  SkillMachine skill_;
+  ControlCycle cycle_;
+};
+
+}  // namespace smp::sim

@@ -1,0 +1,47 @@
+#include "smp/sim/cell_run.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "smp/control/lockstep.h"
+
+namespace smp::sim {
+namespace {
+
+const WorldConfig& checked(const WorldConfig& world, const SkillDefinition& skill) {
+  if (std::abs(world.physics.control_period - skill.control_period) > 1e-12) {
+    throw std::invalid_argument(
+        fmt::format("the skill's control period {:g} s differs from the world's {:g} s",
+                    skill.control_period, world.physics.control_period));
+  }
+  return world;
+}
+
+}  // namespace
+
+CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
+    : cell_(checked(world, skill)),
+      sensing_(skill.sensing),
+      skill_(std::move(skill)),
+      cycle_(cell_, sensing_, skill_) {}
+
+RunSummary CellRun::run(double max_time, const Observer& observe) {
+  double peak_force = 0.0;  // N
+  const LockstepResult r = run_lockstep(cycle_, cell_, max_time, [&](const ControlCycle& c) {
+    if (c.phase() != CyclePhase::kSettling)
+      peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
+    if (observe) observe(c, cell_);
+  });
+  RunSummary s = summarize(skill_);
+  s.seed = cell_.config().seed;
+  s.sim_time_s = skill_.bus().t;
+  s.wall_time_s = r.wall_time;
+  s.seated = cell_.seated();
+  s.insertion_depth_m = cell_.insertion_depth();
+  s.peak_force_n = peak_force;
+  return s;
+}
+
+}  // namespace smp::sim

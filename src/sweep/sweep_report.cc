@@ -1,0 +1,273 @@
+#include "smp/sweep/sweep_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+
+#include "smp/report/gnuplot.h"
+#include "smp/trace/json.h"
+
+namespace smp::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using json::number;
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; }
+
+bool succeeded(const TrialResult& r) { return r.error.empty() && r.summary.result == "success"; }
+
+// Trial values of one parameter in its unit (NaN: not a number).
+double shown(const SweepDefinition& s, const TrialResult& r, std::size_t j) {
+  return r.values.numbers[j] / s.parameters[j].distribution.unit_scale;
+}
+
+std::string stats_json(const std::vector<double>& v) {
+  const double max = v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+  return fmt::format("{{\"median\": {}, \"p95\": {}, \"max\": {}}}", number(quantile(v, 0.5)),
+                     number(quantile(v, 0.95)), number(max));
+}
+
+std::string interval_json(const Interval& i) {
+  return fmt::format("[{}, {}]", number(i.low), number(i.high));
+}
+
+}  // namespace
+
+GoalOutcome goal_outcome(const TrialResult& r) {
+  const bool goal = succeeded(r);
+  const bool seated = r.error.empty() && r.summary.seated.value_or(false);
+  if (goal) return seated ? GoalOutcome::kTruePositive : GoalOutcome::kFalsePositive;
+  return seated ? GoalOutcome::kFalseNegative : GoalOutcome::kTrueNegative;
+}
+
+std::string_view outcome_name(GoalOutcome o) {
+  switch (o) {
+    case GoalOutcome::kTruePositive: return "tp";
+    case GoalOutcome::kFalsePositive: return "fp";
+    case GoalOutcome::kTrueNegative: return "tn";
+    case GoalOutcome::kFalseNegative: return "fn";
+  }
+  return "?";
+}
+
+std::vector<SuccessBin> success_by_parameter(const SweepDefinition& sweep,
+                                             const std::vector<TrialResult>& results,
+                                             std::size_t j, std::size_t max_bins) {
+  const Distribution& d = sweep.parameters.at(j).distribution;
+  std::vector<SuccessBin> bins;
+  const auto close = [](SuccessBin& b) { b.wilson = wilson_interval(b.successes, b.trials); };
+  if (d.kind == DistributionKind::kGrid || d.kind == DistributionKind::kFixed) {
+    for (std::size_t k = 0; k < d.values.size(); ++k) {
+      SuccessBin b;
+      b.label = d.values[k];
+      b.low = b.high = b.centre = d.numbers[k] / d.unit_scale;
+      for (const TrialResult& r : results) {
+        if (r.values.texts[j] != d.values[k]) continue;
+        ++b.trials;
+        b.successes += succeeded(r) ? 1 : 0;
+      }
+      close(b);
+      bins.push_back(b);
+    }
+    return bins;
+  }
+  std::vector<std::size_t> order(results.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return shown(sweep, results[a], j) < shown(sweep, results[b], j);
+  });
+  const std::size_t n = std::max<std::size_t>(1, std::min(max_bins, results.size() / 10));
+  for (std::size_t k = 0; k < n && !order.empty(); ++k) {
+    const std::size_t first = k * order.size() / n, last = (k + 1) * order.size() / n;
+    if (first == last) continue;
+    SuccessBin b;
+    std::vector<double> values;
+    for (std::size_t i = first; i < last; ++i) {
+      const TrialResult& r = results[order[i]];
+      values.push_back(shown(sweep, r, j));
+      ++b.trials;
+      b.successes += succeeded(r) ? 1 : 0;
+    }
+    b.low = values.front();
+    b.high = values.back();
+    b.centre = quantile(values, 0.5);
+    b.label = fmt::format("{:.3g}..{:.3g}", b.low, b.high);
+    close(b);
+    bins.push_back(b);
+  }
+  return bins;
+}
+
+std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results) {
+  std::string out = "trial,seed";
+  for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
+  out += ",result,final_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error\n";
+  for (const TrialResult& r : results) {
+    out += fmt::format("{},{}", r.values.index, r.values.seed);
+    for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
+      const double x = r.values.numbers[j];
+      out += "," + (std::isfinite(x) ? csv_number(x) : csv_field(r.values.texts[j]));
+    }
+    const RunSummary& s = r.summary;
+    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
+                       csv_field(s.final_state), outcome_name(goal_outcome(r)),
+                       s.seated ? (*s.seated ? "1" : "0") : "",
+                       s.insertion_depth_m ? csv_number(*s.insertion_depth_m) : "",
+                       s.goal_time_s ? csv_number(*s.goal_time_s) : "", csv_number(s.sim_time_s),
+                       csv_number(s.peak_force_n), csv_field(r.error));
+  }
+  return out;
+}
+
+std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
+                         const SweepTiming& timing) {
+  std::size_t successes = 0, errors = 0;
+  std::map<GoalOutcome, std::size_t> outcomes;
+  std::map<std::string, std::size_t> final_states;
+  std::vector<double> goal_times, peaks;
+  for (const TrialResult& r : results) {
+    const bool ok = succeeded(r);
+    successes += ok ? 1 : 0;
+    errors += r.error.empty() ? 0 : 1;
+    ++outcomes[goal_outcome(r)];
+    ++final_states[r.error.empty() ? r.summary.final_state : "error"];
+    if (ok && r.summary.goal_time_s) goal_times.push_back(*r.summary.goal_time_s);
+    if (r.error.empty()) peaks.push_back(r.summary.peak_force_n);
+  }
+  const std::size_t n = results.size();
+  std::string j = "{\n";
+  j += fmt::format("  \"sweep\": {},\n  \"file\": {},\n  \"skill\": {},\n  \"world\": {},\n",
+                   json::string(sweep.name), json::string(sweep.file), json::string(sweep.skill),
+                   sweep.world.empty() ? "null" : json::string(sweep.world));
+  j += fmt::format("  \"seed\": {},\n  \"max_time_s\": {},\n  \"trials\": {},\n", sweep.seed,
+                   number(sweep.max_time), n);
+  j += fmt::format("  \"successes\": {},\n  \"success_rate\": {},\n  \"success_rate_wilson95\": {},\n",
+                   successes, number(n ? static_cast<double>(successes) / static_cast<double>(n) : NAN),
+                   interval_json(wilson_interval(successes, n)));
+  j += fmt::format(
+      "  \"goal_detection\": {{\"true_positives\": {}, \"false_positives\": {}, "
+      "\"true_negatives\": {}, \"false_negatives\": {}}},\n",
+      outcomes[GoalOutcome::kTruePositive], outcomes[GoalOutcome::kFalsePositive],
+      outcomes[GoalOutcome::kTrueNegative], outcomes[GoalOutcome::kFalseNegative]);
+  j += "  \"final_states\": {";
+  bool first = true;
+  for (const auto& [state, count] : final_states) {
+    j += fmt::format("{}{}: {}", first ? "" : ", ", json::string(state), count);
+    first = false;
+  }
+  j += fmt::format("}},\n  \"errors\": {},\n", errors);
+  j += fmt::format("  \"insertion_time_s\": {},\n", stats_json(goal_times));
+  j += fmt::format("  \"peak_force_n\": {},\n", stats_json(peaks));
+  j += fmt::format("  \"jobs\": {},\n  \"wall_time_s\": {},\n  \"trials_per_minute\": {},\n",
+                   timing.jobs, number(timing.wall_time_s),
+                   number(timing.wall_time_s > 0 ? 60.0 * static_cast<double>(n) / timing.wall_time_s : NAN));
+  j += "  \"parameters\": [";
+  for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
+    const SweptParameter& p = sweep.parameters[k];
+    const Distribution& d = p.distribution;
+    j += fmt::format("{}\n    {{\"name\": {}, \"distribution\": {}, \"unit\": {}", k ? "," : "",
+                     json::string(p.name), json::string(std::string(distribution_name(d.kind))),
+                     json::string(d.unit));
+    if (d.kind == DistributionKind::kUniform)
+      j += fmt::format(", \"low\": {}, \"high\": {}", number(d.low), number(d.high));
+    if (d.kind == DistributionKind::kNormal)
+      j += fmt::format(", \"mean\": {}, \"std\": {}", number(d.mean), number(d.std));
+    if (d.kind == DistributionKind::kFixed || d.kind == DistributionKind::kGrid) {
+      j += ", \"values\": [";
+      for (std::size_t v = 0; v < d.values.size(); ++v)
+        j += fmt::format("{}{}", v ? ", " : "", json::string(d.values[v]));
+      j += "]";
+    }
+    if (d.kind != DistributionKind::kFixed) {
+      j += ",\n     \"success\": [";
+      const auto bins = success_by_parameter(sweep, results, k);
+      for (std::size_t b = 0; b < bins.size(); ++b) {
+        j += fmt::format(
+            "{}\n       {{\"label\": {}, \"low\": {}, \"high\": {}, \"trials\": {}, \"successes\": {}, "
+            "\"rate\": {}, \"wilson95\": {}}}",
+            b ? "," : "", json::string(bins[b].label), number(bins[b].low), number(bins[b].high),
+            bins[b].trials, bins[b].successes,
+            number(bins[b].trials ? static_cast<double>(bins[b].successes) / static_cast<double>(bins[b].trials) : NAN),
+            interval_json(bins[b].wilson));
+      }
+      j += "]";
+    }
+    j += "}";
+  }
+  j += "\n  ]\n}\n";
+  return j;
+}
+
+std::vector<std::string> write_success_plots(const SweepDefinition& sweep,
+                                             const std::vector<TrialResult>& results,
+                                             const std::string& out_dir, const std::string& program) {
+  std::vector<std::string> written;
+  const fs::path out(out_dir);
+  fs::create_directories(out);
+  std::optional<gnuplot::Terminal> terminal;
+  for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
+    const SweptParameter& p = sweep.parameters[k];
+    const Distribution& d = p.distribution;
+    if (d.kind == DistributionKind::kFixed) continue;
+    if (!terminal) terminal = gnuplot::find_terminal(program);
+    const auto bins = success_by_parameter(sweep, results, k);
+    bool numeric = true;
+    for (const SuccessBin& b : bins) numeric = numeric && std::isfinite(b.centre);
+    const std::string stem = "success_vs_" + p.name;
+    std::string data = "# centre rate_% wilson_low_% wilson_high_% trials label\n";
+    for (const SuccessBin& b : bins) {
+      const double rate = b.trials ? 100.0 * static_cast<double>(b.successes) / static_cast<double>(b.trials) : NAN;
+      data += fmt::format("{:.9g} {:.6g} {:.6g} {:.6g} {} \"{}/{}\"\n", b.centre, rate,
+                          100.0 * b.wilson.low, 100.0 * b.wilson.high, b.trials, b.successes,
+                          b.trials);
+    }
+    std::ofstream(out / (stem + ".dat")) << data;
+    const std::string unit = d.unit.empty() ? "SI" : d.unit;
+    std::string script = fmt::format("set terminal {} size 900,540 {}\n", terminal->name,
+                                     terminal->name == "pngcairo" ? "font 'Sans,11'" : "");
+    script += "set termoption noenhanced\n";
+    script += fmt::format("set output {}\n", gnuplot::quoted(stem + ".png"));
+    script += fmt::format("set title {}\n", gnuplot::quoted(fmt::format(
+                                                "{}: success rate against {} ({} trials, 95 % Wilson intervals)",
+                                                sweep.name, p.name, results.size())));
+    script += fmt::format("set xlabel {}\nset ylabel 'success rate (%)'\nset yrange [0:110]\n",
+                          gnuplot::quoted(numeric ? fmt::format("{} ({})", p.name, unit) : p.name));
+    script += "set grid\nset key bottom right\nset offsets graph 0.05, graph 0.05, 0, 0\n";
+    const std::string x = numeric ? "1" : "0";
+    script += fmt::format(
+        "plot {f} using {x}:2:3:4{tics} with yerrorbars pt 7 ps 1.2 lc rgb '#1f77b4' title "
+        "'success rate (label: successes/trials)', \\\n     {f} using {x}:2 with lines lc rgb '#1f77b4' notitle, \\\n"
+        "     {f} using {x}:(103):6 with labels font ',9' tc rgb '#505050' notitle\n",
+        fmt::arg("f", gnuplot::quoted(stem + ".dat")), fmt::arg("x", x),
+        fmt::arg("tics", numeric ? "" : ":xticlabels(7)"));
+    if (!numeric) {  // the label column of a categorical grid: the value as written
+      data.clear();
+      data = "# index rate_% wilson_low_% wilson_high_% trials successes/trials value\n";
+      for (const SuccessBin& b : bins) {
+        const double rate = b.trials ? 100.0 * static_cast<double>(b.successes) / static_cast<double>(b.trials) : NAN;
+        data += fmt::format("0 {:.6g} {:.6g} {:.6g} {} \"{}/{}\" \"{}\"\n", rate, 100.0 * b.wilson.low,
+                            100.0 * b.wilson.high, b.trials, b.successes, b.trials, b.label);
+      }
+      std::ofstream(out / (stem + ".dat")) << data;
+    }
+    std::ofstream(out / (stem + ".gp")) << script;
+    gnuplot::draw(program, out, stem + ".gp", out / (stem + ".png"));
+    written.push_back((out / (stem + ".png")).string());
+  }
+  return written;
+}
+
+}  // namespace smp::sweep

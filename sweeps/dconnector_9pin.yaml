@@ -1,0 +1,21 @@
+# The DE-9 goal of issue 5: 500 insertions with 0.2 mm clearance and a start error drawn per
+# trial around the world's default ([0.6, 0.4, 0.3] mm, [0.3, -0.2, 0.5] deg), so that every
+# trial meets another error and another sensor noise. docs/results.md reports it.
+sweep: dconnector_9pin
+description: >
+  DE-9 insertion with the start error drawn per trial: position error normal about the world's
+  default with 0.5 mm (x, y) and 0.3 mm (z) standard deviation, rotation error normal about the
+  default with 0.3 deg standard deviation about each axis.
+skill: ../skills/dconnector_9pin.yaml
+world: ../worlds/dconnector_9pin.yaml
+trials: 500
+seed: 10000
+max_time: 65 s   # the states' own time limits add up to 60 s after the tare
+parameters:
+  connector.clearance: 0.2 mm
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}

@@ -1,0 +1,93 @@
+#include "smp/sweep/sweep_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace smp::sweep {
+namespace {
+
+TEST(SweepFile, ReadsEveryDistributionInSIWithTheUnitItWasWrittenIn) {
+  const std::string text =
+      "sweep: s\n"
+      "skill: ../skills/dconnector_9pin.yaml\n"
+      "trials: 25\n"
+      "seed: 1000\n"
+      "max_time: 40 s\n"
+      "parameters:\n"
+      "  start.position_error.x: {uniform: [-1 mm, 1 mm]}\n"
+      "  start.rotation_error.y: {normal: {mean: 0 deg, std: 0.3 deg}}\n"
+      "  connector.clearance: 0.2 mm\n"
+      "  goal_detection: {grid: [true, false]}\n"
+      "  entry_depth: {grid: [4 mm, 5 mm, 5.5 mm]}\n";
+  const SweepLoad l = load_sweep_text(text, "sweeps/s.yaml");
+  ASSERT_TRUE(l.sweep) << l.diagnostics.text();
+  const SweepDefinition& s = *l.sweep;
+  EXPECT_EQ(s.skill, "skills/dconnector_9pin.yaml");  // relative to the sweep file
+  EXPECT_EQ(s.trials, 25);
+  EXPECT_EQ(s.seed, 1000u);
+  EXPECT_DOUBLE_EQ(s.max_time, 40.0);
+  ASSERT_EQ(s.parameters.size(), 5u);
+  const Distribution& x = s.parameters[0].distribution;
+  EXPECT_EQ(x.kind, DistributionKind::kUniform);
+  EXPECT_DOUBLE_EQ(x.low, -1e-3);
+  EXPECT_DOUBLE_EQ(x.high, 1e-3);
+  EXPECT_EQ(x.unit, "mm");
+  EXPECT_DOUBLE_EQ(x.unit_scale, 1e-3);
+  EXPECT_TRUE(s.parameters[0].world);
+  const Distribution& r = s.parameters[1].distribution;
+  EXPECT_EQ(r.kind, DistributionKind::kNormal);
+  EXPECT_NEAR(r.std, 0.3 * std::numbers::pi / 180, 1e-15);
+  EXPECT_EQ(s.parameters[2].distribution.kind, DistributionKind::kFixed);
+  EXPECT_EQ(s.parameters[2].distribution.values[0], "0.2 mm");
+  EXPECT_FALSE(s.parameters[3].world);
+  EXPECT_TRUE(std::isnan(s.parameters[3].distribution.numbers[0]));  // a boolean
+  EXPECT_DOUBLE_EQ(s.parameters[4].distribution.numbers[2], 5.5e-3);
+  EXPECT_EQ(s.grid_points(), 6u);
+  EXPECT_EQ(s.total_trials(), 150u);
+}
+
+TEST(SweepFile, ErrorsSayWhereAndWhat) {
+  const std::string text =
+      "sweep: s\n"
+      "skill: a.yaml\n"
+      "trials: 0\n"
+      "parameters:\n"
+      "  a: {uniform: [1 mm, 1 deg]}\n"
+      "  b: {normal: {mean: 0, std: -1}}\n"
+      "  c: {gird: [1, 2]}\n"
+      "  d: {uniform: [2, 1]}\n"
+      "trails: 3\n";
+  const SweepLoad l = load_sweep_text(text, "s.yaml");
+  EXPECT_FALSE(l.sweep);
+  const auto& all = l.diagnostics.all();
+  ASSERT_EQ(all.size(), 6u) << l.diagnostics.text();
+  EXPECT_EQ(all[0].text(), "s.yaml:9:1: error: sweep file: unknown key 'trails'; did you mean 'trials'?");
+  EXPECT_EQ(all[1].text(), "s.yaml:3:9: error: trials: must be >= 1");
+  EXPECT_EQ(all[2].text(),
+            "s.yaml:5:23: error: parameter 'a': uniform: '1 deg' is an angle, '1 mm' a length");
+  EXPECT_EQ(all[3].text(), "s.yaml:6:30: error: parameter 'b': normal.std: must be > 0");
+  EXPECT_EQ(all[4].text(),
+            "s.yaml:7:7: error: parameter 'c': unknown distribution 'gird', expected 'fixed', "
+            "'uniform', 'normal' or 'grid'; did you mean 'grid'?");
+  EXPECT_EQ(all[5].text(), "s.yaml:8:16: error: parameter 'd': uniform: low must be below high");
+}
+
+TEST(SweepFile, RequiredKeysAreNamed) {
+  const SweepLoad l = load_sweep_text("sweep: s\ntrials: 3\n", "s.yaml");
+  ASSERT_FALSE(l.sweep);
+  EXPECT_EQ(l.diagnostics.all()[0].text(),
+            "s.yaml: error: missing 'skill: FILE' (the skill file, relative to this file)");
+}
+
+TEST(SweepFile, TheProjectsSweepsAndExperimentsLoad) {
+  for (const char* path : {"sweeps/dconnector_9pin.yaml", "sweeps/dconnector_25pin.yaml"}) {
+    const SweepLoad l = load_sweep_file(std::string(SMP_SOURCE_DIR) + "/" + path);
+    EXPECT_TRUE(l.sweep) << path << "\n" << l.diagnostics.text();
+    EXPECT_TRUE(l.diagnostics.all().empty()) << l.diagnostics.text();
+  }
+}
+
+}  // namespace
+}  // namespace smp::sweep

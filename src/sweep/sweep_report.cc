@@ -114,7 +114,7 @@ std::vector<SuccessBin> success_by_parameter(const SweepDefinition& sweep,
 std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results) {
   std::string out = "trial,seed";
   for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
-  out += ",result,final_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error\n";
+  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error\n";
   for (const TrialResult& r : results) {
     out += fmt::format("{},{}", r.values.index, r.values.seed);
     for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
@@ -122,8 +122,10 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
       out += "," + (std::isfinite(x) ? csv_number(x) : csv_field(r.values.texts[j]));
     }
     const RunSummary& s = r.summary;
-    out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
-                       csv_field(s.final_state), outcome_name(goal_outcome(r)),
+    // The state the run left for its final state (where a timeout or a fault happened).
+    const std::string from = s.transitions.empty() ? "" : s.transitions.back().from;
+    out += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
+                       csv_field(s.final_state), csv_field(from), outcome_name(goal_outcome(r)),
                        s.seated ? (*s.seated ? "1" : "0") : "",
                        s.insertion_depth_m ? csv_number(*s.insertion_depth_m) : "",
                        s.goal_time_s ? csv_number(*s.goal_time_s) : "", csv_number(s.sim_time_s),

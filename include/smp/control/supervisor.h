@@ -1,0 +1,128 @@
+#pragma once
+// Supervisor: the last stage of every control cycle, between the skill's v_ref and
+// RobotIo::write (docs/architecture.md, "The supervisor"). Stop first, report second.
+//   sense():   before the skill steps, checks what the cycle read and conditioned: every value
+//              finite, the force/torque sensor delivering new samples (seq and stamp advancing)
+//              that are not frozen, the conditioned force and torque under their stop limits.
+//   command(): after the skill, the command to write: zero once faulted (or while holding on
+//              stale data); else v_ref with its linear and angular norms clamped to the velocity
+//              limits (a clamp, not a fault: the skill's speeds are its own business, the robot's
+//              envelope is the supervisor's) and rate-limited toward that target by the
+//              acceleration limits. A non-finite v_ref is a fault: zero is written instead.
+// A fault latches (zero command on every later cycle) until reset(). The zero command of a stop
+// is written at once, not rate-limited: the robot's own servo limits its deceleration.
+// sense() and command() are noexcept and allocation-free, lock-free and string-free.
+#include <cstdint>
+
+#include "smp/robot/robot_io.h"
+
+namespace smp {
+
+struct SupervisorLimits {
+  double max_linear_velocity = 0.25;       // m/s, norm of the command (clamped; ISO 10218 reduced speed)
+  double max_angular_velocity = 1.0;       // rad/s, norm of the command (clamped)
+  double max_linear_acceleration = 10.0;   // m/s^2, of the command (rate-limited)
+  double max_angular_acceleration = 50.0;  // rad/s^2, of the command (rate-limited)
+  double max_force = 50.0;                 // N, norm of the conditioned force: above it, stop
+  double max_torque = 4.0;                 // N m, norm of the conditioned torque: above it, stop
+  double stale_time = 0.010;               // s, no new sensor sample for longer than this: hold
+  double stale_fault_time = 0.010;         // s, still no new sample this long into the hold: fault
+  // New samples in a row with a wrench bit-identical to the one before that mean a frozen
+  // sensor (0: off, for a noise-free simulated sensor, whose reading at rest does repeat).
+  int frozen_samples = 0;
+};
+
+// Throws std::invalid_argument naming the first bad field ("supervisor.max_force must be > 0 N,
+// is -1"), as the world file's fields do.
+void validate(const SupervisorLimits& limits);
+
+enum class FaultKind : std::uint8_t {
+  kNone,
+  kNonFiniteSensing,  // NaN or Inf in the raw wrench, its stamp, the pose, the twist or the
+                      // conditioned wrench
+  kNonFiniteCommand,  // NaN or Inf in the skill's v_ref
+  kStaleSensor,       // no new force/torque sample for stale_time + stale_fault_time
+  kFrozenSensor,      // frozen_samples new samples in a row, bit-identical
+  kForceLimit,        // |f| of the conditioned wrench above max_force
+  kTorqueLimit,       // |t| of the conditioned wrench above max_torque
+};
+const char* fault_name(FaultKind kind) noexcept;  // "force_limit", ...; static storage
+
+// The channels a fault can name. Index with supervisor_channel_name().
+enum class FaultChannel : std::uint8_t {
+  kNone,
+  kRawFx, kRawFy, kRawFz, kRawTx, kRawTy, kRawTz,  // the sensor's wrench, N and N m
+  kStamp,                                           // the sample's stamp, s
+  kPoseX, kPoseY, kPoseZ, kPoseQw, kPoseQx, kPoseQy, kPoseQz,  // task_T_tool, m and 1
+  kTwistVx, kTwistVy, kTwistVz, kTwistWx, kTwistWy, kTwistWz,  // measured twist, m/s, rad/s
+  kWrenchFx, kWrenchFy, kWrenchFz, kWrenchTx, kWrenchTy, kWrenchTz,  // conditioned wrench
+  kVrefVx, kVrefVy, kVrefVz, kVrefWx, kVrefWy, kVrefWz,  // the skill's v_ref
+  kSeq,          // the sensor's sample counter (stale)
+  kForceNorm,    // |f| of the conditioned wrench, N
+  kTorqueNorm,   // |t| of the conditioned wrench, N m
+  kCount,
+};
+const char* channel_name(FaultChannel channel) noexcept;  // "raw.fx", ...; static storage
+
+struct FaultRecord {
+  FaultKind kind = FaultKind::kNone;
+  FaultChannel channel = FaultChannel::kNone;
+  double t = 0.0;          // s, control time of the cycle it tripped in (cycle * dt)
+  std::int64_t cycle = 0;  // that cycle, counted from the cycle's start
+  double value = 0.0;      // what tripped: the non-finite value, the norm, s without a new sample
+  double limit = 0.0;      // the limit it passed (N, N m, s; 0 for non-finite values)
+  RobotState state;        // the last values: what the cycle read (incl. the raw wrench)
+  Wrench conditioned;      // N, N m: the sensing chain's output that cycle
+  Twist v_ref;             // the skill's last v_ref (the previous cycle's if sensing tripped)
+};
+
+class Supervisor {
+ public:
+  // dt: s, the control period.
+  Supervisor(const SupervisorLimits& limits, double dt);  // @throw std::invalid_argument
+
+  // Checks this cycle's sensing. Returns false when the cycle must not run the skill (faulted,
+  // now or before).
+  bool sense(const RobotState& state, const Wrench& conditioned, std::int64_t cycle) noexcept;
+  // The command to write this cycle, given the skill's v_ref (pass Twist::Zero() when the skill
+  // did not run). Never non-finite.
+  const Twist& command(const Twist& v_ref) noexcept;
+  // Clears the fault, the hold and the freshness history; the rate limiter restarts from zero.
+  void reset() noexcept;
+
+  bool faulted() const noexcept { return fault_.kind != FaultKind::kNone; }
+  bool holding() const noexcept { return holding_; }  // stale data: holding still, not faulted yet
+  const FaultRecord& fault() const noexcept { return fault_; }
+  const Twist& written() const noexcept { return out_; }  // the last command()
+  std::int64_t clamped_cycles() const noexcept { return clamped_; }  // velocity clamps so far
+  const SupervisorLimits& limits() const noexcept { return limits_; }
+
+ private:
+  void trip(FaultKind kind, FaultChannel channel, double value, double limit) noexcept;
+  bool finite_sensing(const RobotState& s, const Wrench& conditioned) noexcept;
+  bool fresh(const WrenchSample& sample) noexcept;
+
+  SupervisorLimits limits_;
+  double dt_;
+  std::int64_t stale_cycles_;        // cycles without a new sample that start the hold
+  std::int64_t stale_fault_cycles_;  // ... that make it a fault
+  FaultRecord fault_;
+  // sensing of the cycle being checked (for the record)
+  std::int64_t cycle_ = 0;
+  RobotState state_;
+  Wrench conditioned_;
+  // freshness
+  bool have_sample_ = false;
+  std::uint64_t last_seq_ = 0;
+  double last_stamp_ = 0.0;
+  std::int64_t last_new_cycle_ = 0;
+  Vec6 last_wrench_ = Vec6::Zero();
+  int identical_ = 0;  // new samples in a row equal to the one before
+  bool holding_ = false;
+  // command
+  Twist v_ref_;
+  Twist out_;
+  std::int64_t clamped_ = 0;
+};
+
+}  // namespace smp

@@ -4,11 +4,13 @@
 
 namespace smp {
 
-ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle)
+ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle,
+                           const SupervisorLimits& limits)
     : robot_(robot),
       sensing_(sensing),
       skill_(skill),
       dt_(skill.definition().control_period),
+      supervisor_(limits, dt_),
       max_settle_cycles_(static_cast<std::int64_t>(std::ceil(max_settle / dt_))) {
   Signals& bus = skill_.bus();
   robot_.read(state_);
@@ -23,6 +25,7 @@ void ControlCycle::step() noexcept {
   bus.task_T_tool = state_.task_T_tool;
   bus.twist = state_.twist;
   bus.wrench = sensing_.step(state_.wrench.wrench, bus);
+  if (!supervisor_.sense(state_, bus.wrench, cycles_)) phase_ = CyclePhase::kFaulted;
 
   if (phase_ == CyclePhase::kSettling && (sensing_.ready() || cycles_ >= max_settle_cycles_)) {
     phase_ = CyclePhase::kRunning;
@@ -36,11 +39,12 @@ void ControlCycle::step() noexcept {
     bus.t = static_cast<double>(skill_cycles_) * dt_;
     skill_.step();
     ++skill_cycles_;
-    written_ = skill_.reference();
+    written_ = supervisor_.command(skill_.reference());
     if (skill_.finished()) phase_ = CyclePhase::kFinished;
   } else {
-    written_ = Twist::Zero();  // settling or finished: hold still
+    written_ = supervisor_.command(Twist::Zero());  // settling, finished or faulted: hold still
   }
+  if (supervisor_.faulted()) phase_ = CyclePhase::kFaulted;
   robot_.write(written_);
   ++cycles_;
 }

@@ -9,7 +9,7 @@ LockstepResult run_lockstep(ControlCycle& cycle, SimulatedRobot& world, double m
   const auto start = std::chrono::steady_clock::now();
   const double dt = cycle.skill().definition().control_period;
   LockstepResult r;
-  while (cycle.phase() != CyclePhase::kFinished && cycle.time() < max_time) {
+  while (!cycle.ended() && cycle.time() < max_time) {
     cycle.step();
     if (observe) observe(cycle);
     world.advance(dt);
@@ -17,6 +17,7 @@ LockstepResult run_lockstep(ControlCycle& cycle, SimulatedRobot& world, double m
   r.cycles = cycle.cycles();
   r.sim_time = cycle.time();
   r.finished = cycle.phase() == CyclePhase::kFinished;
+  r.faulted = cycle.phase() == CyclePhase::kFaulted;
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

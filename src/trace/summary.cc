@@ -27,6 +27,12 @@ std::string quoted(const std::string& s) {
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "null"; }
 
+std::string vector6(const Vec6& v) {
+  std::string out = "[";
+  for (int i = 0; i < 6; ++i) out += (i ? ", " : "") + number(v[i]);
+  return out + "]";
+}
+
 }  // namespace
 
 RunSummary summarize(const SkillMachine& skill) {
@@ -45,6 +51,25 @@ RunSummary summarize(const SkillMachine& skill) {
   return s;
 }
 
+std::string fault_reason(const FaultRecord& f) {
+  return fmt::format("supervisor fault {} on {} ({:.6g}{}) at t = {:.3f} s", fault_name(f.kind),
+                     channel_name(f.channel), f.value,
+                     f.limit != 0.0 ? fmt::format(" > {:.6g}", f.limit) : "", f.t);
+}
+
+RunSummary summarize(const ControlCycle& cycle) {
+  RunSummary s = summarize(cycle.skill());
+  const Supervisor& sup = cycle.supervisor();
+  if (!sup.faulted()) return s;
+  const FaultRecord& f = sup.fault();
+  s.result = "failure";
+  s.reason = fault_reason(f);
+  s.fault = RunSummary::Fault{fault_name(f.kind), channel_name(f.channel), f.t, f.cycle, f.value,
+                              f.limit, f.state.wrench.wrench.vector, f.conditioned.vector,
+                              f.v_ref.vector};
+  return s;
+}
+
 std::string to_json(const RunSummary& s) {
   std::string j = "{\n";
   j += fmt::format("  \"skill\": {},\n  \"result\": {},\n  \"final_state\": {},\n  \"reason\": {},\n",
@@ -60,7 +85,15 @@ std::string to_json(const RunSummary& s) {
     j += fmt::format("{}\n    {{\"t\": {}, \"from\": {}, \"to\": {}, \"event\": {}}}", i ? "," : "",
                      number(t.t), quoted(t.from), quoted(t.to), quoted(t.event));
   }
-  j += s.transitions.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  j += s.transitions.empty() ? "]" : "\n  ]";
+  if (s.fault) {
+    const RunSummary::Fault& f = *s.fault;
+    j += fmt::format(",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"cycle\": {}, "
+                     "\"value\": {}, \"limit\": {},\n    \"raw_wrench\": {}, \"wrench\": {}, \"v_ref\": {}}}",
+                     quoted(f.kind), quoted(f.channel), number(f.t), f.cycle, number(f.value),
+                     number(f.limit), vector6(f.raw_wrench), vector6(f.wrench), vector6(f.v_ref));
+  }
+  j += "\n}\n";
   return j;
 }
 

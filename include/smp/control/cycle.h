@@ -1,10 +1,15 @@
 #pragma once
 // One control cycle, data flowing one way (docs/architecture.md):
 //   RobotIo::read -> sensing chain -> skill machine (primitives, transitions, accommodation)
-//   -> RobotIo::write(v_ref)
+//   -> supervisor -> RobotIo::write(v_ref as limited, or zero)
 // Before the skill starts, the cycle holds the robot still until the sensing chain is ready (a
-// tare needs the tool still); then it starts the skill. step() is noexcept and allocation-free.
+// tare needs the tool still); then it starts the skill. The supervisor (control/supervisor.h)
+// checks every cycle's sensing, settling included, before the skill steps, and the command
+// after it: on a fault the skill does not step, zero is written in that same cycle and on every
+// later one, and the phase is kFaulted. step() is noexcept and allocation-free.
 #include <cstdint>
+
+#include "smp/control/supervisor.h"
 
 #include "smp/robot/robot_io.h"
 #include "smp/skill/machine.h"
@@ -12,13 +17,20 @@
 
 namespace smp {
 
-enum class CyclePhase { kSettling, kRunning, kFinished };
+enum class CyclePhase {
+  kSettling,  // holding still until the sensing chain is ready
+  kRunning,   // the skill steps
+  kFinished,  // the skill reached a final state
+  kFaulted,   // the supervisor stopped the robot (supervisor().fault() says why)
+};
 
 class ControlCycle {
  public:
   // All three outlive the cycle. max_settle: s, how long the tare may take before the skill
-  // starts anyway (its bias then stays unknown; `tared` in the trace says so).
-  ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle = 2.0);
+  // starts anyway (its bias then stays unknown; `tared` in the trace says so). limits: the
+  // supervisor's (@throw std::invalid_argument if one is bad).
+  ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle = 2.0,
+               const SupervisorLimits& limits = SupervisorLimits());
 
   void step() noexcept;
 
@@ -27,7 +39,9 @@ class ControlCycle {
   double time() const noexcept { return static_cast<double>(cycles_) * dt_; }  // s
   double skill_start_time() const noexcept { return start_time_; }  // s, when the skill started
   const RobotState& robot_state() const noexcept { return state_; }
-  const Twist& written() const noexcept { return written_; }  // v_ref sent this cycle
+  const Twist& written() const noexcept { return written_; }  // the command sent this cycle
+  bool ended() const noexcept { return phase_ == CyclePhase::kFinished || phase_ == CyclePhase::kFaulted; }
+  const Supervisor& supervisor() const noexcept { return supervisor_; }
   const SkillMachine& skill() const noexcept { return skill_; }
   const SensingChain& sensing() const noexcept { return sensing_; }
 
@@ -36,6 +50,7 @@ class ControlCycle {
   SensingChain& sensing_;
   SkillMachine& skill_;
   double dt_;
+  Supervisor supervisor_;
   std::int64_t max_settle_cycles_;
   CyclePhase phase_ = CyclePhase::kSettling;
   std::int64_t cycles_ = 0;

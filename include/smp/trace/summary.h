@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "smp/control/cycle.h"
 #include "smp/skill/machine.h"
 
 namespace smp {
@@ -25,10 +26,29 @@ struct RunSummary {
     std::string from, to, event;
   };
   std::vector<Transition> transitions;
+  // What the supervisor tripped on, when it stopped the run (control/supervisor.h).
+  struct Fault {
+    std::string kind;     // fault_name(): "force_limit", ...
+    std::string channel;  // channel_name(): "wrench.|f|", "raw.fz", ...
+    double t = 0.0;       // s, control time of the cycle it tripped in (settling included)
+    std::int64_t cycle = 0;
+    double value = 0.0;   // what tripped (NaN is written as null)
+    double limit = 0.0;   // the limit it passed
+    Vec6 raw_wrench = Vec6::Zero();   // N, N m: the last sensor reading
+    Vec6 wrench = Vec6::Zero();       // N, N m: the last conditioned wrench
+    Vec6 v_ref = Vec6::Zero();        // m/s, rad/s: the skill's last v_ref
+  };
+  std::optional<Fault> fault;
 };
+
+// One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s".
+std::string fault_reason(const FaultRecord& f);
 
 // Fills the skill's part of a summary from a finished (or stopped) machine.
 RunSummary summarize(const SkillMachine& skill);
+// The same, and when the supervisor stopped the cycle: result "failure", the fault's reason and
+// its record.
+RunSummary summarize(const ControlCycle& cycle);
 std::string to_json(const RunSummary& s);
 void write_summary(const std::string& path, const RunSummary& s);  // @throw std::runtime_error
 

@@ -1,0 +1,108 @@
+// The supervisor in the cycle, on the scripted cell behind a fault injector: a NaN in the
+// sensor stops the robot in the cycle it appears (while the skill runs and while the tare
+// settles), the phase is kFaulted, the summary says what tripped, and nothing allocates.
+#include <gtest/gtest.h>
+
+#include "smp/control/lockstep.h"
+#include "smp/robot/fault_injector.h"
+#include "smp/trace/summary.h"
+#include "support/alloc_counter.h"
+#include "support/scripted_run.h"
+
+namespace smp {
+namespace {
+
+struct FaultedRun {
+  explicit FaultedRun(const Injection& j, const SupervisorLimits& limits = SupervisorLimits())
+      : definition(test::load_scripted_skill()),
+        sensing(definition.sensing),
+        skill(definition),
+        injector(robot, 100000),
+        cycle(injector, sensing, skill, 2.0, limits) {
+    injector.add(j);
+  }
+  SkillDefinition definition;
+  SensingChain sensing;
+  SkillMachine skill;
+  test::ScriptedRobot robot;
+  FaultInjector injector;
+  ControlCycle cycle;
+};
+
+TEST(CycleFault, NaNWhileRunningStopsInThatCycle) {
+  FaultedRun run({.kind = InjectionKind::kNaN, .channel = InjectionChannel::kFz, .start = 500, .duration = 1});
+  const LockstepResult r = run_lockstep(run.cycle, run.injector, 60.0);
+  EXPECT_TRUE(r.faulted);
+  EXPECT_FALSE(r.finished);
+  EXPECT_EQ(run.cycle.phase(), CyclePhase::kFaulted);
+  const FaultRecord& f = run.cycle.supervisor().fault();
+  EXPECT_EQ(f.kind, FaultKind::kNonFiniteSensing);
+  EXPECT_EQ(f.channel, FaultChannel::kRawFz);
+  EXPECT_EQ(f.cycle, 500);
+  EXPECT_EQ(run.injector.injections()[0].started_cycle, 500);
+  EXPECT_EQ(r.cycles, 501);  // the run ended with the faulted cycle
+  EXPECT_EQ(run.injector.non_finite_commands(), 0);
+  EXPECT_EQ(run.injector.last_command().vector, Vec6::Zero());
+  // The cycle before was moving (the skill runs from 0.2 s on).
+  const auto log = run.injector.command_log();
+  ASSERT_EQ(log.size(), 501u);
+  EXPECT_NE(log[499].vector, Vec6::Zero());
+
+  const RunSummary s = summarize(run.cycle);
+  EXPECT_EQ(s.result, "failure");
+  ASSERT_TRUE(s.fault);
+  EXPECT_EQ(s.fault->kind, "non_finite_sensing");
+  EXPECT_EQ(s.fault->channel, "raw.fz");
+  EXPECT_DOUBLE_EQ(s.fault->t, 0.5);
+  EXPECT_EQ(s.reason, "supervisor fault non_finite_sensing on raw.fz (nan) at t = 0.500 s");
+  const std::string j = to_json(s);
+  EXPECT_NE(j.find("\"fault\": {\"kind\": \"non_finite_sensing\", \"channel\": \"raw.fz\""), std::string::npos) << j;
+  EXPECT_NE(j.find("null, 0, 0, 0], \"wrench\""), std::string::npos) << j;  // fz, tx, ty, tz
+}
+
+TEST(CycleFault, NaNWhileTheTareSettlesFaultsBeforeTheSkillStarts) {
+  FaultedRun run({.kind = InjectionKind::kPosInf, .channel = InjectionChannel::kVy, .start = 50, .duration = 1});
+  run_lockstep(run.cycle, run.injector, 60.0);
+  EXPECT_EQ(run.cycle.phase(), CyclePhase::kFaulted);
+  EXPECT_EQ(run.cycle.supervisor().fault().cycle, 50);
+  EXPECT_EQ(run.cycle.supervisor().fault().channel, FaultChannel::kTwistVy);
+  EXPECT_EQ(run.skill.bus().cycle, 0);  // never started
+  EXPECT_EQ(run.injector.non_finite_commands(), 0);
+}
+
+TEST(CycleFault, NoFaultRunsToSuccessAsBefore) {
+  FaultedRun run({.kind = InjectionKind::kStepBias, .channel = InjectionChannel::kTx, .start = 1000000});
+  const LockstepResult r = run_lockstep(run.cycle, run.injector, 60.0);
+  EXPECT_TRUE(r.finished);
+  EXPECT_TRUE(run.skill.succeeded());
+  EXPECT_FALSE(run.cycle.supervisor().faulted());
+  EXPECT_EQ(summarize(run.cycle).result, "success");
+  EXPECT_FALSE(summarize(run.cycle).fault);
+}
+
+TEST(CycleFault, ADropoutHoldsThenFaultsStale) {
+  FaultedRun run({.kind = InjectionKind::kDropout, .start = 600});
+  run_lockstep(run.cycle, run.injector, 60.0);
+  const FaultRecord& f = run.cycle.supervisor().fault();
+  EXPECT_EQ(f.kind, FaultKind::kStaleSensor);
+  // The scripted sensor samples every cycle: the last new sample is 599; the hold starts when
+  // more than 10 ms passed (cycle 610), the fault when more than 20 ms did (620).
+  EXPECT_EQ(f.cycle, 620);
+  const auto log = run.injector.command_log();
+  EXPECT_NE(log[609].vector, Vec6::Zero());
+  for (std::size_t k = 610; k < log.size(); ++k) EXPECT_EQ(log[k].vector, Vec6::Zero()) << k;
+}
+
+TEST(CycleFault, TheFaultingCycleAllocatesNothing) {
+  FaultedRun run({.kind = InjectionKind::kNaN, .channel = InjectionChannel::kX, .start = 3000, .duration = 5});
+  test::AllocationScope scope;
+  for (int k = 0; k < 5000 && !run.cycle.ended(); ++k) {
+    run.cycle.step();
+    run.injector.advance(1e-3);
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(run.cycle.supervisor().fault().cycle, 3000);
+}
+
+}  // namespace
+}  // namespace smp

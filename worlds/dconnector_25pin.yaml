@@ -17,3 +17,10 @@ sensor:
   model: lord_15_50
 grasp:
   kind: compliant
+supervisor:
+  # The robot's safety envelope (docs/world-files.md); unset fields keep their defaults. The
+  # Lord-class sensor's noise makes a bit-identical reading impossible at rest: 8 new samples
+  # in a row that repeat one (16 ms at 500 Hz) are a frozen sensor.
+  max_force: 50 N
+  max_torque: 4 N m
+  frozen_samples: 8

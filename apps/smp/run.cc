@@ -77,7 +77,7 @@ int run(const RunArgs& a) {
   sim::Cell cell(*world.world);
   SensingChain sensing(def.sensing);
   SkillMachine skill(std::move(def));
-  ControlCycle cycle(cell, sensing, skill);
+  ControlCycle cycle(cell, sensing, skill, 2.0, world.world->supervisor);
   double depth = 0.0, seated = 0.0;
   TraceWriter trace((fs::path(out) / "trace.csv").string(), skill,
                     {{"truth.depth", &depth}, {"truth.seated", &seated}});
@@ -94,6 +94,7 @@ int run(const RunArgs& a) {
     seated = cell.seated() ? 1.0 : 0.0;
     trace.write(c);
     if (c.phase() == CyclePhase::kSettling) return;
+    if (c.phase() == CyclePhase::kFaulted && !announced_start) return;  // faulted while settling
     peak_force = std::max(peak_force, skill.bus().wrench.force().norm());
     if (!announced_start && !a.quiet) {
       fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
@@ -113,7 +114,7 @@ int run(const RunArgs& a) {
   });
   trace.flush();
 
-  RunSummary summary = summarize(skill);
+  RunSummary summary = summarize(cycle);
   summary.seed = world.world->seed;
   summary.sim_time_s = skill.bus().t;
   summary.wall_time_s = r.wall_time;
@@ -129,12 +130,17 @@ int run(const RunArgs& a) {
       fmt::print(stderr, "smp run: warning: no figures: {}\n", e.what());
     }
   }
+  if (summary.fault && !a.quiet) {
+    const RunSummary::Fault& f = *summary.fault;
+    fmt::print("  {:8.3f} s  {}; last |f| {:.2f} N, |v_ref| {:.4f} m/s\n", f.t, summary.reason,
+               Vec3(f.wrench.head<3>()).norm(), Vec3(f.v_ref.head<3>()).norm());
+  }
   fmt::print("{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
              "{:.1f}x real time\n",
              summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
              cell.seated() ? "yes" : "no", cell.insertion_depth() * 1e3, peak_force,
              r.sim_time / std::max(r.wall_time, 1e-9));
-  return skill.succeeded() ? 0 : 1;
+  return summary.result == "success" ? 0 : 1;
 }
 
 }  // namespace smp::cli

@@ -116,6 +116,7 @@ void validate(const WorldConfig& c) {
 
   positive("truth.seated_depth_tolerance", c.truth.seated_depth_tolerance, "m");
   positive("truth.seated_tilt_tolerance", c.truth.seated_tilt_tolerance, "rad");
+  smp::validate(c.supervisor);
 }
 
 }  // namespace smp::sim

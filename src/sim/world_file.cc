@@ -107,6 +107,7 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, Reader>>>>
   auto& g = w.grasp;
   auto& v = w.servo;
   auto& p = w.physics;
+  auto& u = w.supervisor;
   return {
       {"connector",
        {{"type", choice(k.type, {"de9", "db25"})},
@@ -171,6 +172,16 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, Reader>>>>
       {"truth",
        {{"seated_depth_tolerance", quantity(w.truth.seated_depth_tolerance, Q::kLength)},
         {"seated_tilt_tolerance", quantity(w.truth.seated_tilt_tolerance, Q::kAngle)}}},
+      {"supervisor",
+       {{"max_linear_velocity", quantity(u.max_linear_velocity, Q::kVelocity)},
+        {"max_angular_velocity", quantity(u.max_angular_velocity, Q::kAngularVelocity)},
+        {"max_linear_acceleration", quantity(u.max_linear_acceleration, Q::kAcceleration)},
+        {"max_angular_acceleration", quantity(u.max_angular_acceleration, Q::kDimensionless)},
+        {"max_force", quantity(u.max_force, Q::kForce)},
+        {"max_torque", quantity(u.max_torque, Q::kTorque)},
+        {"stale_time", quantity(u.stale_time, Q::kTime)},
+        {"stale_fault_time", quantity(u.stale_fault_time, Q::kTime)},
+        {"frozen_samples", integer(u.frozen_samples)}}},
   };
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 
+#include "smp/control/supervisor.h"
 #include "smp/spatial/types.h"
 
 namespace smp::sim {
@@ -150,6 +151,9 @@ struct WorldConfig {
   ServoConfig servo;
   PhysicsConfig physics;
   TruthConfig truth;
+  // The robot's safety envelope, enforced by the control cycle's supervisor (world file
+  // section `supervisor:`; a robot's limits belong to the cell, not to a skill).
+  SupervisorLimits supervisor;
   std::uint64_t seed = 1;  // seeds every random stream of the cell (today: the sensor's)
 };
 

@@ -30,6 +30,7 @@ void ControlCycle::step() noexcept {
   if (phase_ == CyclePhase::kSettling && (sensing_.ready() || cycles_ >= max_settle_cycles_)) {
     phase_ = CyclePhase::kRunning;
     start_time_ = time();
+    started_ = true;
     bus.cycle = 0;
     bus.t = 0.0;
     skill_.start();

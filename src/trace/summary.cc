@@ -51,10 +51,10 @@ RunSummary summarize(const SkillMachine& skill) {
   return s;
 }
 
-std::string fault_reason(const FaultRecord& f) {
+std::string fault_reason(const FaultRecord& f, double t) {
   return fmt::format("supervisor fault {} on {} ({:.6g}{}) at t = {:.3f} s", fault_name(f.kind),
                      channel_name(f.channel), f.value,
-                     f.limit != 0.0 ? fmt::format(" > {:.6g}", f.limit) : "", f.t);
+                     f.limit != 0.0 ? fmt::format(" > {:.6g}", f.limit) : "", t);
 }
 
 RunSummary summarize(const ControlCycle& cycle) {
@@ -62,10 +62,12 @@ RunSummary summarize(const ControlCycle& cycle) {
   const Supervisor& sup = cycle.supervisor();
   if (!sup.faulted()) return s;
   const FaultRecord& f = sup.fault();
+  const bool settling = !cycle.skill_started();
+  const double t = settling ? f.t : f.t - cycle.skill_start_time();
   s.result = "failure";
-  s.reason = fault_reason(f);
-  s.fault = RunSummary::Fault{fault_name(f.kind), channel_name(f.channel), f.t, f.cycle, f.value,
-                              f.limit, f.state.wrench.wrench.vector, f.conditioned.vector,
+  s.reason = fault_reason(f, t) + (settling ? " (while settling, before the skill started)" : "");
+  s.fault = RunSummary::Fault{fault_name(f.kind), channel_name(f.channel), t, settling, f.cycle,
+                              f.value, f.limit, f.state.wrench.wrench.vector, f.conditioned.vector,
                               f.v_ref.vector};
   return s;
 }
@@ -88,9 +90,9 @@ std::string to_json(const RunSummary& s) {
   j += s.transitions.empty() ? "]" : "\n  ]";
   if (s.fault) {
     const RunSummary::Fault& f = *s.fault;
-    j += fmt::format(",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"cycle\": {}, "
+    j += fmt::format(",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"settling\": {}, \"cycle\": {}, "
                      "\"value\": {}, \"limit\": {},\n    \"raw_wrench\": {}, \"wrench\": {}, \"v_ref\": {}}}",
-                     quoted(f.kind), quoted(f.channel), number(f.t), f.cycle, number(f.value),
+                     quoted(f.kind), quoted(f.channel), number(f.t), f.settling ? "true" : "false", f.cycle, number(f.value),
                      number(f.limit), vector6(f.raw_wrench), vector6(f.wrench), vector6(f.v_ref));
   }
   j += "\n}\n";

@@ -1,6 +1,7 @@
 // The supervisor in the cycle, on the scripted cell behind a fault injector: a NaN in the
 // sensor stops the robot in the cycle it appears (while the skill runs and while the tare
 // settles), the phase is kFaulted, the summary says what tripped, and nothing allocates.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "smp/control/lockstep.h"
@@ -53,8 +54,12 @@ TEST(CycleFault, NaNWhileRunningStopsInThatCycle) {
   ASSERT_TRUE(s.fault);
   EXPECT_EQ(s.fault->kind, "non_finite_sensing");
   EXPECT_EQ(s.fault->channel, "raw.fz");
-  EXPECT_DOUBLE_EQ(s.fault->t, 0.5);
-  EXPECT_EQ(s.reason, "supervisor fault non_finite_sensing on raw.fz (nan) at t = 0.500 s");
+  // In the skill's time, as the transitions: the cycle's 0.5 s less the tare's settling.
+  EXPECT_DOUBLE_EQ(s.fault->t, 0.5 - run.cycle.skill_start_time());
+  EXPECT_GT(run.cycle.skill_start_time(), 0.1);
+  EXPECT_FALSE(s.fault->settling);
+  EXPECT_EQ(s.reason, fmt::format("supervisor fault non_finite_sensing on raw.fz (nan) at t = {:.3f} s",
+                                  0.5 - run.cycle.skill_start_time()));
   const std::string j = to_json(s);
   EXPECT_NE(j.find("\"fault\": {\"kind\": \"non_finite_sensing\", \"channel\": \"raw.fz\""), std::string::npos) << j;
   EXPECT_NE(j.find("null, 0, 0, 0], \"wrench\""), std::string::npos) << j;  // fz, tx, ty, tz
@@ -67,6 +72,12 @@ TEST(CycleFault, NaNWhileTheTareSettlesFaultsBeforeTheSkillStarts) {
   EXPECT_EQ(run.cycle.supervisor().fault().cycle, 50);
   EXPECT_EQ(run.cycle.supervisor().fault().channel, FaultChannel::kTwistVy);
   EXPECT_EQ(run.skill.bus().cycle, 0);  // never started
+  EXPECT_FALSE(run.cycle.skill_started());
+  const RunSummary s = summarize(run.cycle);
+  ASSERT_TRUE(s.fault);
+  EXPECT_TRUE(s.fault->settling);
+  EXPECT_DOUBLE_EQ(s.fault->t, 0.05);
+  EXPECT_EQ(s.reason, "supervisor fault non_finite_sensing on twist.vy (inf) at t = 0.050 s (while settling, before the skill started)");
   EXPECT_EQ(run.injector.non_finite_commands(), 0);
 }
 

@@ -38,6 +38,7 @@ class ControlCycle {
   std::int64_t cycles() const noexcept { return cycles_; }  // since construction
   double time() const noexcept { return static_cast<double>(cycles_) * dt_; }  // s
   double skill_start_time() const noexcept { return start_time_; }  // s, when the skill started
+  bool skill_started() const noexcept { return started_; }
   const RobotState& robot_state() const noexcept { return state_; }
   const Twist& written() const noexcept { return written_; }  // the command sent this cycle
   bool ended() const noexcept { return phase_ == CyclePhase::kFinished || phase_ == CyclePhase::kFaulted; }
@@ -56,6 +57,7 @@ class ControlCycle {
   std::int64_t cycles_ = 0;
   std::int64_t skill_cycles_ = 0;
   double start_time_ = 0.0;
+  bool started_ = false;
   RobotState state_;
   Twist written_;
 };

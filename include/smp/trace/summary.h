@@ -30,8 +30,9 @@ struct RunSummary {
   struct Fault {
     std::string kind;     // fault_name(): "force_limit", ...
     std::string channel;  // channel_name(): "wrench.|f|", "raw.fz", ...
-    double t = 0.0;       // s, control time of the cycle it tripped in (settling included)
-    std::int64_t cycle = 0;
+    double t = 0.0;         // s, from the skill's start as the transitions (from the cycle's if settling)
+    bool settling = false;  // it tripped before the skill started
+    std::int64_t cycle = 0; // of the control cycle, counted from its start (settling included)
     double value = 0.0;   // what tripped (NaN is written as null)
     double limit = 0.0;   // the limit it passed
     Vec6 raw_wrench = Vec6::Zero();   // N, N m: the last sensor reading
@@ -41,8 +42,8 @@ struct RunSummary {
   std::optional<Fault> fault;
 };
 
-// One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s".
-std::string fault_reason(const FaultRecord& f);
+// One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s", t in s.
+std::string fault_reason(const FaultRecord& f, double t);
 
 // Fills the skill's part of a summary from a finished (or stopped) machine.
 RunSummary summarize(const SkillMachine& skill);

@@ -4,8 +4,8 @@
 
 namespace smp {
 
-ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle,
-                           const SupervisorLimits& limits)
+ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill,
+                           double max_settle, const SupervisorLimits& limits)
     : robot_(robot),
       sensing_(sensing),
       skill_(skill),

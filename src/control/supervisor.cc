@@ -26,12 +26,12 @@ bool clamp_norm(V&& v, double max) noexcept {
 }
 
 constexpr const char* kChannelNames[] = {
-    "none",      "raw.fx",    "raw.fy",    "raw.fz",    "raw.tx",    "raw.ty",    "raw.tz",
-    "stamp",     "pose.x",    "pose.y",    "pose.z",    "pose.qw",   "pose.qx",   "pose.qy",
-    "pose.qz",   "twist.vx",  "twist.vy",  "twist.vz",  "twist.wx",  "twist.wy",  "twist.wz",
-    "wrench.fx", "wrench.fy", "wrench.fz", "wrench.tx", "wrench.ty", "wrench.tz", "v_ref.vx",
-    "v_ref.vy",  "v_ref.vz",  "v_ref.wx",  "v_ref.wy",  "v_ref.wz",  "seq",       "wrench.|f|",
-    "wrench.|t|"};
+    "none",      "raw.fx",    "raw.fy",    "raw.fz",    "raw.tx",     "raw.ty",
+    "raw.tz",    "stamp",     "pose.x",    "pose.y",    "pose.z",     "pose.qw",
+    "pose.qx",   "pose.qy",   "pose.qz",   "twist.vx",  "twist.vy",   "twist.vz",
+    "twist.wx",  "twist.wy",  "twist.wz",  "wrench.fx", "wrench.fy",  "wrench.fz",
+    "wrench.tx", "wrench.ty", "wrench.tz", "v_ref.vx",  "v_ref.vy",   "v_ref.vz",
+    "v_ref.wx",  "v_ref.wy",  "v_ref.wz",  "seq",       "wrench.|f|", "wrench.|t|"};
 static_assert(std::size(kChannelNames) == static_cast<std::size_t>(FaultChannel::kCount));
 
 FaultChannel offset(FaultChannel first, int i) noexcept {
@@ -85,8 +85,8 @@ Supervisor::Supervisor(const SupervisorLimits& limits, double dt) : limits_(limi
   // A hold after more than stale_time without a new sample; the fault after more than
   // stale_time + stale_fault_time (counted in cycles, the cycle's own clock).
   stale_cycles_ = static_cast<std::int64_t>(std::floor(limits.stale_time / dt + 1e-9));
-  stale_fault_cycles_ =
-      static_cast<std::int64_t>(std::floor((limits.stale_time + limits.stale_fault_time) / dt + 1e-9));
+  stale_fault_cycles_ = static_cast<std::int64_t>(
+      std::floor((limits.stale_time + limits.stale_fault_time) / dt + 1e-9));
 }
 
 void Supervisor::reset() noexcept {
@@ -114,26 +114,32 @@ void Supervisor::trip(FaultKind kind, FaultChannel channel, double value, double
 bool Supervisor::finite_sensing(const RobotState& s, const Wrench& conditioned) noexcept {
   for (int i = 0; i < 6; ++i) {
     const double v = s.wrench.wrench.vector[i];
-    if (!std::isfinite(v)) return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kRawFx, i), v, 0.0), false;
+    if (!std::isfinite(v))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kRawFx, i), v, 0.0), false;
   }
   if (!std::isfinite(s.wrench.stamp))
     return trip(FaultKind::kNonFiniteSensing, FaultChannel::kStamp, s.wrench.stamp, 0.0), false;
   for (int i = 0; i < 3; ++i) {
     const double v = s.task_T_tool.position[i];
-    if (!std::isfinite(v)) return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kPoseX, i), v, 0.0), false;
+    if (!std::isfinite(v))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kPoseX, i), v, 0.0), false;
   }
   const Quat& q = s.task_T_tool.orientation;
   const double qv[4] = {q.w(), q.x(), q.y(), q.z()};
   for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(qv[i])) return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kPoseQw, i), qv[i], 0.0), false;
+    if (!std::isfinite(qv[i]))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kPoseQw, i), qv[i], 0.0),
+             false;
   }
   for (int i = 0; i < 6; ++i) {
     const double v = s.twist.vector[i];
-    if (!std::isfinite(v)) return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kTwistVx, i), v, 0.0), false;
+    if (!std::isfinite(v))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kTwistVx, i), v, 0.0), false;
   }
   for (int i = 0; i < 6; ++i) {
     const double v = conditioned.vector[i];
-    if (!std::isfinite(v)) return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kWrenchFx, i), v, 0.0), false;
+    if (!std::isfinite(v))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kWrenchFx, i), v, 0.0), false;
   }
   return true;
 }
@@ -165,7 +171,8 @@ bool Supervisor::fresh(const WrenchSample& sample) noexcept {
   return true;
 }
 
-bool Supervisor::sense(const RobotState& state, const Wrench& conditioned, std::int64_t cycle) noexcept {
+bool Supervisor::sense(const RobotState& state, const Wrench& conditioned,
+                       std::int64_t cycle) noexcept {
   if (faulted()) return false;
   cycle_ = cycle;
   state_ = state;
@@ -173,9 +180,11 @@ bool Supervisor::sense(const RobotState& state, const Wrench& conditioned, std::
   if (!finite_sensing(state, conditioned)) return false;
   if (!fresh(state.wrench)) return false;
   const double f = conditioned.force().norm();
-  if (f > limits_.max_force) return trip(FaultKind::kForceLimit, FaultChannel::kForceNorm, f, limits_.max_force), false;
+  if (f > limits_.max_force)
+    return trip(FaultKind::kForceLimit, FaultChannel::kForceNorm, f, limits_.max_force), false;
   const double t = conditioned.torque().norm();
-  if (t > limits_.max_torque) return trip(FaultKind::kTorqueLimit, FaultChannel::kTorqueNorm, t, limits_.max_torque), false;
+  if (t > limits_.max_torque)
+    return trip(FaultKind::kTorqueLimit, FaultChannel::kTorqueNorm, t, limits_.max_torque), false;
   return true;
 }
 

@@ -37,7 +37,7 @@ const char* injection_name(InjectionKind kind) noexcept {
 }
 
 const char* injection_channel_name(InjectionChannel channel) noexcept {
-  static constexpr const char* names[] = {"fx", "fy", "fz", "tx", "ty", "tz", "x",  "y",
+  static constexpr const char* names[] = {"fx", "fy", "fz", "tx", "ty", "tz", "x", "y",
                                           "z",  "vx", "vy", "vz", "wx", "wy", "wz"};
   const auto i = static_cast<std::size_t>(channel);
   return i < std::size(names) ? names[i] : "unknown";
@@ -80,7 +80,8 @@ Injection FaultInjector::random(std::uint64_t seed, std::int64_t first, std::int
                            : force_scale;
   const double sign = uniform_int(0, 1) ? 1.0 : -1.0;
   const double size = std::uniform_real_distribution<double>(0.1, 2.0)(rng);
-  if (j.kind == InjectionKind::kSpike || j.kind == InjectionKind::kStepBias) j.magnitude = sign * size * scale;
+  if (j.kind == InjectionKind::kSpike || j.kind == InjectionKind::kStepBias)
+    j.magnitude = sign * size * scale;
   if (j.kind == InjectionKind::kRampBias) j.magnitude = sign * size * scale;  // per s
   return j;
 }

@@ -66,8 +66,15 @@ RunSummary summarize(const ControlCycle& cycle) {
   const double t = settling ? f.t : f.t - cycle.skill_start_time();
   s.result = "failure";
   s.reason = fault_reason(f, t) + (settling ? " (while settling, before the skill started)" : "");
-  s.fault = RunSummary::Fault{fault_name(f.kind), channel_name(f.channel), t, settling, f.cycle,
-                              f.value, f.limit, f.state.wrench.wrench.vector, f.conditioned.vector,
+  s.fault = RunSummary::Fault{fault_name(f.kind),
+                              channel_name(f.channel),
+                              t,
+                              settling,
+                              f.cycle,
+                              f.value,
+                              f.limit,
+                              f.state.wrench.wrench.vector,
+                              f.conditioned.vector,
                               f.v_ref.vector};
   return s;
 }
@@ -90,10 +97,13 @@ std::string to_json(const RunSummary& s) {
   j += s.transitions.empty() ? "]" : "\n  ]";
   if (s.fault) {
     const RunSummary::Fault& f = *s.fault;
-    j += fmt::format(",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"settling\": {}, \"cycle\": {}, "
-                     "\"value\": {}, \"limit\": {},\n    \"raw_wrench\": {}, \"wrench\": {}, \"v_ref\": {}}}",
-                     quoted(f.kind), quoted(f.channel), number(f.t), f.settling ? "true" : "false", f.cycle, number(f.value),
-                     number(f.limit), vector6(f.raw_wrench), vector6(f.wrench), vector6(f.v_ref));
+    j += fmt::format(
+        ",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"settling\": {}, \"cycle\": "
+        "{}, "
+        "\"value\": {}, \"limit\": {},\n    \"raw_wrench\": {}, \"wrench\": {}, \"v_ref\": {}}}",
+        quoted(f.kind), quoted(f.channel), number(f.t), f.settling ? "true" : "false", f.cycle,
+        number(f.value), number(f.limit), vector6(f.raw_wrench), vector6(f.wrench),
+        vector6(f.v_ref));
   }
   j += "\n}\n";
   return j;

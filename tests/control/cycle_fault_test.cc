@@ -31,7 +31,8 @@ struct FaultedRun {
 };
 
 TEST(CycleFault, NaNWhileRunningStopsInThatCycle) {
-  FaultedRun run({.kind = InjectionKind::kNaN, .channel = InjectionChannel::kFz, .start = 500, .duration = 1});
+  FaultedRun run(
+      {.kind = InjectionKind::kNaN, .channel = InjectionChannel::kFz, .start = 500, .duration = 1});
   const LockstepResult r = run_lockstep(run.cycle, run.injector, 60.0);
   EXPECT_TRUE(r.faulted);
   EXPECT_FALSE(r.finished);
@@ -58,15 +59,21 @@ TEST(CycleFault, NaNWhileRunningStopsInThatCycle) {
   EXPECT_DOUBLE_EQ(s.fault->t, 0.5 - run.cycle.skill_start_time());
   EXPECT_GT(run.cycle.skill_start_time(), 0.1);
   EXPECT_FALSE(s.fault->settling);
-  EXPECT_EQ(s.reason, fmt::format("supervisor fault non_finite_sensing on raw.fz (nan) at t = {:.3f} s",
-                                  0.5 - run.cycle.skill_start_time()));
+  EXPECT_EQ(s.reason,
+            fmt::format("supervisor fault non_finite_sensing on raw.fz (nan) at t = {:.3f} s",
+                        0.5 - run.cycle.skill_start_time()));
   const std::string j = to_json(s);
-  EXPECT_NE(j.find("\"fault\": {\"kind\": \"non_finite_sensing\", \"channel\": \"raw.fz\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"fault\": {\"kind\": \"non_finite_sensing\", \"channel\": \"raw.fz\""),
+            std::string::npos)
+      << j;
   EXPECT_NE(j.find("null, 0, 0, 0], \"wrench\""), std::string::npos) << j;  // fz, tx, ty, tz
 }
 
 TEST(CycleFault, NaNWhileTheTareSettlesFaultsBeforeTheSkillStarts) {
-  FaultedRun run({.kind = InjectionKind::kPosInf, .channel = InjectionChannel::kVy, .start = 50, .duration = 1});
+  FaultedRun run({.kind = InjectionKind::kPosInf,
+                  .channel = InjectionChannel::kVy,
+                  .start = 50,
+                  .duration = 1});
   run_lockstep(run.cycle, run.injector, 60.0);
   EXPECT_EQ(run.cycle.phase(), CyclePhase::kFaulted);
   EXPECT_EQ(run.cycle.supervisor().fault().cycle, 50);
@@ -77,12 +84,15 @@ TEST(CycleFault, NaNWhileTheTareSettlesFaultsBeforeTheSkillStarts) {
   ASSERT_TRUE(s.fault);
   EXPECT_TRUE(s.fault->settling);
   EXPECT_DOUBLE_EQ(s.fault->t, 0.05);
-  EXPECT_EQ(s.reason, "supervisor fault non_finite_sensing on twist.vy (inf) at t = 0.050 s (while settling, before the skill started)");
+  EXPECT_EQ(s.reason,
+            "supervisor fault non_finite_sensing on twist.vy (inf) at t = 0.050 s (while settling, "
+            "before the skill started)");
   EXPECT_EQ(run.injector.non_finite_commands(), 0);
 }
 
 TEST(CycleFault, NoFaultRunsToSuccessAsBefore) {
-  FaultedRun run({.kind = InjectionKind::kStepBias, .channel = InjectionChannel::kTx, .start = 1000000});
+  FaultedRun run(
+      {.kind = InjectionKind::kStepBias, .channel = InjectionChannel::kTx, .start = 1000000});
   const LockstepResult r = run_lockstep(run.cycle, run.injector, 60.0);
   EXPECT_TRUE(r.finished);
   EXPECT_TRUE(run.skill.succeeded());
@@ -105,7 +115,8 @@ TEST(CycleFault, ADropoutHoldsThenFaultsStale) {
 }
 
 TEST(CycleFault, TheFaultingCycleAllocatesNothing) {
-  FaultedRun run({.kind = InjectionKind::kNaN, .channel = InjectionChannel::kX, .start = 3000, .duration = 5});
+  FaultedRun run(
+      {.kind = InjectionKind::kNaN, .channel = InjectionChannel::kX, .start = 3000, .duration = 5});
   test::AllocationScope scope;
   for (int k = 0; k < 5000 && !run.cycle.ended(); ++k) {
     run.cycle.step();

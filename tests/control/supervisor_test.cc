@@ -30,7 +30,8 @@ struct Sensor {
     const std::int64_t n = k / period;  // the sample held this cycle
     s.wrench.seq = static_cast<std::uint64_t>(n);
     s.wrench.stamp = static_cast<double>(n * period) * kDt;
-    for (int i = 0; i < 6; ++i) s.wrench.wrench.vector[i] = 0.0125 * static_cast<double>((n * (i + 3)) % 7);
+    for (int i = 0; i < 6; ++i)
+      s.wrench.wrench.vector[i] = 0.0125 * static_cast<double>((n * (i + 3)) % 7);
     return s;
   }
 };
@@ -69,7 +70,8 @@ TEST(Supervisor, TorqueLimitTripsInTheCycleItIsPassed) {
   for (std::int64_t k = 0; k < 1000 && tripped < 0; ++k) {
     // |t| = 2^-7 N m per cycle, along (0.6, 0.8, 0): the norm, not a component
     const double t = static_cast<double>(k) / 128.0;
-    if (!sup.sense(sensor.state(k), Wrench(Vec3::Zero(), Vec3(0.6 * t, 0.8 * t, 0)), k)) tripped = k;
+    if (!sup.sense(sensor.state(k), Wrench(Vec3::Zero(), Vec3(0.6 * t, 0.8 * t, 0)), k))
+      tripped = k;
     sup.command(Twist::Zero());
   }
   EXPECT_EQ(tripped, 513);
@@ -82,7 +84,8 @@ TEST(Supervisor, NonFiniteInEveryChannelIsCaughtInTheSameCycle) {
   const Sensor sensor{.period = 2};
   const double bad[] = {kNaN, kInf, -kInf};
   int cases = 0;
-  for (int c = static_cast<int>(FaultChannel::kRawFx); c <= static_cast<int>(FaultChannel::kVrefWz); ++c) {
+  for (int c = static_cast<int>(FaultChannel::kRawFx); c <= static_cast<int>(FaultChannel::kVrefWz);
+       ++c) {
     for (const double x : bad) {
       const auto channel = static_cast<FaultChannel>(c);
       SCOPED_TRACE(testing::Message() << channel_name(channel) << " = " << x);
@@ -93,25 +96,38 @@ TEST(Supervisor, NonFiniteInEveryChannelIsCaughtInTheSameCycle) {
         Wrench w(Vec3(1, 2, 3), Vec3(0.1, 0.2, 0.3));
         Twist v(Vec3(0.01, 0, 0), Vec3(0, 0, 0.1));
         if (k == kAt) {
-          if (c <= 6) s.wrench.wrench.vector[c - 1] = x;
-          else if (channel == FaultChannel::kStamp) s.wrench.stamp = x;
-          else if (c <= 10) s.task_T_tool.position[c - 8] = x;
-          else if (c == 11) s.task_T_tool.orientation.w() = x;
-          else if (c <= 14) s.task_T_tool.orientation.vec()[c - 12] = x;
-          else if (c <= 20) s.twist.vector[c - 15] = x;
-          else if (c <= 26) w.vector[c - 21] = x;
-          else v.vector[c - 27] = x;
+          if (c <= 6)
+            s.wrench.wrench.vector[c - 1] = x;
+          else if (channel == FaultChannel::kStamp)
+            s.wrench.stamp = x;
+          else if (c <= 10)
+            s.task_T_tool.position[c - 8] = x;
+          else if (c == 11)
+            s.task_T_tool.orientation.w() = x;
+          else if (c <= 14)
+            s.task_T_tool.orientation.vec()[c - 12] = x;
+          else if (c <= 20)
+            s.twist.vector[c - 15] = x;
+          else if (c <= 26)
+            w.vector[c - 21] = x;
+          else
+            v.vector[c - 27] = x;
         }
         const bool ok = sup.sense(s, w, k);
         const Twist& out = sup.command(ok ? v : Twist::Zero());
         ASSERT_TRUE(finite(out));
-        if (k < kAt) { ASSERT_FALSE(sup.faulted()); }
-        if (k >= kAt) { ASSERT_EQ(out.vector, Vec6::Zero()) << k; }
+        if (k < kAt) {
+          ASSERT_FALSE(sup.faulted());
+        }
+        if (k >= kAt) {
+          ASSERT_EQ(out.vector, Vec6::Zero()) << k;
+        }
       }
       EXPECT_EQ(sup.fault().cycle, kAt);
       EXPECT_EQ(sup.fault().channel, channel);
-      EXPECT_EQ(sup.fault().kind, c >= static_cast<int>(FaultChannel::kVrefVx) ? FaultKind::kNonFiniteCommand
-                                                                              : FaultKind::kNonFiniteSensing);
+      EXPECT_EQ(sup.fault().kind, c >= static_cast<int>(FaultChannel::kVrefVx)
+                                      ? FaultKind::kNonFiniteCommand
+                                      : FaultKind::kNonFiniteSensing);
       ++cases;
     }
   }
@@ -131,9 +147,15 @@ TEST(Supervisor, StaleDataIsHeldWithin20msThenFaults) {
     const bool ok = sup.sense(s, Wrench(), k);
     const Twist& out = sup.command(v);
     if (hold < 0 && out.vector == Vec6::Zero() && k > 0) hold = k;
-    if (k < 320) { EXPECT_TRUE(ok) << k; }
-    if (k == 320) { EXPECT_FALSE(ok); }
-    if (k > 1 && k < 310) { EXPECT_EQ(out.vector, v.vector) << k; }
+    if (k < 320) {
+      EXPECT_TRUE(ok) << k;
+    }
+    if (k == 320) {
+      EXPECT_FALSE(ok);
+    }
+    if (k > 1 && k < 310) {
+      EXPECT_EQ(out.vector, v.vector) << k;
+    }
   }
   EXPECT_EQ(hold, 310);
   EXPECT_LE((hold - 299) * kDt, 0.020);
@@ -166,10 +188,18 @@ TEST(Supervisor, AShortGapHoldsThenResumesWithoutFault) {
     RobotState s = sensor.state(k >= 300 && k < 315 ? 299 : k);
     ASSERT_TRUE(sup.sense(s, Wrench(), k));
     const Twist& out = sup.command(v);
-    if (k >= 310 && k < 315) { EXPECT_EQ(out.vector, Vec6::Zero()) << k; }
-    if (k == 315) { EXPECT_DOUBLE_EQ(out.vector[0], 0.01); }
-    if (k == 316) { EXPECT_DOUBLE_EQ(out.vector[0], 0.02); }
-    if (k == 317) { EXPECT_DOUBLE_EQ(out.vector[0], 0.025); }
+    if (k >= 310 && k < 315) {
+      EXPECT_EQ(out.vector, Vec6::Zero()) << k;
+    }
+    if (k == 315) {
+      EXPECT_DOUBLE_EQ(out.vector[0], 0.01);
+    }
+    if (k == 316) {
+      EXPECT_DOUBLE_EQ(out.vector[0], 0.02);
+    }
+    if (k == 317) {
+      EXPECT_DOUBLE_EQ(out.vector[0], 0.025);
+    }
   }
   EXPECT_FALSE(sup.faulted());
 }
@@ -211,7 +241,8 @@ TEST(Supervisor, AFrozenReadingFaultsAfterFrozenSamples) {
 // A step in v_ref: the command moves toward it by a_max dt per cycle, linear and angular each,
 // along the step's direction.
 TEST(Supervisor, AccelerationLimitRampsTheCommand) {
-  Supervisor sup(SupervisorLimits{.max_linear_acceleration = 10.0, .max_angular_acceleration = 50.0}, kDt);
+  Supervisor sup(
+      SupervisorLimits{.max_linear_acceleration = 10.0, .max_angular_acceleration = 50.0}, kDt);
   const Sensor sensor;
   const Twist target(Vec3(0.03, 0.04, 0.0), Vec3(0, 0, 0.5));  // |v| 0.05 m/s, |w| 0.5 rad/s
   for (std::int64_t k = 0; k < 20; ++k) {

@@ -66,7 +66,9 @@ const WorldConfig& world() {
 // A control cycle of the DE-9 skill on any robot.
 struct Stack {
   Stack(SimulatedRobot& robot, const SupervisorLimits& limits)
-      : sensing(skill_definition().sensing), skill(skill_definition()), cycle(robot, sensing, skill, 2.0, limits) {}
+      : sensing(skill_definition().sensing),
+        skill(skill_definition()),
+        cycle(robot, sensing, skill, 2.0, limits) {}
   SensingChain sensing;
   SkillMachine skill;
   ControlCycle cycle;
@@ -90,9 +92,8 @@ class SupervisorCampaign : public ::testing::Test {
       r.seed = w.seed;
       test::RecordingRobot robot(cell, r, 40000);
       Stack s(robot, w.supervisor);
-      run_lockstep(s.cycle, robot, 35.0, [&](const ControlCycle& c) {
-        live_holds_ += c.supervisor().holding();
-      });
+      run_lockstep(s.cycle, robot, 35.0,
+                   [&](const ControlCycle& c) { live_holds_ += c.supervisor().holding(); });
       live_cycles_ += s.cycle.cycles();
       live_faults_ += s.cycle.supervisor().faulted();
     }
@@ -123,7 +124,8 @@ struct Outcome {
 // Runs `robot` (an injector over a world) from the start until the cycle ends, `horizon`
 // cycles after the injection's start, or the world's end (a recording's length).
 Outcome run_injected(FaultInjector& robot, const Injection& j, const SupervisorLimits& limits,
-                     std::int64_t horizon, std::int64_t end = std::numeric_limits<std::int64_t>::max()) {
+                     std::int64_t horizon,
+                     std::int64_t end = std::numeric_limits<std::int64_t>::max()) {
   robot.add(j);
   Stack s(robot, limits);
   Outcome o;
@@ -132,7 +134,8 @@ Outcome run_injected(FaultInjector& robot, const Injection& j, const SupervisorL
     s.cycle.step();
     const Supervisor& sup = s.cycle.supervisor();
     const Wrench& w = s.skill.bus().wrench;
-    if (o.over_limit < 0 && (w.force().norm() > limits.max_force || w.torque().norm() > limits.max_torque))
+    if (o.over_limit < 0 &&
+        (w.force().norm() > limits.max_force || w.torque().norm() > limits.max_torque))
       o.over_limit = k;
     if (o.stopped < 0 && k >= j.start && (sup.holding() || sup.faulted())) o.stopped = k;
     robot.advance(kDt);
@@ -154,9 +157,10 @@ struct Tally {
   std::int64_t limit_passed = 0, limit_max_latency = 0, untouched = 0;
 
   void add(const Injection& j, const Outcome& o) {
-    SCOPED_TRACE(::testing::Message() << injection_name(j.kind) << " on " << injection_channel_name(j.channel)
-                                      << " at cycle " << j.start << " for " << j.duration
-                                      << ", magnitude " << j.magnitude);
+    SCOPED_TRACE(::testing::Message()
+                 << injection_name(j.kind) << " on " << injection_channel_name(j.channel)
+                 << " at cycle " << j.start << " for " << j.duration << ", magnitude "
+                 << j.magnitude);
     ++injections;
     ++per_kind[static_cast<int>(j.kind)];
     commands += o.commands;
@@ -194,7 +198,8 @@ struct Tally {
         if (o.over_limit >= 0) {
           ++limit_passed;
           EXPECT_TRUE(o.faulted);
-          EXPECT_TRUE(o.fault.kind == FaultKind::kForceLimit || o.fault.kind == FaultKind::kTorqueLimit);
+          EXPECT_TRUE(o.fault.kind == FaultKind::kForceLimit ||
+                      o.fault.kind == FaultKind::kTorqueLimit);
           EXPECT_LE(o.fault.cycle - o.over_limit, 2);
           limit_max_latency = std::max(limit_max_latency, o.fault.cycle - o.over_limit);
         } else {
@@ -210,7 +215,8 @@ struct Tally {
     report((p + "ended before the injection").c_str(), static_cast<double>(untouched));
     report((p + "commands written").c_str(), static_cast<double>(commands));
     report((p + "non-finite commands written").c_str(), static_cast<double>(non_finite_commands));
-    report((p + "non-finite caught in their cycle").c_str(), static_cast<double>(non_finite_same_cycle));
+    report((p + "non-finite caught in their cycle").c_str(),
+           static_cast<double>(non_finite_same_cycle));
     report((p + "non-finite injected").c_str(), static_cast<double>(non_finite));
     report((p + "dropouts: max cycles to hold").c_str(), static_cast<double>(stale_max_latency));
     report((p + "frozen: max cycles to stop").c_str(), static_cast<double>(frozen_max_latency));
@@ -241,8 +247,9 @@ TEST_F(SupervisorCampaign, AMillionNormalCyclesDoNotTrip) {
       cycles += s.cycle.cycles();
       if (s.cycle.supervisor().faulted()) {
         ++faults;
-        ADD_FAILURE() << "false trip: " << fault_name(s.cycle.supervisor().fault().kind) << " at cycle "
-                      << s.cycle.supervisor().fault().cycle << ", sensor seed " << seed;
+        ADD_FAILURE() << "false trip: " << fault_name(s.cycle.supervisor().fault().kind)
+                      << " at cycle " << s.cycle.supervisor().fault().cycle << ", sensor seed "
+                      << seed;
       }
       ++replays;
     }
@@ -273,8 +280,8 @@ TEST_F(SupervisorCampaign, RandomInjectionsOnRecordedSensing) {
   EXPECT_EQ(tally.injections, n);
   EXPECT_EQ(tally.non_finite_commands, 0);
   EXPECT_EQ(tally.non_finite_same_cycle, tally.non_finite);
-  EXPECT_GT(tally.non_finite, n / 4);   // every kind got its share
-  EXPECT_GT(tally.limit_passed, 0);     // and some biases did pass a limit
+  EXPECT_GT(tally.non_finite, n / 4);  // every kind got its share
+  EXPECT_GT(tally.limit_passed, 0);    // and some biases did pass a limit
 }
 
 TEST_F(SupervisorCampaign, RandomInjectionsOnTheLiveCell) {
@@ -285,7 +292,8 @@ TEST_F(SupervisorCampaign, RandomInjectionsOnTheLiveCell) {
     w.seed = static_cast<std::uint64_t>(100 + i);
     Cell cell(w);
     FaultInjector robot(cell);
-    const Injection j = FaultInjector::random(static_cast<std::uint64_t>(50000 + i), 20, 3000, 40.0);
+    const Injection j =
+        FaultInjector::random(static_cast<std::uint64_t>(50000 + i), 20, 3000, 40.0);
     tally.add(j, run_injected(robot, j, w.supervisor, 300));
     EXPECT_TRUE(cell.finite());
   }
@@ -322,10 +330,13 @@ TEST_F(SupervisorCampaign, ForceStopsOnTheLiveCell) {
         if (over < 0 && f > limit) over = k;
         if (s.cycle.supervisor().faulted()) {
           peak = std::max(peak, f);
-          raw_peak = std::max(raw_peak, Vec3(s.cycle.robot_state().wrench.wrench.force() - tare_offset.force()).norm());
+          raw_peak = std::max(
+              raw_peak,
+              Vec3(s.cycle.robot_state().wrench.wrench.force() - tare_offset.force()).norm());
           ++after;
         } else if (s.cycle.phase() == CyclePhase::kRunning) {
-          tare_offset.vector = s.cycle.robot_state().wrench.wrench.vector - s.skill.bus().wrench.vector;
+          tare_offset.vector =
+              s.cycle.robot_state().wrench.wrench.vector - s.skill.bus().wrench.vector;
         }
         if (s.cycle.phase() == CyclePhase::kFinished) break;
         cell.advance(kDt);
@@ -339,10 +350,11 @@ TEST_F(SupervisorCampaign, ForceStopsOnTheLiveCell) {
       worst_latency = std::max(worst_latency, fault.cycle - over);
       worst_overshoot = std::max(worst_overshoot, peak / limit - 1.0);
       worst_raw_overshoot = std::max(worst_raw_overshoot, raw_peak / limit - 1.0);
-      std::printf("[ campaign ] force stop at %.1f N, seed %d: tripped at %.3f s (%.3f N), peak %.3f N "
-                  "(%+.1f%%), unfiltered peak %.3f N\n",
-                  limit, static_cast<int>(seed), fault.t, fault.value, peak, 100.0 * (peak / limit - 1.0),
-                  raw_peak);
+      std::printf(
+          "[ campaign ] force stop at %.1f N, seed %d: tripped at %.3f s (%.3f N), peak %.3f N "
+          "(%+.1f%%), unfiltered peak %.3f N\n",
+          limit, static_cast<int>(seed), fault.t, fault.value, peak, 100.0 * (peak / limit - 1.0),
+          raw_peak);
     }
   }
   report("force stops (live)", static_cast<double>(stops));

@@ -53,21 +53,25 @@ TEST(WorldFile, TheSupervisorsLimitsAreReadWithUnitsAndChecked) {
   EXPECT_EQ(l.frozen_samples, 6);
   EXPECT_DOUBLE_EQ(l.stale_fault_time, SupervisorLimits().stale_fault_time);  // a default
   // The shipped worlds turn the frozen-sensor check on for their Lord-class sensor.
-  const WorldLoad de9 = load_world_file(std::string(SMP_SOURCE_DIR) + "/worlds/dconnector_9pin.yaml");
+  const WorldLoad de9 =
+      load_world_file(std::string(SMP_SOURCE_DIR) + "/worlds/dconnector_9pin.yaml");
   ASSERT_TRUE(de9.world);
   EXPECT_EQ(de9.world->supervisor.frozen_samples, 8);
 
   const WorldLoad bad = load_world_text("world: w\nsupervisor:\n  max_force: -3 N\n", "w.yaml");
   ASSERT_FALSE(bad.world);
-  EXPECT_EQ(bad.diagnostics.all()[0].text(), "w.yaml:3:3: error: supervisor.max_force must be > 0 N, is -3");
+  EXPECT_EQ(bad.diagnostics.all()[0].text(),
+            "w.yaml:3:3: error: supervisor.max_force must be > 0 N, is -3");
   const WorldLoad unit = load_world_text("world: w\nsupervisor: {max_torque: 2 N}\n", "w.yaml");
   ASSERT_FALSE(unit.world);
   EXPECT_EQ(unit.diagnostics.all()[0].text(),
-            "w.yaml:2:26: error: supervisor.max_torque: expected a torque such as '0.2 N m', got a force ('2 N')");
+            "w.yaml:2:26: error: supervisor.max_torque: expected a torque such as '0.2 N m', got a "
+            "force ('2 N')");
   const WorldLoad key = load_world_text("world: w\nsupervisor: {max_forse: 2 N}\n", "w.yaml");
   ASSERT_FALSE(key.world);
   EXPECT_EQ(key.diagnostics.all()[0].text(),
-            "w.yaml:2:14: error: supervisor: unknown key 'max_forse'; did you mean 'max_force' or 'max_torque'?");
+            "w.yaml:2:14: error: supervisor: unknown key 'max_forse'; did you mean 'max_force' or "
+            "'max_torque'?");
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <cstdint>
 
 #include "smp/control/supervisor.h"
-
 #include "smp/robot/robot_io.h"
 #include "smp/skill/machine.h"
 #include "smp/skill/sensing_chain.h"
@@ -41,7 +40,9 @@ class ControlCycle {
   bool skill_started() const noexcept { return started_; }
   const RobotState& robot_state() const noexcept { return state_; }
   const Twist& written() const noexcept { return written_; }  // the command sent this cycle
-  bool ended() const noexcept { return phase_ == CyclePhase::kFinished || phase_ == CyclePhase::kFaulted; }
+  bool ended() const noexcept {
+    return phase_ == CyclePhase::kFinished || phase_ == CyclePhase::kFaulted;
+  }
   const Supervisor& supervisor() const noexcept { return supervisor_; }
   const SkillMachine& skill() const noexcept { return skill_; }
   const SensingChain& sensing() const noexcept { return sensing_; }

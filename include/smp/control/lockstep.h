@@ -16,8 +16,8 @@ struct LockstepResult {
   bool faulted = false;     // the supervisor stopped it (neither: the time limit ran out)
 };
 
-// Runs until the skill finishes, the supervisor faults, or max_time (s, simulated) passes. `observe` (may be empty) is
-// called after every cycle.
+// Runs until the skill finishes, the supervisor faults, or max_time (s, simulated) passes.
+// `observe` (may be empty) is called after every cycle.
 LockstepResult run_lockstep(ControlCycle& cycle, SimulatedRobot& world, double max_time,
                             const std::function<void(const ControlCycle&)>& observe = {});
 

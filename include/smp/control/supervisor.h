@@ -19,8 +19,8 @@
 namespace smp {
 
 struct SupervisorLimits {
-  double max_linear_velocity = 0.25;       // m/s, norm of the command (clamped; ISO 10218 reduced speed)
-  double max_angular_velocity = 1.0;       // rad/s, norm of the command (clamped)
+  double max_linear_velocity = 0.25;  // m/s, norm of the command (clamped; ISO 10218 reduced speed)
+  double max_angular_velocity = 1.0;  // rad/s, norm of the command (clamped)
   double max_linear_acceleration = 10.0;   // m/s^2, of the command (rate-limited)
   double max_angular_acceleration = 50.0;  // rad/s^2, of the command (rate-limited)
   double max_force = 50.0;                 // N, norm of the conditioned force: above it, stop
@@ -48,20 +48,26 @@ enum class FaultKind : std::uint8_t {
 };
 const char* fault_name(FaultKind kind) noexcept;  // "force_limit", ...; static storage
 
-// The channels a fault can name. Index with supervisor_channel_name().
+// The channels a fault can name (channel_name() gives their names; a frozen reading names none).
+// clang-format off
 enum class FaultChannel : std::uint8_t {
   kNone,
-  kRawFx, kRawFy, kRawFz, kRawTx, kRawTy, kRawTz,  // the sensor's wrench, N and N m
-  kStamp,                                           // the sample's stamp, s
-  kPoseX, kPoseY, kPoseZ, kPoseQw, kPoseQx, kPoseQy, kPoseQz,  // task_T_tool, m and 1
-  kTwistVx, kTwistVy, kTwistVz, kTwistWx, kTwistWy, kTwistWz,  // measured twist, m/s, rad/s
-  kWrenchFx, kWrenchFy, kWrenchFz, kWrenchTx, kWrenchTy, kWrenchTz,  // conditioned wrench
-  kVrefVx, kVrefVy, kVrefVz, kVrefWx, kVrefWy, kVrefWz,  // the skill's v_ref
-  kSeq,          // the sensor's sample counter (stale)
-  kForceNorm,    // |f| of the conditioned wrench, N
-  kTorqueNorm,   // |t| of the conditioned wrench, N m
+  // the sensor's wrench, N and N m; the sample's stamp, s
+  kRawFx, kRawFy, kRawFz, kRawTx, kRawTy, kRawTz, kStamp,
+  // task_T_tool: position, m; orientation quaternion, 1
+  kPoseX, kPoseY, kPoseZ, kPoseQw, kPoseQx, kPoseQy, kPoseQz,
+  // measured twist, m/s and rad/s
+  kTwistVx, kTwistVy, kTwistVz, kTwistWx, kTwistWy, kTwistWz,
+  // conditioned wrench, N and N m
+  kWrenchFx, kWrenchFy, kWrenchFz, kWrenchTx, kWrenchTy, kWrenchTz,
+  // the skill's v_ref, m/s and rad/s
+  kVrefVx, kVrefVy, kVrefVz, kVrefWx, kVrefWy, kVrefWz,
+  kSeq,         // the sensor's sample counter (stale)
+  kForceNorm,   // |f| of the conditioned wrench, N
+  kTorqueNorm,  // |t| of the conditioned wrench, N m
   kCount,
 };
+// clang-format on
 const char* channel_name(FaultChannel channel) noexcept;  // "raw.fx", ...; static storage
 
 struct FaultRecord {
@@ -93,7 +99,7 @@ class Supervisor {
   bool faulted() const noexcept { return fault_.kind != FaultKind::kNone; }
   bool holding() const noexcept { return holding_; }  // stale data: holding still, not faulted yet
   const FaultRecord& fault() const noexcept { return fault_; }
-  const Twist& written() const noexcept { return out_; }  // the last command()
+  const Twist& written() const noexcept { return out_; }             // the last command()
   std::int64_t clamped_cycles() const noexcept { return clamped_; }  // velocity clamps so far
   const SupervisorLimits& limits() const noexcept { return limits_; }
 

@@ -35,12 +35,14 @@ const char* injection_name(InjectionKind kind) noexcept;  // "nan", "dropout", .
 
 // The channels an injection can hit. The non-finite kinds take any; spikes and biases take the
 // wrench's; dropout and frozen ignore it.
+// clang-format off
 enum class InjectionChannel : std::uint8_t {
   kFx, kFy, kFz, kTx, kTy, kTz,  // raw wrench, N and N m
   kX, kY, kZ,                    // task_T_tool position, m
   kVx, kVy, kVz, kWx, kWy, kWz,  // measured twist, m/s and rad/s
   kCount,
 };
+// clang-format on
 const char* injection_channel_name(InjectionChannel channel) noexcept;  // "fx", "x", "vx", ...
 
 struct Injection {
@@ -68,7 +70,8 @@ class FaultInjector final : public SimulatedRobot {
   // One random injection, the same for the same seed: a kind, a channel it takes, a start in
   // [first, last], a duration (non-finite: 1-50 cycles; dropout and frozen: to the end; biases:
   // to the end) and a magnitude scaled by force_scale (N; torques by force_scale / 20 m).
-  static Injection random(std::uint64_t seed, std::int64_t first, std::int64_t last, double force_scale);
+  static Injection random(std::uint64_t seed, std::int64_t first, std::int64_t last,
+                          double force_scale);
 
   void read(RobotState& state) noexcept override;
   void write(const Twist& v_ref_tool) noexcept override;
@@ -76,10 +79,10 @@ class FaultInjector final : public SimulatedRobot {
 
   std::int64_t cycle() const noexcept { return cycle_; }
   std::span<const Injection> injections() const noexcept { return {injections_.data(), count_}; }
-  std::int64_t commands() const noexcept { return commands_; }            // writes so far
+  std::int64_t commands() const noexcept { return commands_; }               // writes so far
   std::int64_t non_finite_commands() const noexcept { return non_finite_; }  // of them, non-finite
   std::int64_t first_non_finite_cycle() const noexcept { return first_non_finite_; }  // -1: none
-  std::span<const Twist> command_log() const noexcept { return log_; }   // the first ones written
+  std::span<const Twist> command_log() const noexcept { return log_; }  // the first ones written
   const Twist& last_command() const noexcept { return last_; }
 
  private:
@@ -91,9 +94,9 @@ class FaultInjector final : public SimulatedRobot {
   std::size_t count_ = 0;
   std::int64_t cycle_ = 0;
   bool have_read_ = false;
-  WrenchSample previous_;                     // the last sample read out, as corrupted
+  WrenchSample previous_;                       // the last sample read out, as corrupted
   std::array<WrenchSample, kCapacity> held_{};  // per injection: dropout's sample, frozen's
-                                               // wrench, a spike's seq; taken at its start
+                                                // wrench, a spike's seq; taken at its start
   std::int64_t commands_ = 0, non_finite_ = 0, first_non_finite_ = -1;
   std::vector<Twist> log_;  // reserved at construction
   std::size_t log_capacity_;

@@ -30,14 +30,14 @@ struct RunSummary {
   struct Fault {
     std::string kind;     // fault_name(): "force_limit", ...
     std::string channel;  // channel_name(): "wrench.|f|", "raw.fz", ...
-    double t = 0.0;         // s, from the skill's start as the transitions (from the cycle's if settling)
-    bool settling = false;  // it tripped before the skill started
-    std::int64_t cycle = 0; // of the control cycle, counted from its start (settling included)
-    double value = 0.0;   // what tripped (NaN is written as null)
-    double limit = 0.0;   // the limit it passed
-    Vec6 raw_wrench = Vec6::Zero();   // N, N m: the last sensor reading
-    Vec6 wrench = Vec6::Zero();       // N, N m: the last conditioned wrench
-    Vec6 v_ref = Vec6::Zero();        // m/s, rad/s: the skill's last v_ref
+    double t = 0.0;  // s, from the skill's start as the transitions (from the cycle's if settling)
+    bool settling = false;   // it tripped before the skill started
+    std::int64_t cycle = 0;  // of the control cycle, counted from its start (settling included)
+    double value = 0.0;      // what tripped (NaN is written as null)
+    double limit = 0.0;      // the limit it passed
+    Vec6 raw_wrench = Vec6::Zero();  // N, N m: the last sensor reading
+    Vec6 wrench = Vec6::Zero();      // N, N m: the last conditioned wrench
+    Vec6 v_ref = Vec6::Zero();       // m/s, rad/s: the skill's last v_ref
   };
   std::optional<Fault> fault;
 };

@@ -95,7 +95,7 @@ int run(const RunArgs& a) {
     depth = cell.insertion_depth();
     seated = cell.seated() ? 1.0 : 0.0;
     trace.write(c);
-    if (c.phase() == CyclePhase::kSettling || a.quiet) return;
+    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
     const SkillDefinition& d = skill.definition();
     if (!announced_start) {
       fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
@@ -119,12 +119,22 @@ int run(const RunArgs& a) {
       fmt::print(stderr, "smp run: warning: no figures: {}\n", e.what());
     }
   }
+  if (summary.fault && !a.quiet) {
+    const RunSummary::Fault& f = *summary.fault;
+    fmt::print("  {:8.3f} s  {}; last |f| {:.2f} N, |v_ref| {:.4f} m/s\n", f.t, summary.reason,
+               Vec3(f.wrench.head<3>()).norm(), Vec3(f.v_ref.head<3>()).norm());
+  }
+  if (summary.fault && !a.quiet) {
+    const RunSummary::Fault& f = *summary.fault;
+    fmt::print("  {:8.3f} s  {}; last |f| {:.2f} N, |v_ref| {:.4f} m/s\n", f.t, summary.reason,
+               Vec3(f.wrench.head<3>()).norm(), Vec3(f.v_ref.head<3>()).norm());
+  }
   fmt::print("{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
              "{:.1f}x real time\n",
              summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
              *summary.seated ? "yes" : "no", *summary.insertion_depth_m * 1e3, summary.peak_force_n,
              run->cycle().time() / std::max(summary.wall_time_s, 1e-9));
-  return skill.succeeded() ? 0 : 1;
+  return summary.result == "success" ? 0 : 1;
 }
 
 }  // namespace smp::cli

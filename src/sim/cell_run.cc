@@ -25,16 +25,16 @@ CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
     : cell_(checked(world, skill)),
       sensing_(skill.sensing),
       skill_(std::move(skill)),
-      cycle_(cell_, sensing_, skill_) {}
+      cycle_(cell_, sensing_, skill_, 2.0, world.supervisor) {}
 
 RunSummary CellRun::run(double max_time, const Observer& observe) {
   double peak_force = 0.0;  // N
   const LockstepResult r = run_lockstep(cycle_, cell_, max_time, [&](const ControlCycle& c) {
-    if (c.phase() != CyclePhase::kSettling)
+    if (c.phase() != CyclePhase::kSettling && c.skill_started())
       peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
     if (observe) observe(c, cell_);
   });
-  RunSummary s = summarize(skill_);
+  RunSummary s = summarize(cycle_);  // a supervisor fault ends the run as a failure
   s.seed = cell_.config().seed;
   s.sim_time_s = skill_.bus().t;
   s.wall_time_s = r.wall_time;

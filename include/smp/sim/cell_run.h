@@ -23,9 +23,9 @@ class CellRun {
   // Called after every cycle, before the physics advances (settling cycles included).
   using Observer = std::function<void(const ControlCycle&, const Cell&)>;
 
-  // Runs in lockstep until the skill finishes or max_time (s, simulated, tare included) passes,
+  // Runs in lockstep until the skill finishes, the supervisor (the world's limits) stops it, or max_time (s, simulated, tare included) passes,
   // and summarizes: the skill's result and transitions, the seed, times, ground truth (seated,
-  // insertion depth at the end) and the peak |f| of the conditioned wrench while the skill ran.
+  // insertion depth at the end), the fault if any, and the peak |f| of the conditioned wrench while the skill ran.
   RunSummary run(double max_time, const Observer& observe = {});
 
   Cell& cell() noexcept { return cell_; }

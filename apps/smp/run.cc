@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 
@@ -79,8 +80,16 @@ int run(const RunArgs& a) {
   SkillMachine skill(std::move(def));
   ControlCycle cycle(cell, sensing, skill);
   double depth = 0.0, seated = 0.0;
+  Vec3 tip = Vec3::Zero();  // the plug's tip in the receptacle's frame
+  double yaw = 0.0, tilt = 0.0;
   TraceWriter trace((fs::path(out) / "trace.csv").string(), skill,
-                    {{"truth.depth", &depth}, {"truth.seated", &seated}});
+                    {{"truth.depth", &depth},
+                     {"truth.seated", &seated},
+                     {"truth.x", &tip.x()},
+                     {"truth.y", &tip.y()},
+                     {"truth.z", &tip.z()},
+                     {"truth.yaw", &yaw},
+                     {"truth.tilt", &tilt}});
   if (!a.quiet) {
     fmt::print("{} in {} (seed {}), output in {}\n", skill.definition().name, world_path,
                world.world->seed, out);
@@ -92,6 +101,14 @@ int run(const RunArgs& a) {
   const LockstepResult r = run_lockstep(cycle, cell, a.max_time, [&](const ControlCycle& c) {
     depth = cell.insertion_depth();
     seated = cell.seated() ? 1.0 : 0.0;
+    {
+      const Pose& r = cell.layout().task_T_receptacle;
+      const Pose part = cell.part_pose();
+      tip = r.orientation.conjugate() * (part.position - r.position);
+      const Vec3 x_axis = r.orientation.conjugate() * (part.orientation * Vec3::UnitX());
+      yaw = std::atan2(x_axis.y(), x_axis.x());
+      tilt = cell.tilt();
+    }
     trace.write(c);
     if (c.phase() == CyclePhase::kSettling) return;
     peak_force = std::max(peak_force, skill.bus().wrench.force().norm());

@@ -6,12 +6,19 @@ description: >
   Find the long edge of the mating shell with a guarded move along y and keep contact; move up
   the insertion axis until the guarded move reports contact lost (about one connector width of
   travel, leaving the plug above the receptacle); then twist about z and dither along x with a
-  downward offset (a guarded move) under linear accommodation. Once that push has gone
-  entry_depth below where it landed on the receptacle, the plug is in the shell: the correlation
-  of the x dither with the reference velocity, computed from then on, falls below 0.95 as the
-  shell holds the plug in x, and after goal_hold the skill declares the connector mated. (A
-  correlation run from the start of the dither also falls while the plug is wedged on the
-  mouth of the shell, before it enters: measured in the simulated cell.)
+  downward offset (a guarded move) under linear accommodation. The search over the mouth
+  presses lightly (search_admittance: about 2 N), so that friction on the mouth neither stops
+  the dithers nor, through the accommodation, walks the plug off the y the edge search found
+  (search_y, search_x). Once the push has gone entry_depth below where it landed on the
+  receptacle (or has gone direct_depth down without landing), the plug is in the shell: the
+  twist stops (the shell sets the yaw, which now complies), and a stiffer push (seat_admittance:
+  8 N) drives the plug through the contacts' friction (9 x 0.5 N). After seat_travel more,
+  the plug is at least 4.5 mm deep: the correlation of the x dither with the reference
+  velocity, computed from then on, falls below 0.95 as the shell holds the plug in x, and after
+  goal_hold the skill declares the connector mated. (A correlation run from the start of the
+  dither also falls while the plug is wedged on the mouth of the shell, before it enters, and
+  falls as soon as the plug is in the shell, short of the floor: measured in the simulated
+  cell, docs/results.md.)
 
 settings:
   control_period: 1 ms
@@ -24,9 +31,18 @@ parameters:
   connector_width: 8.9 mm     # travel after contact that means contact lost (paper: ~ the width)
   lift_speed: 1 mm/s          # up the insertion axis while keeping contact
   insert_speed: 2 mm/s        # downward offset while dithering
+  twist_rate: 9 deg/s         # peak; 1.1 deg either side of the start yaw at 1.3 Hz
+  wiggle_rate: 9 mm/s         # peak; 2.0 mm either side of the start x at 0.7 Hz
+  search_admittance: 1 mm/s/N # z, over the mouth: the 2 mm/s push stalls at 2 N
+  search_x: 0.5 mm/s/N        # x, over the mouth
+  search_y: 0.1 mm/s/N        # y, over the mouth: keep the edge search's y
+  seat_admittance: 0.25 mm/s/N # z, in the shell: the push stalls at 8 N (9 contacts rub 4.5 N)
+  seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  entry_depth: 1.5 mm         # travel down after landing on the mouth that means "went in"
+  direct_depth: 4 mm          # ... or travel down from above the shell (2.1 mm above the mouth)
+  seat_travel: 3.6 mm         # travel down in the shell before the correlation starts
   goal_threshold: 0.95        # correlation below this: constraint acquired
-  goal_hold: 1 s              # ... for this long (while the seat push goes on)
-  entry_depth: 5 mm           # travel down after landing on the receptacle that means "went in"
+  goal_hold: 1.5 s            # ... for this long (while the seat push goes on)
 
 sensing:
   tare:
@@ -56,14 +72,27 @@ primitives:
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, 0.25 mm/s/N]
       angular: [0, 0, 0]
+  search:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [$search_x, $search_y, $search_admittance]
+      angular: [0, 0, 0]
+  seat_compliant:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
+      angular: [0, 0, $seat_yaw_admittance]
   twist:
     type: dither
-    angular_amplitude: [0, 0, 3 deg/s]
+    angular_amplitude: [0, 0, $twist_rate]
     frequency: 1.3 Hz
+    phase: 90 deg             # the yaw swings either side of where it starts, not to one side
     frame: task
   wiggle:
     type: dither
-    linear_amplitude: [4 mm/s, 0, 0]
+    linear_amplitude: [$wiggle_rate, 0, 0]
     frequency: 0.7 Hz
     phase: 90 deg
     frame: task
@@ -72,7 +101,7 @@ primitives:
     direction: [0, 0, -1]
     frame: task
     speed: $insert_speed
-    force_threshold: 1.5 N
+    force_threshold: 1 N
     stick_speed: $insert_speed
     lost_distance: $entry_depth
     max_force: 40 N
@@ -108,13 +137,20 @@ states:
       edge.over_force: over_force
     timeout: {after: 10 s, to: timed_out}
   insert:
-    run: [twist, wiggle, push, compliant]
+    run: [twist, wiggle, push, search]
     on:
-      push.contact_lost: seating
+      push.contact_lost: enter
       push.over_force: over_force
+    distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 20 s, to: timed_out}
+  enter:
+    run: [wiggle, seat, seat_compliant]
+    on:
+      seat.over_force: over_force
+    distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
+    timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [twist, wiggle, seat, mated, compliant]
+    run: [wiggle, seat, mated, seat_compliant]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       seat.over_force: over_force

@@ -11,10 +11,11 @@ description: >
   downward offset (a guarded move) under linear accommodation. The search over the mouth
   presses lightly (search_admittance: about 2 N), so that friction on the mouth neither stops
   the dithers nor, through the accommodation, walks the plug off the y the edge search found
-  (search_y, search_x). Once the push has gone entry_depth below where it landed on the
-  receptacle (or has gone direct_depth down without landing), the plug is in the shell: the
-  twist stops (the shell sets the yaw, which now complies), and a stiff push (seat_admittance:
-  20 N) drives the plug through the contacts' friction (25 x 0.5 N). After seat_travel more,
+  (search_y, search_x); the tilt about the tool point (the tip) complies, so that the plug's
+  face settles flat on the mouth (tilt_x_admittance, tilt_y_admittance). Once the push has
+  gone entry_depth below where it landed on the receptacle (or has gone direct_depth down
+  without landing), the plug is in the shell: the twist stops (the shell sets the yaw, which
+  now complies), and a stiff push (seat_admittance: 20 N) drives the plug through the contacts' friction (25 x 0.5 N). After seat_travel more,
   the plug is at least 4.5 mm deep: the correlation of the x dither with the reference
   velocity, computed from then on, falls below 0.95 as the shell holds the plug in x, and after
   goal_hold the skill declares the connector mated. (A correlation run from the start of the
@@ -40,6 +41,8 @@ parameters:
   search_y: 0.1 mm/s/N        # y, over the mouth: keep the edge search's y
   seat_admittance: 0.1 mm/s/N # z, in the shell: the push stalls at 20 N (25 contacts rub 12.5 N)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  tilt_x_admittance: 1 rad/s/Nm    # about x, on the mouth and in the shell: the plug's face
+  tilt_y_admittance: 0.3 rad/s/Nm  # ... and its long axis comply (a 0.6 deg tilt about x jams)
   entry_depth: 1.5 mm         # travel down after landing on the mouth that means "went in"
   direct_depth: 4 mm          # ... or travel down from above the shell (2.1 mm above the mouth)
   seat_travel: 4.2 mm         # travel down in the shell before the correlation starts
@@ -79,13 +82,13 @@ primitives:
     frame: task
     matrix:
       linear: [$search_x, $search_y, $search_admittance]
-      angular: [0, 0, 0]
+      angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
   seat_compliant:
     type: accommodation
     frame: task
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
-      angular: [0, 0, $seat_yaw_admittance]
+      angular: [$tilt_x_admittance, $tilt_y_admittance, $seat_yaw_admittance]
   twist:
     type: dither
     angular_amplitude: [0, 0, $twist_rate]

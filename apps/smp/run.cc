@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -83,8 +84,16 @@ int run(const RunArgs& a) {
   fs::create_directories(out);
   const SkillMachine& skill = run->skill();
   double depth = 0.0, seated = 0.0;  // m, 0/1: ground truth columns of the trace
+  Vec3 tip = Vec3::Zero();           // m, the plug's tip in the receptacle's frame
+  double yaw = 0.0, tilt = 0.0;      // rad
   TraceWriter trace((fs::path(out) / "trace.csv").string(), skill,
-                    {{"truth.depth", &depth}, {"truth.seated", &seated}});
+                    {{"truth.depth", &depth},
+                     {"truth.seated", &seated},
+                     {"truth.x", &tip.x()},
+                     {"truth.y", &tip.y()},
+                     {"truth.z", &tip.z()},
+                     {"truth.yaw", &yaw},
+                     {"truth.tilt", &tilt}});
   if (!a.quiet) {
     fmt::print("{} in {} (seed {}), output in {}\n", skill.definition().name, world_path,
                world.world->seed, out);
@@ -94,6 +103,14 @@ int run(const RunArgs& a) {
   RunSummary summary = run->run(a.max_time, [&](const ControlCycle& c, const sim::Cell& cell) {
     depth = cell.insertion_depth();
     seated = cell.seated() ? 1.0 : 0.0;
+    {
+      const Pose& r = cell.layout().task_T_receptacle;
+      const Pose part = cell.part_pose();
+      tip = r.orientation.conjugate() * (part.position - r.position);
+      const Vec3 x_axis = r.orientation.conjugate() * (part.orientation * Vec3::UnitX());
+      yaw = std::atan2(x_axis.y(), x_axis.x());
+      tilt = cell.tilt();
+    }
     trace.write(c);
     if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
     const SkillDefinition& d = skill.definition();

@@ -121,6 +121,12 @@ primitives:
     command: wiggle
     threshold: $goal_threshold
     hold: $goal_hold
+  # The same correlation from the start of the dither, watched only (no transition uses it):
+  # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
+  watch:
+    type: correlation
+    command: wiggle
+    threshold: $goal_threshold
 
 states:
   find_edge:
@@ -137,20 +143,20 @@ states:
       edge.over_force: over_force
     timeout: {after: 10 s, to: timed_out}
   insert:
-    run: [twist, wiggle, push, search]
+    run: [twist, wiggle, push, search, watch]
     on:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 20 s, to: timed_out}
   enter:
-    run: [wiggle, seat, seat_compliant]
+    run: [wiggle, seat, seat_compliant, watch]
     on:
       seat.over_force: over_force
     distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant]
+    run: [wiggle, seat, mated, seat_compliant, watch]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       seat.over_force: over_force

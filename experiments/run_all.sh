@@ -1,0 +1,21 @@
+#!/bin/sh
+# Every measurement of docs/results.md, into OUT (default runs/experiments/): the paper's Figures
+# 5 and 6 (section 5.2), its "approximately twenty" insertions, the robustness claims of section
+# 6.1 and the 500-trial goal sweeps. About 75 minutes on 2 cores; `J=N` sets the trials run at
+# once (default: every core), `SMP=path` the smp binary. Run from anywhere.
+set -eu
+cd "$(dirname "$0")/.."
+SMP=${SMP:-build/bin/smp}
+OUT=${OUT:-runs/experiments}
+J=${J:-$(nproc)}
+
+# Figure 5: one DE-9 insertion with its trace and figures. Figure 6: the same with the goal
+# transition off, to see what the motion does once the plug is seated.
+"$SMP" run skills/dconnector_9pin.yaml --seed 1 --out "$OUT/fig5" || true
+"$SMP" run skills/dconnector_9pin.yaml --seed 1 --set goal_detection=false --out "$OUT/fig6" || true
+
+for sweep in experiments/twenty_insertions_9pin experiments/twenty_insertions_25pin \
+             experiments/robustness_perpendicular experiments/robustness_axis \
+             experiments/robustness_bias sweeps/dconnector_9pin sweeps/dconnector_25pin; do
+  "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
+done

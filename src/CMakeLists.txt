@@ -9,7 +9,9 @@ target_include_directories(smp PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(yaml-cpp REQUIRED)
 # yaml-cpp is public: smp/config/ (the skill and world file readers) exposes its nodes.
-target_link_libraries(smp PUBLIC Eigen3::Eigen yaml-cpp PRIVATE fmt::fmt)
+find_package(Threads REQUIRED)  # the trace's writer thread
+target_link_libraries(smp PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE fmt::fmt)
+set_source_files_properties(version.cc PROPERTIES COMPILE_DEFINITIONS SMP_VERSION="${PROJECT_VERSION}")
 target_compile_options(smp PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 set_target_properties(smp PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME smp)
 

@@ -276,6 +276,7 @@ Trace parse_trace(std::string_view text, const std::string& name) {
   Trace trace;
   trace.path = name;
   std::size_t line_no = 0, pos = 0;
+  std::size_t t_col = 0, state_col = 1;  // where `t` and `state` are (after `seq` if present)
   bool have_header = false;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
@@ -284,10 +285,20 @@ Trace parse_trace(std::string_view text, const std::string& name) {
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (!have_header && line.starts_with('#')) {  // the rerun header (docs/trace.md)
+      line.remove_prefix(line.starts_with("# ") ? 2 : 1);
+      trace.header.emplace_back(line);
+      continue;
+    }
     if (!have_header) {
       const auto cells = split(line);
-      if (cells.size() < 2 || trim(cells[0]) != "t" || trim(cells[1]) != "state") {
-        malformed(name, line_no, "not a trace: the header must begin with 't,state'");
+      const bool seq = !cells.empty() && trim(cells[0]) == "seq";  // the ring's trace
+      t_col = seq ? 1 : 0;
+      state_col = t_col + 1;
+      if (cells.size() < state_col + 1 || trim(cells[t_col]) != "t" ||
+          trim(cells[state_col]) != "state") {
+        malformed(name, line_no,
+                  "not a trace: the header must begin with 'seq,t,state' or 't,state'");
       }
       for (const std::string_view c : cells) {
         const std::string column(trim(c));
@@ -309,7 +320,7 @@ Trace parse_trace(std::string_view text, const std::string& name) {
     }
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string_view cell = trim(cells[i]);
-      if (i == 1) {
+      if (i == state_col) {
         if (cell.empty()) malformed(name, line_no, "empty state");
         trace.states.emplace_back(cell);
         trace.values[i].push_back(kNaN);
@@ -322,7 +333,7 @@ Trace parse_trace(std::string_view text, const std::string& name) {
           malformed(name, line_no,
                     fmt::format("column '{}': '{}' is not a number", trace.columns[i], cell));
         }
-      } else if (i == 0) {
+      } else if (i == t_col) {
         malformed(name, line_no, "empty time t");
       }
       trace.values[i].push_back(v);

@@ -93,6 +93,9 @@ std::string to_json(const RunSummary& s) {
         number(f.value), number(f.limit), vector6(f.raw_wrench), vector6(f.wrench),
         vector6(f.v_ref));
   }
+  if (s.trace)
+    j += fmt::format(",\n  \"trace\": {{\"records\": {}, \"dropped\": {}}}", s.trace->records,
+                     s.trace->dropped);
   j += "\n}\n";
   return j;
 }

@@ -192,6 +192,24 @@ TEST(TraceReader, MalformedInputNamesTheFileAndLine) {
   }
 }
 
+// The recorder's trace (docs/trace.md): `# ` lines kept as the header, `seq` before `t,state`.
+TEST(TraceReader, ReadsTheRecordersSeqColumnAndKeepsTheRerunHeader) {
+  const Trace t = parse_trace("# smp-trace: 1\n# skill-file: name: x\n#\nseq,t,state,fx\n"
+                              "0,0.001,a,1.5\n1,0.002,b,\n",
+                              "run.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"smp-trace: 1", "skill-file: name: x", ""}));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"seq", "t", "state", "fx"}));
+  EXPECT_EQ(t.states, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(t.column("seq"), (std::vector<double>{0, 1}));
+  EXPECT_EQ(t.column("t"), (std::vector<double>{0.001, 0.002}));
+  EXPECT_EQ(t.column("fx")[0], 1.5);
+  EXPECT_TRUE(std::isnan(t.column("fx")[1]));
+  expect_error("seq,t,state\n0,,a\n", "run.csv:2: empty time");
+  expect_error("seq,t,state\n0,0,\n", "run.csv:2: empty state");
+  expect_error("seq,state,t\n", "run.csv:1: not a trace");
+  expect_error("seq,t,state\n# late\n", "run.csv:2:");  // a comment after the header is a row
+}
+
 TEST(TraceReader, ReadsBackTheWritersTrace) {
   TempDir dir("read");
   const Trace t = read_trace(scripted_trace(dir.path, true).string());

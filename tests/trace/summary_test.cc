@@ -33,5 +33,13 @@ TEST(Summary, EscapesText) {
   EXPECT_NE(to_json(s).find("\"reason\": \"a \\\"quoted\\\"\\nreason\""), std::string::npos);
 }
 
+TEST(Summary, SaysWhatTheTraceRecordedAndLostWhenItIsKnown) {
+  RunSummary s;
+  EXPECT_EQ(to_json(s).find("\"trace\""), std::string::npos);
+  s.trace = RunSummary::TraceStats{12345, 6};
+  EXPECT_NE(to_json(s).find("\"trace\": {\"records\": 12345, \"dropped\": 6}"), std::string::npos)
+      << to_json(s);
+}
+
 }  // namespace
 }  // namespace smp

@@ -1,5 +1,6 @@
 #pragma once
-// The paper's figures from a run's trace (the CSV TraceWriter writes), drawn with gnuplot as PNG:
+// The paper's figures from a run's trace (the CSV TraceRecorder or TraceWriter writes), drawn with
+// gnuplot as PNG:
 //   fig5a_velocity_commands.png  v_cmd over the run (mm/s and deg/s), the skill states marked
 //   fig5b_correlation.png        the correlation value, the goal threshold and pi^2/8
 //   fig6a_correlation.png        the correlation over the dithering (Fig. 6: no goal detection)
@@ -23,6 +24,7 @@ struct Trace {
   std::vector<std::string> columns;         // header names, file order
   std::vector<std::vector<double>> values;  // values[i] is column i (NaN throughout for `state`)
   std::vector<std::string> states;          // the `state` column, one per row
+  std::vector<std::string> header;  // the `# ` comment lines before the header, without "# "
 
   std::size_t rows() const noexcept { return states.size(); }
   // Index of a column, or -1 when the trace has none of that name.
@@ -32,8 +34,10 @@ struct Trace {
   const std::vector<double>& column(std::string_view name) const;
 };
 
-// Reads a trace. The header must start with `t,state`; every row must have as many cells as
-// the header and every cell but `state` must be a number or empty (`t` may not be empty).
+// Reads a trace (docs/trace.md). Lines starting with `#` before the header are kept in
+// Trace::header. The header must start with `seq,t,state` (TraceRecorder) or `t,state`
+// (TraceWriter); every row must have as many cells as the header and every cell but `state`
+// must be a number or empty (`t` may not be empty).
 // @throw std::runtime_error "FILE:LINE: message" on malformed input, "FILE: ..." if unreadable.
 Trace read_trace(const std::string& path);
 // The same from text in memory; `name` stands for the file in messages.

@@ -40,6 +40,12 @@ struct RunSummary {
     Vec6 v_ref = Vec6::Zero();       // m/s, rad/s: the skill's last v_ref
   };
   std::optional<Fault> fault;
+  // The trace's records (one per skill cycle) and those a full ring lost (trace_recorder.h).
+  struct TraceStats {
+    std::uint64_t records = 0;
+    std::uint64_t dropped = 0;
+  };
+  std::optional<TraceStats> trace;
 };
 
 // One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s", t in s.

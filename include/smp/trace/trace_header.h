@@ -1,0 +1,25 @@
+#pragma once
+// What a trace's header records so that the run can be rerun (docs/trace.md): the project
+// version, the command, the skill and world files by path and by their full content, the seed,
+// the --set overrides and the time limit. Each string is one comment line, without its "# ".
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace smp {
+
+struct RerunInfo {
+  std::string skill_path;         // as given on the command line
+  std::string world_path;         // the world file used
+  std::uint64_t seed = 0;         // of the world's random streams
+  std::vector<std::string> sets;  // --set NAME=VALUE, in order
+  double max_time = 0.0;          // s, simulated
+};
+
+// "smp-trace: 1", "version: 0.1.0", "rerun: smp run ...", "skill: PATH", "world: PATH",
+// "seed: N", "set: NAME=VALUE" (one each), "max-time: T", then every line of the skill file as
+// "skill-file: LINE" and of the world file as "world-file: LINE".
+// @throw std::runtime_error if a file cannot be read.
+std::vector<std::string> rerun_header(const RerunInfo& info);
+
+}  // namespace smp

@@ -1,0 +1,75 @@
+#pragma once
+// The run's trace through a ring: the cycle side, record(), copies the cycle's values into a
+// TraceRecord and pushes it into a preallocated RecordRing (noexcept, no allocation, lock, I/O
+// or formatting); a writer thread started here drains the ring and writes the CSV rows
+// (docs/trace.md): `seq` first, then the columns of TraceWriter. The writer flushes whole rows
+// at least every flush_period or flush_records records, so a run killed outright leaves a trace
+// that reads back complete up to its last flush. Records the ring had no room for are dropped,
+// counted (dropped()), and visible as a gap in `seq`.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "smp/control/cycle.h"
+#include "smp/trace/record_ring.h"
+
+namespace smp {
+
+struct TraceRecorderOptions {
+  std::size_t capacity = 16384;  // records (1 kHz: 16 s of cycles the writer may fall behind)
+  std::chrono::milliseconds flush_period{100};  // the longest a written row waits in memory
+  std::size_t flush_records = 1000;             // or this many rows, whichever comes first
+  std::vector<std::string> header;              // comment lines, written as "# LINE"
+};
+
+class TraceRecorder {
+ public:
+  using Options = TraceRecorderOptions;
+
+  // Setup: opens the file, writes the header and starts the writer thread. Extra columns:
+  // (name, pointer read at every record, on the cycle's thread). @throw std::runtime_error if
+  // the file cannot be opened; std::invalid_argument if the sensing outputs and extra columns
+  // are more than TraceRecord::kMaxColumns, or options.capacity is 0.
+  TraceRecorder(const std::string& path, const SkillMachine& skill,
+                std::vector<std::pair<std::string, const double*>> extra = {},
+                Options options = Options());
+  ~TraceRecorder();  // stop()
+  TraceRecorder(const TraceRecorder&) = delete;
+  TraceRecorder& operator=(const TraceRecorder&) = delete;
+
+  // The cycle's thread: one record per cycle (settling cycles are not recorded); after stop()
+  // nothing more is recorded. No allocation, lock, I/O or exception.
+  void record(const ControlCycle& cycle) noexcept;
+
+  // The cycle's thread: drains the ring, writes and flushes every row, closes the file, joins
+  // the writer. Idempotent.
+  void stop() noexcept;
+
+  std::uint64_t records() const noexcept { return seq_; }             // recorded (seq's next value)
+  std::uint64_t dropped() const noexcept { return ring_.dropped(); }  // lost to a full ring
+  std::uint64_t written() const noexcept { return written_.load(std::memory_order_acquire); }
+  bool write_failed() const noexcept { return failed_.load(std::memory_order_acquire); }
+
+ private:
+  void drain();  // the writer thread
+  void format(const TraceRecord& r, std::string& out) const;
+
+  std::FILE* file_ = nullptr;
+  std::vector<const double*> columns_;  // sensing outputs, then extra (the cycle's thread)
+  std::vector<std::string> state_names_;
+  Options options_;
+  RecordRing ring_;
+  std::uint64_t seq_ = 0;
+  bool stopped_ = false;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> written_{0};
+  std::atomic<bool> failed_{false};
+  std::thread writer_;
+};
+
+}  // namespace smp

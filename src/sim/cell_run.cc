@@ -27,14 +27,22 @@ CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
       skill_(std::move(skill)),
       cycle_(cell_, sensing_, skill_, 2.0, world.supervisor) {}
 
-RunSummary CellRun::run(double max_time, const Observer& observe) {
+RunSummary CellRun::run(double max_time, const Observer& observe,
+                        const volatile std::sig_atomic_t* stop) {
   double peak_force = 0.0;  // N
-  const LockstepResult r = run_lockstep(cycle_, cell_, max_time, [&](const ControlCycle& c) {
-    if (c.phase() != CyclePhase::kSettling && c.skill_started())
-      peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
-    if (observe) observe(c, cell_);
-  });
+  const LockstepResult r = run_lockstep(
+      cycle_, cell_, max_time,
+      [&](const ControlCycle& c) {
+        if (c.phase() != CyclePhase::kSettling && c.skill_started())
+          peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
+        if (observe) observe(c, cell_);
+      },
+      stop);
   RunSummary s = summarize(cycle_);  // a supervisor fault ends the run as a failure
+  if (r.stopped) {
+    s.result = "failure";
+    s.reason = "interrupted";
+  }
   s.seed = cell_.config().seed;
   s.sim_time_s = skill_.bus().t;
   s.wall_time_s = r.wall_time;

@@ -2,6 +2,7 @@
 // One run of a skill in a freshly built simulated cell, from the tare to a final state or the
 // time limit: what `smp run` does once and `smp sweep` once per trial. The pieces are built in
 // the constructor (setup: may throw) so that a caller can attach a trace to them before run().
+#include <csignal>
 #include <functional>
 #include <memory>
 
@@ -26,7 +27,10 @@ class CellRun {
   // Runs in lockstep until the skill finishes, the supervisor (the world's limits) stops it, or max_time (s, simulated, tare included) passes,
   // and summarizes: the skill's result and transitions, the seed, times, ground truth (seated,
   // insertion depth at the end), the fault if any, and the peak |f| of the conditioned wrench while the skill ran.
-  RunSummary run(double max_time, const Observer& observe = {});
+  // A nonzero *stop (may be null; e.g. set by a signal handler) ends the run at the next cycle
+  // boundary: result "failure", reason "interrupted".
+  RunSummary run(double max_time, const Observer& observe = {},
+                 const volatile std::sig_atomic_t* stop = nullptr);
 
   Cell& cell() noexcept { return cell_; }
   const SkillMachine& skill() const noexcept { return skill_; }

@@ -28,3 +28,10 @@ if(SMP_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.cmake)
 endif()
+if(SMP_BUILD_TESTS)
+  # SIGTERM, SIGINT and SIGKILL during a run: the trace reads back whole, seq without a gap.
+  add_test(NAME smp_run_interrupted
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>
+                   ${PROJECT_SOURCE_DIR}/skills/dconnector_9pin.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted)
+endif()

@@ -2,21 +2,41 @@
 
 #include <fmt/format.h>
 
+#include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "smp/report/figures.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
 #include "smp/trace/summary.h"
-#include "smp/trace/trace_writer.h"
+#include "smp/trace/trace_header.h"
+#include "smp/trace/trace_recorder.h"
 
 namespace smp::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The signal (SIGINT, SIGTERM) that asked the run to stop at the next cycle boundary; 0: none.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+
+// Catches SIGINT and SIGTERM while it lives; the previous handlers come back after it.
+struct StopSignals {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  StopSignals()
+      : old_int(std::signal(SIGINT, on_stop_signal)),
+        old_term(std::signal(SIGTERM, on_stop_signal)) {}
+  ~StopSignals() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
 
 std::string default_out() {
   const std::time_t now = std::time(nullptr);
@@ -83,34 +103,59 @@ int run(const RunArgs& a) {
   fs::create_directories(out);
   const SkillMachine& skill = run->skill();
   double depth = 0.0, seated = 0.0;  // m, 0/1: ground truth columns of the trace
-  TraceWriter trace((fs::path(out) / "trace.csv").string(), skill,
-                    {{"truth.depth", &depth}, {"truth.seated", &seated}});
+  std::unique_ptr<TraceRecorder> trace;
+  try {
+    TraceRecorder::Options options;
+    options.header = rerun_header({a.skill, world_path, world.world->seed, a.sets, a.max_time});
+    trace = std::make_unique<TraceRecorder>((fs::path(out) / "trace.csv").string(), skill,
+                                            std::vector<std::pair<std::string, const double*>>{
+                                                {"truth.depth", &depth}, {"truth.seated", &seated}},
+                                            std::move(options));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "smp run: error: {}\n", e.what());
+    return 2;
+  }
   if (!a.quiet) {
     fmt::print("{} in {} (seed {}), output in {}\n", skill.definition().name, world_path,
                world.world->seed, out);
   }
   std::size_t reported = 0;
   bool announced_start = false;
-  RunSummary summary = run->run(a.max_time, [&](const ControlCycle& c, const sim::Cell& cell) {
-    depth = cell.insertion_depth();
-    seated = cell.seated() ? 1.0 : 0.0;
-    trace.write(c);
-    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
-    const SkillDefinition& d = skill.definition();
-    if (!announced_start) {
-      fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
-                 d.states[d.initial].name, c.skill_start_time());
-      announced_start = true;
-    }
-    const auto records = skill.transitions();
-    for (; reported < records.size(); ++reported) {
-      const TransitionRecord& t = records[reported];
-      fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name, d.states[t.to].name,
-                 d.instances[t.instance].name, event_name(t.event));
-    }
-  });
-  trace.flush();
+  std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
+  stop_signal = 0;
+  RunSummary summary = run->run(
+      a.max_time,
+      [&](const ControlCycle& c, const sim::Cell& cell) {
+        depth = cell.insertion_depth();
+        seated = cell.seated() ? 1.0 : 0.0;
+        trace->record(c);
+        if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
+        const SkillDefinition& d = skill.definition();
+        if (!announced_start) {
+          fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
+                     d.states[d.initial].name, c.skill_start_time());
+          announced_start = true;
+        }
+        const auto records = skill.transitions();
+        for (; reported < records.size(); ++reported) {
+          const TransitionRecord& t = records[reported];
+          fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name,
+                     d.states[t.to].name, d.instances[t.instance].name, event_name(t.event));
+        }
+      },
+      &stop_signal);
+  trace->stop();  // every record written and flushed
+  // CellRun stopped the run: say by what.
+  if (stop_signal != 0 && summary.reason == "interrupted")
+    summary.reason = stop_signal == SIGINT ? "interrupted (SIGINT)" : "interrupted (SIGTERM)";
+  summary.trace = RunSummary::TraceStats{trace->records(), trace->dropped()};
+  if (trace->dropped() > 0) {
+    fmt::print(stderr, "smp run: warning: the trace lost {} of {} records (its ring was full)\n",
+               trace->dropped(), trace->records());
+  }
+  if (trace->write_failed()) fmt::print(stderr, "smp run: warning: writing the trace failed\n");
   write_summary((fs::path(out) / "summary.json").string(), summary);
+  signals.reset();
   if (a.figures) {
     try {
       FigureOptions options;
@@ -118,11 +163,6 @@ int run(const RunArgs& a) {
     } catch (const std::exception& e) {
       fmt::print(stderr, "smp run: warning: no figures: {}\n", e.what());
     }
-  }
-  if (summary.fault && !a.quiet) {
-    const RunSummary::Fault& f = *summary.fault;
-    fmt::print("  {:8.3f} s  {}; last |f| {:.2f} N, |v_ref| {:.4f} m/s\n", f.t, summary.reason,
-               Vec3(f.wrench.head<3>()).norm(), Vec3(f.v_ref.head<3>()).norm());
   }
   if (summary.fault && !a.quiet) {
     const RunSummary::Fault& f = *summary.fault;

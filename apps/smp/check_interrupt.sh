@@ -1,0 +1,48 @@
+#!/bin/sh
+# `smp run` stopped from outside: after SIGTERM and SIGINT it stops at a cycle boundary, flushes
+# the trace and writes summary.json "interrupted (SIG...)"; killed outright (SIGKILL) it leaves a
+# trace that reads back whole up to its last flush. Every trace: `#` lines, then the header
+# starting with `seq`, then rows with as many cells as the header, seq 0, 1, 2, ... with no gap,
+# the file ending in a newline. Usage: check_interrupt.sh SMP SKILL OUT
+set -eu
+smp=$1 skill=$2 out=$3
+rm -rf "$out"
+
+check_trace() {
+  awk -F, '
+    /^#/ { if (header) { bad = "a comment line after the header"; exit } comments++; next }
+    !header { header = NF; if ($1 != "seq") { bad = "the header does not start with seq"; exit } next }
+    NF != header { bad = "line " NR " has " NF " cells, the header " header; exit }
+    $1 != rows { bad = "line " NR ": seq " $1 " where " rows " was expected"; exit }
+    { rows++ }
+    END {
+      if (bad) { print FILENAME ": " bad; exit 1 }
+      if (comments < 5) { print FILENAME ": no rerun header"; exit 1 }
+      if (rows < 10) { print FILENAME ": only " rows " rows"; exit 1 }
+      print FILENAME ": " rows " rows, seq 0.." rows - 1 " without a gap"
+    }' "$1"
+  if [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" != '\n' ]; then
+    echo "$1: the last row is cut"
+    exit 1
+  fi
+}
+
+for sig in TERM INT KILL; do
+  dir=$out/$sig
+  rc=0
+  # Without goal detection the skill dithers until the time limit: it is still running at 1 s.
+  timeout -s "$sig" 1 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 \
+    --set goal_detection=false || rc=$?
+  echo "SIG$sig: smp run exited $rc"
+  check_trace "$dir/trace.csv"
+  if [ "$sig" = KILL ]; then
+    [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }
+    continue
+  fi
+  grep -q "\"reason\": \"interrupted (SIG$sig)\"" "$dir/summary.json" ||
+    { echo "summary.json does not say interrupted (SIG$sig):"; cat "$dir/summary.json"; exit 1; }
+  grep -q '"result": "failure"' "$dir/summary.json" || { echo "not a failure"; exit 1; }
+  rows=$(grep -cv '^#' "$dir/trace.csv")
+  grep -q "\"trace\": {\"records\": $((rows - 1)), \"dropped\": 0}" "$dir/summary.json" ||
+    { echo "summary.json's trace counts do not match the trace's $((rows - 1)) rows:"; grep trace "$dir/summary.json"; exit 1; }
+done

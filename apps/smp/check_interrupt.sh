@@ -30,10 +30,11 @@ check_trace() {
 for sig in TERM INT KILL; do
   dir=$out/$sig
   rc=0
-  # Without goal detection the skill dithers until the time limit: it is still running at 1 s.
-  timeout -s "$sig" 1 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 \
+  # Without goal detection the skill dithers until the time limit: it is still running after 2 s
+  # (setup included, in a sanitizer build too).
+  timeout -s "$sig" 2 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 \
     --set goal_detection=false || rc=$?
-  echo "SIG$sig: smp run exited $rc"
+  echo "SIG$sig after 2 s: smp run exited $rc"
   check_trace "$dir/trace.csv"
   if [ "$sig" = KILL ]; then
     [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }

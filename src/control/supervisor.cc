@@ -55,6 +55,14 @@ void validate(const SupervisorLimits& l) {
        << l.stale_fault_time;
     throw std::invalid_argument(os.str());
   }
+  if (!(l.retreat_speed >= 0.0) || l.retreat_speed > l.max_linear_velocity) {
+    throw std::invalid_argument("supervisor.retreat_speed must be >= 0 m/s and at most max_linear_velocity, is " +
+                                std::to_string(l.retreat_speed));
+  }
+  if (!(l.retreat_time >= 0.0) || l.retreat_time > 0.5) {
+    throw std::invalid_argument("supervisor.retreat_time must be >= 0 s and <= 0.5 s, is " +
+                                std::to_string(l.retreat_time));
+  }
   if (l.frozen_samples < 0) {
     throw std::invalid_argument("supervisor.frozen_samples must be >= 0, is " +
                                 std::to_string(l.frozen_samples));
@@ -96,6 +104,8 @@ void Supervisor::reset() noexcept {
   holding_ = false;
   v_ref_ = Twist::Zero();
   out_ = Twist::Zero();
+  retreat_ = Twist::Zero();
+  retreat_cycles_ = 0;
 }
 
 void Supervisor::trip(FaultKind kind, FaultChannel channel, double value, double limit) noexcept {
@@ -180,11 +190,16 @@ bool Supervisor::sense(const RobotState& state, const Wrench& conditioned,
   if (!finite_sensing(state, conditioned)) return false;
   if (!fresh(state.wrench)) return false;
   const double f = conditioned.force().norm();
-  if (f > limits_.max_force)
-    return trip(FaultKind::kForceLimit, FaultChannel::kForceNorm, f, limits_.max_force), false;
   const double t = conditioned.torque().norm();
-  if (t > limits_.max_torque)
+  if (f > limits_.max_force || t > limits_.max_torque) {
+    if (f > 0.0) {  // back off along the force: the contact that pushes on the tool unloads
+      retreat_ = Twist(Vec3(conditioned.force() * (limits_.retreat_speed / f)), Vec3::Zero());
+      retreat_cycles_ = static_cast<std::int64_t>(std::lround(limits_.retreat_time / dt_));
+    }
+    if (f > limits_.max_force)
+      return trip(FaultKind::kForceLimit, FaultChannel::kForceNorm, f, limits_.max_force), false;
     return trip(FaultKind::kTorqueLimit, FaultChannel::kTorqueNorm, t, limits_.max_torque), false;
+  }
   return true;
 }
 
@@ -198,6 +213,11 @@ const Twist& Supervisor::command(const Twist& v_ref) noexcept {
     }
   }
   if (!faulted()) v_ref_ = v_ref;
+  if (faulted() && retreat_cycles_ > 0) {  // a force or torque stop: back off, then hold
+    --retreat_cycles_;
+    out_ = retreat_;
+    return out_;
+  }
   if (faulted() || holding_) {
     out_ = Twist::Zero();
     return out_;

@@ -197,7 +197,9 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, Reader>>>>
         {"max_torque", quantity(u.max_torque, Q::kTorque)},
         {"stale_time", quantity(u.stale_time, Q::kTime)},
         {"stale_fault_time", quantity(u.stale_fault_time, Q::kTime)},
-        {"frozen_samples", integer(u.frozen_samples)}}},
+        {"frozen_samples", integer(u.frozen_samples)},
+        {"retreat_speed", quantity(u.retreat_speed, Q::kVelocity)},
+        {"retreat_time", quantity(u.retreat_time, Q::kTime)}}},
   };
 }
 

@@ -49,7 +49,9 @@ TEST(Supervisor, ForceLimitTripsInTheCycleItIsPassed) {
     const Twist& out = sup.command(v);
     if (!ok) {
       tripped = k;
-      EXPECT_EQ(out.vector, Vec6::Zero());
+      // The stop backs off along the sensed force (+z here) at retreat_speed: the command that
+      // pushed (-z) never goes out again.
+      EXPECT_EQ(out.vector, (Vec6() << 0, 0, 0.02, 0, 0, 0).finished());
     } else {
       EXPECT_NE(out.vector, Vec6::Zero());
     }
@@ -61,6 +63,23 @@ TEST(Supervisor, ForceLimitTripsInTheCycleItIsPassed) {
   EXPECT_EQ(sup.fault().limit, 50.0);
   EXPECT_DOUBLE_EQ(sup.fault().t, 0.401);
   EXPECT_EQ(sup.fault().conditioned.vector[2], 50.125);
+  // The back-off lasts retreat_time (20 ms: 20 cycles with the trip's), then the robot holds.
+  const Wrench w(Vec3(0, 0, 50.125), Vec3::Zero());
+  for (std::int64_t k = 402; k < 421; ++k) {
+    sup.sense(sensor.state(k), w, k);
+    EXPECT_DOUBLE_EQ(sup.command(v).vector[2], 0.02) << k;
+  }
+  sup.sense(sensor.state(421), w, 421);
+  EXPECT_EQ(sup.command(v).vector, Vec6::Zero());
+}
+
+TEST(Supervisor, WithoutARetreatAForceStopIsAPlainStop) {
+  SupervisorLimits limits{.max_force = 10.0};
+  limits.retreat_time = 0.0;
+  Supervisor sup(limits, kDt);
+  const Sensor sensor;
+  EXPECT_FALSE(sup.sense(sensor.state(0), Wrench(Vec3(11, 0, 0), Vec3::Zero()), 0));
+  EXPECT_EQ(sup.command(Twist(Vec3(0.01, 0, 0), Vec3::Zero())).vector, Vec6::Zero());
 }
 
 TEST(Supervisor, TorqueLimitTripsInTheCycleItIsPassed) {

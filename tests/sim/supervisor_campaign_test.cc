@@ -302,12 +302,12 @@ TEST_F(SupervisorCampaign, RandomInjectionsOnTheLiveCell) {
   EXPECT_EQ(tally.non_finite_same_cycle, tally.non_finite);
 }
 
-// A force limit the insertion crosses (its peak sensed force is about 8 N; the limits are
-// crossed while the push lands on the receptacle, at about 0.02 N per ms): the stop comes in the
-// cycle the conditioned force passes it, and the peak after it stays within 10%. After the zero
-// command the tool still coasts for about 20 ms (the servo's soft weld and the compliant grasp),
-// which adds 0.2-0.3 N whatever the limit: measured at a 3 N limit that is +8.5% (seed 1) and
-// +10.5% (seed 2), over the bound, so the bound is asserted from 4 N up.
+// A force limit the insertion crosses (the limits are crossed while the light push lands on the
+// receptacle's mouth, at about 0.12 N per ms): the stop comes in the cycle the conditioned force
+// passes it, and the peak after it stays within 10%. A plain zero command let the peak go 8-27 %
+// over at 4-7 N (the 50 Hz low-pass and the 500 Hz sensor see the force 3-5 ms late, and the
+// soft servo and grasp coast); the stop therefore backs off along the force (20 mm/s for 20 ms,
+// SupervisorLimits::retreat_*): measured 3.6-9.6 % over.
 TEST_F(SupervisorCampaign, ForceStopsOnTheLiveCell) {
   double worst_overshoot = -1.0, worst_raw_overshoot = -1.0;
   std::int64_t stops = 0, worst_latency = 0;

@@ -30,6 +30,11 @@ struct SupervisorLimits {
   // New samples in a row with a wrench bit-identical to the one before that mean a frozen
   // sensor (0: off, for a noise-free simulated sensor, whose reading at rest does repeat).
   int frozen_samples = 0;
+  // A force or torque stop backs off before it holds still: along the sensed force (tool frame:
+  // away from what pushes on the tool) at retreat_speed for retreat_time, so that the servo's and
+  // the grasp's coasting does not push the contact further past the limit (0: a plain stop).
+  double retreat_speed = 0.02;   // m/s
+  double retreat_time = 0.02;    // s
 };
 
 // Throws std::invalid_argument naming the first bad field ("supervisor.max_force must be > 0 N,
@@ -124,6 +129,8 @@ class Supervisor {
   std::int64_t last_new_cycle_ = 0;
   Vec6 last_wrench_ = Vec6::Zero();
   int identical_ = 0;  // new samples in a row equal to the one before
+  Twist retreat_;                   // m/s, tool frame: the back-off after a force or torque stop
+  std::int64_t retreat_cycles_ = 0;  // cycles of it still to command
   bool holding_ = false;
   // command
   Twist v_ref_;

@@ -11,7 +11,7 @@
 //   - injections on the live cell (the live path), and force stops on the live cell with a
 //     force limit the insertion crosses: the peak sensed force after the stop within 10%.
 // The figures are printed ("[ campaign ] ...") and recorded as test properties. Counts scale
-// with SMP_CAMPAIGN_SCALE (default 1; 0.1 in unoptimized builds, the sanitizer CI build).
+// with SMP_CAMPAIGN_SCALE (default 1; 0.03 in unoptimized builds, the sanitizer CI build).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +38,7 @@ double campaign_scale() {
 #ifdef NDEBUG
   return 1.0;
 #else
-  return 0.1;
+  return 0.03;  // Debug + ASan runs a cycle ~40x slower: 300 injections, 30,000 normal cycles
 #endif
 }
 std::int64_t scaled(std::int64_t n) {

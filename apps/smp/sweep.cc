@@ -193,15 +193,10 @@ int sweep(const SweepArgs& a) {
     }
   }
 
-  std::size_t successes = 0, false_goals = 0, errors = 0;
-  std::vector<double> times;
-  for (const TrialResult& r : done) {
-    const bool ok = r.error.empty() && r.summary.result == "success";
-    successes += ok ? 1 : 0;
-    errors += r.error.empty() ? 0 : 1;
-    false_goals += sweep::goal_outcome(r) == sweep::GoalOutcome::kFalsePositive ? 1 : 0;
-    if (ok && r.summary.goal_time_s) times.push_back(*r.summary.goal_time_s);
-  }
+  const sweep::SweepTally t = sweep::tally(done);
+  const std::size_t successes = t.successes, errors = t.errors;
+  const std::size_t false_goals = t.count(sweep::GoalOutcome::kFalsePositive);
+  const std::vector<double>& times = t.goal_times;
   const sweep::Interval ci = sweep::wilson_interval(successes, done.size());
   const std::string time_text =
       times.empty() ? "no insertion"

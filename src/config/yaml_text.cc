@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
 #include <vector>
 
 namespace smp::config {
@@ -128,6 +129,21 @@ std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& f
     d.error({file, 0, 0}, std::string("YAML: ") + e.what());
   }
   return std::nullopt;
+}
+
+std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    d.error({path, 0, 0}, "cannot open the file");
+    return std::nullopt;
+  }
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) break;
+  }
+  return text;
 }
 
 }  // namespace smp::config

@@ -331,15 +331,9 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
 }
 
 WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    WorldLoad r;
-    r.diagnostics.error({path, 0, 0}, "cannot open the file");
-    return r;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return load_world_text(s.str(), path, overrides);
+  WorldLoad r;
+  const auto text = config::read_config_file(path, r.diagnostics);
+  return text ? load_world_text(*text, path, overrides) : r;
 }
 
 }  // namespace smp::sim

@@ -37,19 +37,9 @@ LoadResult load_skill_text(std::string_view text, const std::string& file,
 }
 
 LoadResult load_skill_file(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    LoadResult r;
-    r.diagnostics.error({path, 0, 0}, "cannot open the file");
-    return r;
-  }
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > config::kMaxFileBytes) break;  // parse_yaml reports the size
-  }
-  return load_skill_text(text, path, overrides);
+  LoadResult r;
+  const auto text = config::read_config_file(path, r.diagnostics);
+  return text ? load_skill_text(*text, path, overrides) : r;
 }
 
 }  // namespace smp

@@ -273,15 +273,9 @@ SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
 }
 
 SweepLoad load_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SweepLoad r;
-    r.diagnostics.error({path, 0, 0}, "cannot open the file");
-    return r;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return load_sweep_text(s.str(), path);
+  SweepLoad r;
+  const auto text = config::read_config_file(path, r.diagnostics);
+  return text ? load_sweep_text(*text, path) : r;
 }
 
 }  // namespace smp::sweep

@@ -111,6 +111,20 @@ std::vector<SuccessBin> success_by_parameter(const SweepDefinition& sweep,
   return bins;
 }
 
+SweepTally tally(const std::vector<TrialResult>& results) {
+  SweepTally t;
+  t.trials = results.size();
+  for (const TrialResult& r : results) {
+    const bool ok = succeeded(r);
+    t.successes += ok ? 1 : 0;
+    t.errors += r.error.empty() ? 0 : 1;
+    ++t.outcomes[static_cast<int>(goal_outcome(r))];
+    if (ok && r.summary.goal_time_s) t.goal_times.push_back(*r.summary.goal_time_s);
+    if (r.error.empty()) t.peak_forces.push_back(r.summary.peak_force_n);
+  }
+  return t;
+}
+
 std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results) {
   std::string out = "trial,seed";
   for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
@@ -136,19 +150,12 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
 
 std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
                          const SweepTiming& timing) {
-  std::size_t successes = 0, errors = 0;
-  std::map<GoalOutcome, std::size_t> outcomes;
+  const SweepTally t = tally(results);
   std::map<std::string, std::size_t> final_states;
-  std::vector<double> goal_times, peaks;
-  for (const TrialResult& r : results) {
-    const bool ok = succeeded(r);
-    successes += ok ? 1 : 0;
-    errors += r.error.empty() ? 0 : 1;
-    ++outcomes[goal_outcome(r)];
-    ++final_states[r.error.empty() ? r.summary.final_state : "error"];
-    if (ok && r.summary.goal_time_s) goal_times.push_back(*r.summary.goal_time_s);
-    if (r.error.empty()) peaks.push_back(r.summary.peak_force_n);
-  }
+  for (const TrialResult& r : results) ++final_states[r.error.empty() ? r.summary.final_state : "error"];
+  const std::size_t successes = t.successes, errors = t.errors;
+  const std::vector<double>& goal_times = t.goal_times;
+  const std::vector<double>& peaks = t.peak_forces;
   const std::size_t n = results.size();
   std::string j = "{\n";
   j += fmt::format("  \"sweep\": {},\n  \"file\": {},\n  \"skill\": {},\n  \"world\": {},\n",
@@ -162,8 +169,8 @@ std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialRe
   j += fmt::format(
       "  \"goal_detection\": {{\"true_positives\": {}, \"false_positives\": {}, "
       "\"true_negatives\": {}, \"false_negatives\": {}}},\n",
-      outcomes[GoalOutcome::kTruePositive], outcomes[GoalOutcome::kFalsePositive],
-      outcomes[GoalOutcome::kTrueNegative], outcomes[GoalOutcome::kFalseNegative]);
+      t.count(GoalOutcome::kTruePositive), t.count(GoalOutcome::kFalsePositive),
+      t.count(GoalOutcome::kTrueNegative), t.count(GoalOutcome::kFalseNegative));
   j += "  \"final_states\": {";
   bool first = true;
   for (const auto& [state, count] : final_states) {

@@ -82,7 +82,10 @@ TEST(SweepFile, RequiredKeysAreNamed) {
 }
 
 TEST(SweepFile, TheProjectsSweepsAndExperimentsLoad) {
-  for (const char* path : {"sweeps/dconnector_9pin.yaml", "sweeps/dconnector_25pin.yaml"}) {
+  for (const char* path : {"sweeps/dconnector_9pin.yaml", "sweeps/dconnector_25pin.yaml",
+                           "experiments/twenty_insertions_9pin.yaml", "experiments/twenty_insertions_25pin.yaml",
+                           "experiments/robustness_perpendicular.yaml", "experiments/robustness_axis.yaml",
+                           "experiments/robustness_bias.yaml"}) {
     const SweepLoad l = load_sweep_file(std::string(SMP_SOURCE_DIR) + "/" + path);
     EXPECT_TRUE(l.sweep) << path << "\n" << l.diagnostics.text();
     EXPECT_TRUE(l.diagnostics.all().empty()) << l.diagnostics.text();

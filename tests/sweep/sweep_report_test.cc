@@ -27,7 +27,7 @@ std::vector<TrialResult> results_of(const SweepDefinition& s) {
   for (std::size_t i = 0; i < s.total_trials(); ++i) {
     TrialResult r;
     r.values = sample_trial(s, i);
-    const bool ok = std::abs(r.values.numbers[0]) < 1e-3;
+    const bool ok = std::abs(r.values.numbers[0]) < 1e-3 && i != 5;
     r.summary.result = ok || i == 3 ? "success" : "failure";
     r.summary.final_state = ok || i == 3 ? "mated" : "timed_out";
     r.summary.seated = (ok && i != 3) || i == 5;
@@ -43,7 +43,9 @@ TEST(SweepReport, GoalOutcomesCompareTheDeclaredGoalWithGroundTruth) {
   const SweepDefinition s = definition();
   const auto results = results_of(s);
   EXPECT_EQ(goal_outcome(results[3]), GoalOutcome::kFalsePositive);
-  if (results[5].summary.result == "failure") EXPECT_EQ(goal_outcome(results[5]), GoalOutcome::kFalseNegative);
+  EXPECT_EQ(goal_outcome(results[5]), GoalOutcome::kFalseNegative);
+  EXPECT_EQ(tally(results).count(GoalOutcome::kFalsePositive), 1u);
+  EXPECT_EQ(tally(results).errors, 1u);
   EXPECT_EQ(goal_outcome(results[7]), GoalOutcome::kTrueNegative);  // an error is no goal
 }
 

@@ -18,6 +18,10 @@ inline constexpr int kMaxNesting = 64;
 // Parses `text`; on any problem reports it (with its place) and returns nothing.
 std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& file, Diagnostics& d);
 
+// A configuration file's text, read up to just past kMaxFileBytes (parse_yaml reports a file
+// that is too long); nothing, and "cannot open the file" at `path`, when it cannot be read.
+std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d);
+
 // Where a node starts, 1-based.
 Location at(const std::string& file, const YAML::Node& node);
 

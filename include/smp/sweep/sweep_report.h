@@ -39,6 +39,16 @@ std::vector<SuccessBin> success_by_parameter(const SweepDefinition& sweep,
                                              const std::vector<TrialResult>& results,
                                              std::size_t parameter, std::size_t max_bins = 8);
 
+// The counts and times a sweep reports, over its results.
+struct SweepTally {
+  std::size_t trials = 0, successes = 0, errors = 0;
+  std::size_t outcomes[4] = {0, 0, 0, 0};  // by GoalOutcome
+  std::vector<double> goal_times;          // s, the successful trials' goal times
+  std::vector<double> peak_forces;         // N, the trials that ran
+  std::size_t count(GoalOutcome o) const { return outcomes[static_cast<int>(o)]; }
+};
+SweepTally tally(const std::vector<TrialResult>& results);
+
 struct SweepTiming {
   double wall_time_s = 0.0;
   int jobs = 1;

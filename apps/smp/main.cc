@@ -42,22 +42,17 @@ int main(int argc, char** argv) {
   }
   if (describe->parsed()) return smp::cli::describe(types, markdown);
   if (plot->parsed()) return smp::cli::plot(plot_args);
-  if (run->parsed()) {
+  // A command's unexpected error (not a bad file: those are exit 2 with their place) is one line.
+  const auto guarded = [](const char* name, auto&& command) {
     try {
-      return smp::cli::run(run_args);
+      return command();
     } catch (const std::exception& e) {
-      fmt::print(stderr, "smp run: error: {}\n", e.what());
+      fmt::print(stderr, "smp {}: error: {}\n", name, e.what());
       return 2;
     }
-  }
-  if (sweep->parsed()) {
-    try {
-      return smp::cli::sweep(sweep_args);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "smp sweep: error: {}\n", e.what());
-      return 2;
-    }
-  }
+  };
+  if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
+  if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (validate->parsed()) {
     std::vector<smp::Override> overrides;
     for (const std::string& s : sets) {

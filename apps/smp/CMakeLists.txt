@@ -1,7 +1,7 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc describe.cc plot.cc run.cc sweep.cc validate.cc)
+add_executable(smp_cli main.cc describe.cc plot.cc replay.cc run.cc sweep.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt Threads::Threads)
@@ -34,4 +34,11 @@ if(SMP_BUILD_TESTS)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>
                    ${PROJECT_SOURCE_DIR}/skills/dconnector_9pin.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted)
+endif()
+if(SMP_BUILD_TESTS)
+  add_test(NAME smp_replay_matches_its_run
+           COMMAND ${CMAKE_COMMAND} -DSMP=$<TARGET_FILE:smp_cli>
+                   -DSKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_9pin.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_dconnector_9pin
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_replay.cmake)
 endif()

@@ -1,5 +1,6 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
-// trials of one, with sampled parameters), `smp validate` (skill files), `smp plot` (the
+// trials of one, with sampled parameters), `smp replay` (a run's cycle again on its recorded
+// sensing), `smp validate` (skill files), `smp plot` (the
 // paper's figures from a trace), `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
@@ -7,6 +8,7 @@
 
 #include "describe.h"
 #include "plot.h"
+#include "replay.h"
 #include "run.h"
 #include "sweep.h"
 #include "validate.h"
@@ -32,6 +34,9 @@ int main(int argc, char** argv) {
   smp::cli::SweepArgs sweep_args;
   CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
 
+  smp::cli::ReplayArgs replay_args;
+  CLI::App* replay = smp::cli::add_replay(app, replay_args);
+
   smp::cli::PlotArgs plot_args;
   CLI::App* plot = smp::cli::add_plot(app, plot_args);
 
@@ -52,6 +57,7 @@ int main(int argc, char** argv) {
     }
   };
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
+  if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (validate->parsed()) {
     std::vector<smp::Override> overrides;

@@ -4,6 +4,16 @@
 
 namespace smp {
 
+const char* phase_name(CyclePhase phase) noexcept {
+  switch (phase) {
+    case CyclePhase::kSettling: return "settling";
+    case CyclePhase::kRunning: return "running";
+    case CyclePhase::kFinished: return "finished";
+    case CyclePhase::kFaulted: return "faulted";
+  }
+  return "?";
+}
+
 ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill,
                            double max_settle, const SupervisorLimits& limits)
     : robot_(robot),

@@ -4,14 +4,12 @@
 #include <stdlib.h>    // mkdtemp (POSIX)
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -20,35 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFreeCorrelation = kPi * kPi / 8;  // in-phase sines (section 4)
 constexpr double kMm = 1e3;                         // m -> mm
 constexpr double kDeg = 180.0 / kPi;                // rad -> deg
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      cells.push_back(line.substr(start));
-      return cells;
-    }
-    cells.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-[[noreturn]] void malformed(const std::string& name, std::size_t line, const std::string& what) {
-  throw std::runtime_error(fmt::format("{}:{}: {}", name, line, what));
-}
 
 // ---- figure helpers ------------------------------------------------------------------------
 
@@ -257,100 +230,6 @@ std::string correlation_plot(const Context& c, double x0, double x1) {
 
 }  // namespace
 
-// ---- the trace reader ----------------------------------------------------------------------
-
-int Trace::index(std::string_view name) const noexcept {
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (columns[i] == name) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-const std::vector<double>& Trace::column(std::string_view name) const {
-  const int i = index(name);
-  if (i < 0) throw std::runtime_error(fmt::format("{}: no column '{}'", path, name));
-  return values[static_cast<std::size_t>(i)];
-}
-
-Trace parse_trace(std::string_view text, const std::string& name) {
-  Trace trace;
-  trace.path = name;
-  std::size_t line_no = 0, pos = 0;
-  std::size_t t_col = 0, state_col = 1;  // where `t` and `state` are (after `seq` if present)
-  bool have_header = false;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (!have_header && line.starts_with('#')) {  // the rerun header (docs/trace.md)
-      line.remove_prefix(line.starts_with("# ") ? 2 : 1);
-      trace.header.emplace_back(line);
-      continue;
-    }
-    if (!have_header) {
-      const auto cells = split(line);
-      const bool seq = !cells.empty() && trim(cells[0]) == "seq";  // the ring's trace
-      t_col = seq ? 1 : 0;
-      state_col = t_col + 1;
-      if (cells.size() < state_col + 1 || trim(cells[t_col]) != "t" ||
-          trim(cells[state_col]) != "state") {
-        malformed(name, line_no,
-                  "not a trace: the header must begin with 'seq,t,state' or 't,state'");
-      }
-      for (const std::string_view c : cells) {
-        const std::string column(trim(c));
-        if (column.empty())
-          malformed(name, line_no, fmt::format("column {} has no name", trace.columns.size() + 1));
-        if (trace.index(column) >= 0)
-          malformed(name, line_no, fmt::format("column '{}' appears twice", column));
-        trace.columns.push_back(column);
-      }
-      trace.values.resize(trace.columns.size());
-      have_header = true;
-      continue;
-    }
-    if (trim(line).empty()) continue;  // a blank line (e.g. at the end)
-    const auto cells = split(line);
-    if (cells.size() != trace.columns.size()) {
-      malformed(name, line_no,
-                fmt::format("{} cells, the header has {}", cells.size(), trace.columns.size()));
-    }
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::string_view cell = trim(cells[i]);
-      if (i == state_col) {
-        if (cell.empty()) malformed(name, line_no, "empty state");
-        trace.states.emplace_back(cell);
-        trace.values[i].push_back(kNaN);
-        continue;
-      }
-      double v = kNaN;
-      if (!cell.empty()) {
-        const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-        if (ec != std::errc() || ptr != cell.data() + cell.size()) {
-          malformed(name, line_no,
-                    fmt::format("column '{}': '{}' is not a number", trace.columns[i], cell));
-        }
-      } else if (i == t_col) {
-        malformed(name, line_no, "empty time t");
-      }
-      trace.values[i].push_back(v);
-    }
-  }
-  if (!have_header) throw std::runtime_error(name + ": empty file (no header)");
-  return trace;
-}
-
-Trace read_trace(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the trace");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": cannot read the trace");
-  return parse_trace(text.str(), path);
-}
 
 // ---- the figures ---------------------------------------------------------------------------
 

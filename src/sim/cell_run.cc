@@ -25,7 +25,7 @@ CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
     : cell_(checked(world, skill)),
       sensing_(skill.sensing),
       skill_(std::move(skill)),
-      cycle_(cell_, sensing_, skill_, 2.0, world.supervisor) {}
+      cycle_(cell_, sensing_, skill_, kDefaultMaxSettle, world.supervisor) {}
 
 RunSummary CellRun::run(double max_time, const Observer& observe,
                         const volatile std::sig_atomic_t* stop) {

@@ -43,6 +43,7 @@ SkillMachine::SkillMachine(SkillDefinition def) : def_(std::move(def)) {
   }
   bumpless_decay_ = def_.bumpless_time > 0 ? std::exp(-def_.control_period / def_.bumpless_time) : 0.0;
   records_.reserve(kTransitionCapacity);
+  raised_.resize(instances_.size());
 }
 
 void SkillMachine::start() noexcept {
@@ -51,6 +52,7 @@ void SkillMachine::start() noexcept {
   v_cmd_ = v_ref_ = reference_terms_ = bumpless_ = Twist::Zero();
   records_.clear();
   dropped_ = 0;
+  clear_raised();
   enter(def_.initial);
 }
 
@@ -66,12 +68,27 @@ void SkillMachine::enter(std::size_t state) noexcept {
 
 void SkillMachine::step_mask(Mask m) noexcept {
   for (std::size_t i : order_) {
-    if (m & (Mask{1} << i)) instances_[i]->step(bus_);
+    const Mask bit = Mask{1} << i;
+    if (!(m & bit)) continue;
+    instances_[i]->step(bus_);
+    const EventSet events = instances_[i]->output().events;
+    if (!events.empty()) {
+      raised_[i].insert_all(events);
+      raised_mask_ |= bit;
+    }
   }
   last_stepped_ = m;
 }
 
+void SkillMachine::clear_raised() noexcept {
+  for (std::size_t i = 0; raised_mask_ != 0 && i < raised_.size(); ++i) {
+    if (raised_mask_ & (Mask{1} << i)) raised_[i].clear();
+  }
+  raised_mask_ = 0;
+}
+
 void SkillMachine::step() noexcept {
+  clear_raised();
   if (finished()) {
     v_cmd_ = v_ref_ = Twist::Zero();
     bus_.v_cmd_prev = bus_.v_ref_prev = Twist::Zero();

@@ -5,20 +5,35 @@
 
 #include <cmath>
 #include <csignal>
+#include <limits>
 #include <stdexcept>
 
 namespace smp {
 namespace {
 
+constexpr const char* kAxes[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+constexpr const char* kWrenchAxes[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+
 std::string header_line(const std::vector<std::pair<std::string, const double*>>& columns) {
-  std::string h = "seq,t,state";
-  for (const char* group : {"cmd", "ref"}) {
-    for (const char* axis : {"vx", "vy", "vz", "wx", "wy", "wz"})
-      h += fmt::format(",{}_{}", group, axis);
+  std::string h = "seq,t,state,phase,events,supervisor";
+  for (const char* group : {"cmd", "ref", "out"}) {
+    for (const char* axis : kAxes) h += fmt::format(",{}_{}", group, axis);
   }
-  h += ",fx,fy,fz,tx,ty,tz,x,y,z";
+  for (const char* axis : kWrenchAxes) h += fmt::format(",{}", axis);
+  h += ",x,y,z";
   for (const auto& [name, _] : columns) h += "," + name;
-  return h + "\n";
+  h += ",robot.t,robot.qw,robot.qx,robot.qy,robot.qz";
+  for (const char* axis : kAxes) h += fmt::format(",robot.{}", axis);
+  for (const char* axis : kWrenchAxes) h += fmt::format(",robot.{}", axis);
+  return h + ",robot.stamp,robot.seq\n";
+}
+
+// A double as the shortest text that reads back to the same bits (NaN: an empty cell).
+void put(std::back_insert_iterator<std::string> to, double v) {
+  if (std::isnan(v))
+    *to = ',';
+  else
+    fmt::format_to(to, ",{}", v);
 }
 
 }  // namespace
@@ -36,6 +51,7 @@ TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
   }
   for (const auto& [_, value] : columns) columns_.push_back(value);
   for (const StateDef& s : skill.definition().states) state_names_.push_back(s.name);
+  for (const InstanceDef& i : skill.definition().instances) instance_names_.push_back(i.name);
   file_ = std::fopen(path.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write the trace " + path);
   std::setvbuf(file_, nullptr, _IONBF, 0);  // each flush is one write of whole rows
@@ -49,20 +65,47 @@ TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
 TraceRecorder::~TraceRecorder() { stop(); }
 
 void TraceRecorder::record(const ControlCycle& cycle) noexcept {
-  if (stopped_ || cycle.phase() == CyclePhase::kSettling) return;
+  if (stopped_) return;
   const SkillMachine& skill = cycle.skill();
   const Signals& bus = skill.bus();
+  const bool settling = cycle.phase() == CyclePhase::kSettling;
   TraceRecord r;
   r.seq = seq_++;
-  r.t = bus.t;
+  r.t = settling ? std::numeric_limits<double>::quiet_NaN() : bus.t;
   r.state = static_cast<std::uint32_t>(skill.state());
   r.columns = static_cast<std::uint32_t>(columns_.size());
+  r.phase = static_cast<std::uint8_t>(cycle.phase());
+  r.fault = static_cast<std::uint8_t>(cycle.supervisor().fault().kind);
+  r.holding = cycle.supervisor().holding();
+  if (!settling) {
+    for (std::uint64_t m = skill.raised_instances(); m != 0; m &= m - 1) {
+      const auto i = static_cast<std::size_t>(__builtin_ctzll(m));
+      if (r.event_count == TraceRecord::kMaxEvents) {
+        r.events_overflow = true;
+        break;
+      }
+      r.event_instance[r.event_count] = static_cast<std::uint16_t>(i);
+      r.event_bits[r.event_count++] = skill.raised(i).bits();
+    }
+  }
+  const RobotState& read = cycle.robot_state();
   for (int i = 0; i < 6; ++i) {
     r.v_cmd[i] = skill.commanded().vector[i];
     r.v_ref[i] = skill.reference().vector[i];
+    r.v_out[i] = cycle.written().vector[i];
     r.wrench[i] = bus.wrench.vector[i];
+    r.twist[i] = read.twist.vector[i];
+    r.raw[i] = read.wrench.wrench.vector[i];
   }
-  for (int i = 0; i < 3; ++i) r.position[i] = bus.task_T_tool.position[i];
+  for (int i = 0; i < 3; ++i) r.position[i] = read.task_T_tool.position[i];
+  const Quat& q = read.task_T_tool.orientation;
+  r.orientation[0] = q.w();
+  r.orientation[1] = q.x();
+  r.orientation[2] = q.y();
+  r.orientation[3] = q.z();
+  r.robot_t = read.t;
+  r.stamp = read.wrench.stamp;
+  r.sample_seq = read.wrench.seq;
   for (std::size_t i = 0; i < columns_.size(); ++i) r.extra[i] = *columns_[i];
   ring_.try_push(r);
 }
@@ -78,18 +121,35 @@ void TraceRecorder::stop() noexcept {
 
 void TraceRecorder::format(const TraceRecord& r, std::string& out) const {
   auto to = std::back_inserter(out);
-  fmt::format_to(to, "{},{:.6f},{}", r.seq, r.t, state_names_[r.state]);
-  for (const double* v : {r.v_cmd, r.v_ref, r.wrench}) {
-    for (int i = 0; i < 6; ++i) fmt::format_to(to, ",{:.9g}", v[i]);
+  const auto phase = static_cast<CyclePhase>(r.phase);
+  const bool settling = phase == CyclePhase::kSettling;
+  fmt::format_to(to, "{},", r.seq);
+  if (!settling) fmt::format_to(to, "{:.6f}", r.t);
+  fmt::format_to(to, ",{},{},", settling ? "" : state_names_[r.state], phase_name(phase));
+  for (std::uint8_t k = 0; k < r.event_count; ++k) {
+    for (unsigned e = 0; e < static_cast<unsigned>(Event::kCount); ++e) {
+      if ((r.event_bits[k] >> e) & 1u) {
+        if (out.back() != ',') out.push_back(' ');
+        fmt::format_to(to, "{}.{}", instance_names_[r.event_instance[k]],
+                       event_name(static_cast<Event>(e)));
+      }
+    }
   }
-  for (int i = 0; i < 3; ++i) fmt::format_to(to, ",{:.9g}", r.position[i]);
-  for (std::uint32_t i = 0; i < r.columns; ++i) {
-    if (std::isnan(r.extra[i]))
-      out.push_back(',');
-    else
-      fmt::format_to(to, ",{:.9g}", r.extra[i]);
+  if (r.events_overflow) out += " ...";
+  const auto fault = static_cast<FaultKind>(r.fault);
+  fmt::format_to(to, ",{}",
+                 fault != FaultKind::kNone ? fault_name(fault) : (r.holding ? "hold" : "ok"));
+  for (const double* v : {r.v_cmd, r.v_ref, r.v_out, r.wrench}) {
+    for (int i = 0; i < 6; ++i) put(to, v[i]);
   }
-  out.push_back('\n');
+  for (int i = 0; i < 3; ++i) put(to, r.position[i]);
+  for (std::uint32_t i = 0; i < r.columns; ++i) put(to, r.extra[i]);
+  put(to, r.robot_t);
+  for (int i = 0; i < 4; ++i) put(to, r.orientation[i]);
+  for (int i = 0; i < 6; ++i) put(to, r.twist[i]);
+  for (int i = 0; i < 6; ++i) put(to, r.raw[i]);
+  put(to, r.stamp);
+  fmt::format_to(to, ",{}\n", r.sample_seq);
 }
 
 // Pops every record, formats it, and writes the rows in one write per flush: when

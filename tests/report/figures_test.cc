@@ -12,7 +12,7 @@
 
 #include "smp/control/lockstep.h"
 #include "smp/skill/loader.h"
-#include "smp/trace/trace_writer.h"
+#include "smp/trace/trace_recorder.h"
 #include "support/scripted_cell.h"
 
 namespace smp {
@@ -31,7 +31,7 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// The D-connector skill on the scripted cell, traced like tests/trace/trace_writer_test.cc.
+// The D-connector skill on the scripted cell, traced as smp run traces.
 fs::path scripted_trace(const fs::path& dir, bool goal_detection) {
   std::vector<Override> overrides;
   if (!goal_detection) overrides.push_back({"goal_detection", "false"});
@@ -45,11 +45,12 @@ fs::path scripted_trace(const fs::path& dir, bool goal_detection) {
   ControlCycle cycle(robot, sensing, skill);
   const fs::path path = dir / (goal_detection ? "trace.csv" : "trace_no_goal.csv");
   double depth = 0;
-  TraceWriter trace(path.string(), skill, {{"truth.depth", &depth}});
+  TraceRecorder trace(path.string(), skill, {{"truth.depth", &depth}});
   run_lockstep(cycle, robot, 60.0, [&](const ControlCycle& c) {
     depth = -robot.cell.p.z();
-    trace.write(c);
+    trace.record(c);
   });
+  trace.stop();
   return path;
 }
 
@@ -210,12 +211,37 @@ TEST(TraceReader, ReadsTheRecordersSeqColumnAndKeepsTheRerunHeader) {
   expect_error("seq,t,state\n# late\n", "run.csv:2:");  // a comment after the header is a row
 }
 
-TEST(TraceReader, ReadsBackTheWritersTrace) {
+// Settling rows (empty t and state) are skipped unless asked for; text columns stay strings.
+TEST(TraceReader, SettlingRowsAndTextColumns) {
+  const std::string text =
+      "seq,t,state,phase,events,supervisor,fx\n"
+      "0,,,settling,,ok,0.25\n"
+      "1,0.000000,a,running,e.contact e.limit,hold,1e-05\n";
+  const Trace skill = parse_trace(text, "run.csv");
+  ASSERT_EQ(skill.rows(), 1u);
+  EXPECT_EQ(skill.text_column("events")[0], "e.contact e.limit");
+  EXPECT_EQ(skill.text_column("supervisor")[0], "hold");
+  EXPECT_EQ(skill.column("fx")[0], 1e-05);
+  EXPECT_TRUE(std::isnan(skill.column("events")[0]));
+  const Trace all = parse_trace(text, "run.csv", TraceRows::kAll);
+  ASSERT_EQ(all.rows(), 2u);
+  EXPECT_EQ(all.states[0], "");
+  EXPECT_TRUE(std::isnan(all.column("t")[0]));
+  EXPECT_EQ(all.text_column("phase"), (std::vector<std::string>{"settling", "running"}));
+  EXPECT_THROW(all.text_column("fx"), std::runtime_error);
+  expect_error("seq,t,state,phase\n0,,,running\n", "run.csv:2: empty time");
+}
+
+TEST(TraceReader, ReadsBackTheRecordersTraceWithoutTheSettlingRows) {
   TempDir dir("read");
   const Trace t = read_trace(scripted_trace(dir.path, true).string());
   ASSERT_GT(t.rows(), 0u);
-  EXPECT_EQ(t.columns[0], "t");
-  EXPECT_EQ(t.columns.back(), "truth.depth");
+  EXPECT_EQ(t.columns[0], "seq");
+  EXPECT_EQ(t.columns.back(), "robot.seq");
+  EXPECT_TRUE(t.has("truth.depth"));
+  for (const std::string& phase : t.text_column("phase")) EXPECT_NE(phase, "settling");
+  EXPECT_GT(t.column("seq").front(), 0.0);  // the settling rows came first
+  EXPECT_EQ(read_trace((dir.path / "trace.csv").string(), TraceRows::kAll).column("seq").front(), 0.0);
   const auto& corr = t.column("mated.value");
   EXPECT_TRUE(std::isnan(corr.front()));  // none before its first full period
   EXPECT_TRUE(std::isfinite(corr.back()));

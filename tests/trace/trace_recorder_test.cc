@@ -5,13 +5,13 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "smp/control/lockstep.h"
 #include "smp/report/figures.h"
-#include "smp/trace/trace_writer.h"
 #include "support/alloc_counter.h"
 #include "support/scripted_run.h"
 
@@ -31,64 +31,112 @@ std::vector<std::string> lines(const fs::path& path) {
   return out;
 }
 
-// The same scripted run written by the synchronous TraceWriter and through the ring: after the
-// recorder's comment lines, every line is the writer's with `seq,` in front, seq counting 0, 1,
-// 2, ... and read_trace reads both to the same values column by column.
-TEST(TraceRecorder, WritesTheSynchronousWritersRowsWithASeqColumnAndLosesNone) {
+// What one cycle showed the observer, kept to compare with what the trace reads back.
+struct Seen {
+  CyclePhase phase;
+  std::string state;
+  double t;
+  RobotState read;
+  Twist cmd, ref, out;
+  Wrench wrench;
+  std::string events;
+};
+
+void expect_bits(double recorded, double seen, const std::string& what) {
+  if (std::isnan(seen))
+    EXPECT_TRUE(std::isnan(recorded)) << what;
+  else
+    EXPECT_EQ(std::memcmp(&recorded, &seen, sizeof seen), 0) << what << ": " << recorded << " vs " << seen;
+}
+
+// Every cycle of a scripted run, settling included, is one row, seq counting 0, 1, 2, ..., and
+// every number reads back to the same bits: the phase, the state, the events that were raised,
+// the skill's commands, what was written, the conditioned wrench and what the robot returned.
+TEST(TraceRecorder, EveryCycleIsARowThatReadsBackBitForBit) {
   test::ScriptedRun run;
   auto& [definition, sensing, skill, robot, cycle] = run;
-  const fs::path old_path = temp("writer.csv"), new_path = temp("recorder.csv");
+  const fs::path path = temp("recorder.csv");
   double depth = 0;  // m
-  std::uint64_t records = 0, dropped = 0;
+  std::vector<Seen> seen;
+  std::uint64_t records = 0;
   {
-    TraceWriter writer(old_path.string(), skill, {{"truth.depth", &depth}});
     TraceRecorder::Options options;
-    options.capacity =
-        65536;  // the whole run (60 s at most at 1 kHz): no drop however slow the writer
+    options.capacity = 65536;  // the whole run (60 s at most at 1 kHz): no drop however slow the writer
     options.header = {"smp-trace: 1", "seed: 7"};
-    TraceRecorder recorder(new_path.string(), skill, {{"truth.depth", &depth}}, options);
+    TraceRecorder recorder(path.string(), skill, {{"truth.depth", &depth}}, options);
+    std::size_t transitions = 0;
     run_lockstep(cycle, robot, 60.0, [&](const ControlCycle& c) {
       depth = -robot.cell.p.z();
-      writer.write(c);
       recorder.record(c);
+      const bool settling = c.phase() == CyclePhase::kSettling;
+      std::string events;
+      for (; transitions < c.skill().transitions().size(); ++transitions) {
+        const TransitionRecord& t = c.skill().transitions()[transitions];
+        events = definition.instances[t.instance].name + "." + std::string(event_name(t.event));
+      }
+      seen.push_back({c.phase(), settling ? "" : definition.states[c.skill().state()].name,
+                      settling ? std::nan("") : c.skill().bus().t, c.robot_state(),
+                      c.skill().commanded(), c.skill().reference(), c.written(),
+                      c.skill().bus().wrench, events});
     });
     recorder.stop();
     records = recorder.records();
-    dropped = recorder.dropped();
     EXPECT_EQ(recorder.written(), records);
+    EXPECT_EQ(recorder.dropped(), 0u);
     EXPECT_FALSE(recorder.write_failed());
   }
-  const auto old_lines = lines(old_path), new_lines = lines(new_path);
-  ASSERT_EQ(new_lines.size(), old_lines.size() + 2);
-  EXPECT_EQ(new_lines[0], "# smp-trace: 1");
-  EXPECT_EQ(new_lines[1], "# seed: 7");
-  EXPECT_EQ(new_lines[2], "seq," + old_lines[0]);
-  for (std::size_t i = 1; i < old_lines.size(); ++i)
-    ASSERT_EQ(new_lines[i + 2], fmt::format("{},{}", i - 1, old_lines[i])) << "row " << i;
-  EXPECT_EQ(records, old_lines.size() - 1);
-  EXPECT_GT(records, 1000u);
-  EXPECT_EQ(dropped, 0u);
-
-  const Trace a = read_trace(old_path.string()), b = read_trace(new_path.string());
-  EXPECT_EQ(b.header, (std::vector<std::string>{"smp-trace: 1", "seed: 7"}));
-  ASSERT_EQ(b.columns.size(), a.columns.size() + 1);
-  EXPECT_EQ(b.columns[0], "seq");
-  EXPECT_EQ(b.states, a.states);
-  for (std::size_t c = 0; c < a.columns.size(); ++c) {
-    if (a.columns[c] == "state") continue;
-    const auto& x = a.values[c];
-    const auto& y = b.column(a.columns[c]);
-    ASSERT_EQ(x.size(), y.size());
-    for (std::size_t r = 0; r < x.size(); ++r) {
-      if (std::isnan(x[r]))
-        ASSERT_TRUE(std::isnan(y[r])) << a.columns[c] << " row " << r;
-      else
-        ASSERT_EQ(x[r], y[r]) << a.columns[c] << " row " << r;
+  const Trace t = read_trace(path.string(), TraceRows::kAll);
+  EXPECT_EQ(t.header, (std::vector<std::string>{"smp-trace: 1", "seed: 7"}));
+  const std::vector<std::string> first{"seq", "t", "state", "phase", "events", "supervisor",
+                                       "cmd_vx", "cmd_vy", "cmd_vz", "cmd_wx", "cmd_wy", "cmd_wz",
+                                       "ref_vx"};
+  ASSERT_GT(t.columns.size(), first.size());
+  EXPECT_EQ(std::vector<std::string>(t.columns.begin(), t.columns.begin() + 13), first);
+  EXPECT_EQ(t.columns.back(), "robot.seq");
+  ASSERT_EQ(t.rows(), seen.size());
+  EXPECT_EQ(records, seen.size());
+  std::size_t settling = 0, with_events = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const Seen& s = seen[r];
+    const std::string at = fmt::format("row {}", r);
+    ASSERT_EQ(t.column("seq")[r], static_cast<double>(r));
+    EXPECT_EQ(t.text_column("phase")[r], phase_name(s.phase)) << at;
+    EXPECT_EQ(t.states[r], s.state) << at;
+    EXPECT_EQ(t.text_column("supervisor")[r], "ok") << at;
+    if (s.phase == CyclePhase::kSettling) {
+      ++settling;
+      EXPECT_TRUE(std::isnan(t.column("t")[r])) << at;
+    } else {
+      EXPECT_NEAR(t.column("t")[r], s.t, 1e-9) << at;
     }
+    // The event that fired a transition is in its row's events.
+    if (!s.events.empty()) {
+      ++with_events;
+      EXPECT_NE(t.text_column("events")[r].find(s.events), std::string::npos)
+          << at << ": '" << t.text_column("events")[r] << "' lacks " << s.events;
+    }
+    const char* axes[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    const char* wrench[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+    for (int i = 0; i < 6; ++i) {
+      expect_bits(t.column(fmt::format("cmd_{}", axes[i]))[r], s.cmd.vector[i], at);
+      expect_bits(t.column(fmt::format("ref_{}", axes[i]))[r], s.ref.vector[i], at);
+      expect_bits(t.column(fmt::format("out_{}", axes[i]))[r], s.out.vector[i], at);
+      expect_bits(t.column(wrench[i])[r], s.wrench.vector[i], at);
+      expect_bits(t.column(fmt::format("robot.{}", axes[i]))[r], s.read.twist.vector[i], at);
+      expect_bits(t.column(fmt::format("robot.{}", wrench[i]))[r], s.read.wrench.wrench.vector[i], at);
+    }
+    expect_bits(t.column("x")[r], s.read.task_T_tool.position.x(), at);
+    expect_bits(t.column("robot.qw")[r], s.read.task_T_tool.orientation.w(), at);
+    expect_bits(t.column("robot.qz")[r], s.read.task_T_tool.orientation.z(), at);
+    expect_bits(t.column("robot.t")[r], s.read.t, at);
+    expect_bits(t.column("robot.stamp")[r], s.read.wrench.stamp, at);
+    EXPECT_EQ(t.column("robot.seq")[r], static_cast<double>(s.read.wrench.seq)) << at;
+    if (::testing::Test::HasFailure()) break;
   }
-  for (std::size_t r = 0; r < b.rows(); ++r) ASSERT_EQ(b.column("seq")[r], static_cast<double>(r));
-  fs::remove(old_path);
-  fs::remove(new_path);
+  EXPECT_GT(settling, 10u);   // the tare's window
+  EXPECT_GE(with_events, 3u);  // find_edge -> lift_clear -> insert -> mated
+  EXPECT_EQ(read_trace(path.string()).rows(), seen.size() - settling);  // the skill's rows
+  fs::remove(path);
 }
 
 // The cycle side of the trace touches no heap: a thousand records of a running skill.

@@ -22,13 +22,17 @@ enum class CyclePhase {
   kFinished,  // the skill reached a final state
   kFaulted,   // the supervisor stopped the robot (supervisor().fault() says why)
 };
+const char* phase_name(CyclePhase phase) noexcept;  // "settling", ...; static storage
+
+// s: how long a cycle holds still for the tare before it starts the skill anyway.
+inline constexpr double kDefaultMaxSettle = 2.0;
 
 class ControlCycle {
  public:
   // All three outlive the cycle. max_settle: s, how long the tare may take before the skill
   // starts anyway (its bias then stays unknown; `tared` in the trace says so). limits: the
   // supervisor's (@throw std::invalid_argument if one is bad).
-  ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle = 2.0,
+  ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle = kDefaultMaxSettle,
                const SupervisorLimits& limits = SupervisorLimits());
 
   void step() noexcept;

@@ -33,6 +33,7 @@ class EventSet {
     for (Event e : events) insert(e);
   }
   constexpr void insert(Event e) noexcept { bits_ |= bit(e); }
+  constexpr void insert_all(EventSet other) noexcept { bits_ |= other.bits_; }
   constexpr bool contains(Event e) const noexcept { return (bits_ & bit(e)) != 0; }
   constexpr bool empty() const noexcept { return bits_ == 0; }
   constexpr void clear() noexcept { bits_ = 0; }

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's figures from a run's trace (the CSV TraceRecorder or TraceWriter writes), drawn with
+// The paper's figures from a run's trace (the CSV TraceRecorder writes), drawn with
 // gnuplot as PNG:
 //   fig5a_velocity_commands.png  v_cmd over the run (mm/s and deg/s), the skill states marked
 //   fig5b_correlation.png        the correlation value, the goal threshold and pi^2/8
@@ -14,34 +14,9 @@
 #include <vector>
 
 #include "smp/report/gnuplot.h"
+#include "smp/trace/trace_reader.h"
 
 namespace smp {
-
-// A trace read back: every column by its header name. Numeric columns hold NaN for empty cells
-// (a sensing output before its first value); the `state` column is kept as strings.
-struct Trace {
-  std::string path;                         // where it was read from (for messages)
-  std::vector<std::string> columns;         // header names, file order
-  std::vector<std::vector<double>> values;  // values[i] is column i (NaN throughout for `state`)
-  std::vector<std::string> states;          // the `state` column, one per row
-  std::vector<std::string> header;  // the `# ` comment lines before the header, without "# "
-
-  std::size_t rows() const noexcept { return states.size(); }
-  // Index of a column, or -1 when the trace has none of that name.
-  int index(std::string_view name) const noexcept;
-  bool has(std::string_view name) const noexcept { return index(name) >= 0; }
-  // @throw std::runtime_error naming the trace when there is no such column.
-  const std::vector<double>& column(std::string_view name) const;
-};
-
-// Reads a trace (docs/trace.md). Lines starting with `#` before the header are kept in
-// Trace::header. The header must start with `seq,t,state` (TraceRecorder) or `t,state`
-// (TraceWriter); every row must have as many cells as the header and every cell but `state`
-// must be a number or empty (`t` may not be empty).
-// @throw std::runtime_error "FILE:LINE: message" on malformed input, "FILE: ..." if unreadable.
-Trace read_trace(const std::string& path);
-// The same from text in memory; `name` stands for the file in messages.
-Trace parse_trace(std::string_view text, const std::string& name = "<trace>");
 
 struct FigureOptions {
   std::string correlation;          // the correlation column; empty: auto (see correlation_column)

@@ -52,6 +52,11 @@ class SkillMachine {
   bool finished() const noexcept { return def_.states[state_].final; }
   bool succeeded() const noexcept { return finished() && def_.states[state_].success; }
   std::span<const TransitionRecord> transitions() const noexcept { return records_; }
+  // The events instance i raised in the last step() (every pass of it, so an event that fired a
+  // transition is there too); empty for an instance that did not step. raised_instances() has
+  // bit i set when instance i raised any.
+  EventSet raised(std::size_t i) const noexcept { return raised_[i]; }
+  std::uint64_t raised_instances() const noexcept { return raised_mask_; }
   std::size_t transitions_dropped() const noexcept { return dropped_; }  // past the capacity
 
   const SkillDefinition& definition() const noexcept { return def_; }
@@ -70,6 +75,7 @@ class SkillMachine {
   };
   void enter(std::size_t state) noexcept;
   void step_mask(Mask m) noexcept;
+  void clear_raised() noexcept;
 
   SkillDefinition def_;
   Signals bus_;
@@ -82,6 +88,8 @@ class SkillMachine {
   std::size_t state_ = 0;
   Mask active_ = 0;
   Mask last_stepped_ = 0;                       // instances that stepped last in the last cycle
+  std::vector<EventSet> raised_;                // per instance: raised in the last step()
+  Mask raised_mask_ = 0;                        // instances with a nonempty raised_
   Twist v_cmd_, v_ref_;
   Twist reference_terms_;                       // last cycle's sum of reference outputs
   Twist bumpless_;                              // decaying offset after an accommodation switch

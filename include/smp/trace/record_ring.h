@@ -10,18 +10,35 @@
 
 namespace smp {
 
-// One control cycle as the trace records it: fixed-size, no pointers, no strings.
+// One control cycle as the trace records it: fixed-size, no pointers, no strings. What the
+// cycle read from the robot is recorded whole, so that the run can be replayed (trace/replay.h).
 struct TraceRecord {
   static constexpr std::size_t kMaxColumns = 32;  // sensing outputs + caller's (truth) columns
+  static constexpr std::size_t kMaxEvents = 8;    // instances raising events in one cycle
 
   std::uint64_t seq = 0;           // 0, 1, 2, ... one per record, dropped ones included
-  double t = 0.0;                  // s, skill time
+  double t = 0.0;                  // s, skill time (NaN while settling)
   std::uint32_t state = 0;         // the skill state's index (SkillDefinition::states)
   std::uint32_t columns = 0;       // how many of `extra` are used
+  std::uint8_t phase = 0;          // CyclePhase
+  std::uint8_t fault = 0;          // FaultKind: the supervisor's latched fault (0: none)
+  bool holding = false;            // the supervisor holds still on stale data
+  std::uint8_t event_count = 0;    // instances in event_instance/event_bits
+  bool events_overflow = false;    // more instances raised events than kMaxEvents
+  std::uint16_t event_instance[kMaxEvents] = {};  // the instance that raised ...
+  std::uint32_t event_bits[kMaxEvents] = {};      // ... these events (EventSet::bits)
   double v_cmd[6] = {};            // m/s, rad/s, tool frame: the skill's commanded twist
   double v_ref[6] = {};            // m/s, rad/s, tool frame: after accommodation
+  double v_out[6] = {};            // m/s, rad/s, tool frame: written to the robot (supervised)
   double wrench[6] = {};           // N, N m, tool frame: the conditioned wrench
-  double position[3] = {};         // m, task frame: the tool's position
+  double position[3] = {};         // m, task frame: the tool's position (as read)
+  // What RobotIo::read returned this cycle (with position, the whole RobotState):
+  double robot_t = 0.0;            // s, robot clock
+  double orientation[4] = {};      // task_T_tool's quaternion w, x, y, z
+  double twist[6] = {};            // m/s, rad/s, tool frame: measured
+  double raw[6] = {};              // N, N m, tool frame: the sensor's raw wrench
+  double stamp = 0.0;              // s, robot clock: when the sensor took it
+  std::uint64_t sample_seq = 0;    // the sensor's sample counter
   double extra[kMaxColumns] = {};  // the sensing outputs, then the caller's columns (NaN: empty)
 };
 static_assert(std::is_trivially_copyable_v<TraceRecord>);

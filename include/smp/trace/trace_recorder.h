@@ -2,7 +2,7 @@
 // The run's trace through a ring: the cycle side, record(), copies the cycle's values into a
 // TraceRecord and pushes it into a preallocated RecordRing (noexcept, no allocation, lock, I/O
 // or formatting); a writer thread started here drains the ring and writes the CSV rows
-// (docs/trace.md): `seq` first, then the columns of TraceWriter. The writer flushes whole rows
+// (docs/trace.md), one per cycle with `seq` first. The writer flushes whole rows
 // at least every flush_period or flush_records records, so a run killed outright leaves a trace
 // that reads back complete up to its last flush. Records the ring had no room for are dropped,
 // counted (dropped()), and visible as a gap in `seq`.
@@ -42,8 +42,8 @@ class TraceRecorder {
   TraceRecorder(const TraceRecorder&) = delete;
   TraceRecorder& operator=(const TraceRecorder&) = delete;
 
-  // The cycle's thread: one record per cycle (settling cycles are not recorded); after stop()
-  // nothing more is recorded. No allocation, lock, I/O or exception.
+  // The cycle's thread: one record per cycle, settling cycles included; after stop() nothing
+  // more is recorded. No allocation, lock, I/O or exception.
   void record(const ControlCycle& cycle) noexcept;
 
   // The cycle's thread: drains the ring, writes and flushes every row, closes the file, joins
@@ -62,6 +62,7 @@ class TraceRecorder {
   std::FILE* file_ = nullptr;
   std::vector<const double*> columns_;  // sensing outputs, then extra (the cycle's thread)
   std::vector<std::string> state_names_;
+  std::vector<std::string> instance_names_;
   Options options_;
   RecordRing ring_;
   std::uint64_t seq_ = 0;

@@ -1,0 +1,180 @@
+#include "replay.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "smp/sim/world_file.h"
+#include "smp/skill/loader.h"
+#include "smp/trace/replay.h"
+#include "smp/version.h"
+
+namespace smp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The header's "KEY: VALUE" lines of one key, values in order.
+std::vector<std::string> header_values(const Trace& trace, std::string_view key) {
+  std::vector<std::string> out;
+  for (const std::string& line : trace.header) {
+    if (line.size() > key.size() && line.starts_with(key) && line[key.size()] == ':') {
+      std::string_view v(line);
+      v.remove_prefix(key.size() + 1);
+      if (v.starts_with(' ')) v.remove_prefix(1);
+      out.emplace_back(v);
+    }
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += l + "\n";
+  return s;
+}
+
+bool print_errors(const Diagnostics& d) {
+  for (const Diagnostic& m : d.all()) fmt::print(stderr, "{}\n", m.text());
+  return d.has_errors();
+}
+
+void print_transitions(const char* title, const std::vector<TraceTransition>& ts) {
+  fmt::print("  {}:\n", title);
+  for (const TraceTransition& t : ts) {
+    if (t.from.empty())
+      fmt::print("    {:8.3f} s  start in '{}'\n", t.t, t.to);
+    else
+      fmt::print("    {:8.3f} s  {} -> {} ({})\n", t.t, t.from, t.to, t.events);
+  }
+}
+
+bool same_transitions(const std::vector<TraceTransition>& a, const std::vector<TraceTransition>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].row != b[i].row || a[i].to != b[i].to || a[i].events != b[i].events) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+CLI::App* add_replay(CLI::App& app, ReplayArgs& a) {
+  CLI::App* c = app.add_subcommand(
+      "replay", "run a skill again on a trace's recorded sensing and compare, cycle by cycle");
+  c->add_option("trace", a.trace, "trace.csv of a run")->required();
+  c->add_option("skill", a.skill, "skill file (default: the one stored in the trace)");
+  c->add_option("--set", a.sets, "skill parameter or supervisor limit: name=value (after the trace's)");
+  c->add_option("--out", a.out, "the replay's trace (default: replay.csv beside TRACE)");
+  c->add_flag("--quiet", a.quiet, "print only the verdict");
+  return c;
+}
+
+int replay(const ReplayArgs& a) {
+  Trace recorded;
+  try {
+    recorded = read_trace(a.trace, TraceRows::kAll);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "smp replay: error: {}\n", e.what());
+    return 2;
+  }
+  std::vector<Override> skill_sets, world_sets;
+  std::vector<std::string> sets = header_values(recorded, "set");
+  sets.insert(sets.end(), a.sets.begin(), a.sets.end());
+  for (const std::string& s : sets) {
+    const auto o = parse_override(s);
+    if (!o) {
+      fmt::print(stderr, "smp replay: error: --set expects name=value, got '{}'\n", s);
+      return 2;
+    }
+    (o->name.find('.') != std::string::npos ? world_sets : skill_sets).push_back(*o);
+  }
+
+  const std::vector<std::string> skill_lines = header_values(recorded, "skill-file");
+  if (a.skill.empty() && skill_lines.empty()) {
+    fmt::print(stderr, "smp replay: error: {} stores no skill file: name the skill\n", a.trace);
+    return 2;
+  }
+  const std::string skill_name =
+      a.skill.empty() ? fmt::format("{} (skill-file)", a.trace) : a.skill;
+  LoadResult skill = a.skill.empty()
+                         ? load_skill_text(joined(skill_lines), skill_name, skill_sets)
+                         : load_skill_file(a.skill, skill_sets);
+  if (print_errors(skill.diagnostics)) return 2;
+
+  const std::vector<std::string> world_lines = header_values(recorded, "world-file");
+  if (world_lines.empty()) {
+    fmt::print(stderr, "smp replay: error: {} stores no world file (the supervisor's limits)\n",
+               a.trace);
+    return 2;
+  }
+  const sim::WorldLoad world =
+      sim::load_world_text(joined(world_lines), fmt::format("{} (world-file)", a.trace), world_sets);
+  if (print_errors(world.diagnostics)) return 2;
+
+  const std::string out =
+      a.out.empty() ? (fs::path(a.trace).parent_path() / "replay.csv").string() : a.out;
+  std::vector<std::string> header{"smp-trace: 1", fmt::format("version: {}", version()),
+                                  "replay-of: " + a.trace, "skill: " + skill_name};
+  for (const std::string& s : sets) header.push_back("set: " + s);
+  ReplayReport r;
+  try {
+    r = replay_trace(recorded, std::move(*skill.skill), world.world->supervisor, out, header);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "smp replay: error: {}\n", e.what());
+    return 2;
+  }
+
+  if (!a.quiet) {
+    fmt::print("replay of {} with {}: {} cycles recorded, {} replayed; replay trace {}\n", a.trace,
+               skill_name, r.recorded_rows, r.replayed_rows, out);
+    fmt::print("  compared {} columns", r.compared.size());
+    if (!r.not_compared.empty()) {
+      std::string list;
+      for (const std::string& c : r.not_compared) list += (list.empty() ? "" : ", ") + c;
+      fmt::print("; not replayed: {}", list);
+    }
+    fmt::print("\n");
+    if (!r.replay_only.empty()) {
+      std::string list;
+      for (const std::string& c : r.replay_only) list += (list.empty() ? "" : ", ") + c;
+      fmt::print("  columns the recording does not have: {}\n", list);
+    }
+    const bool same = same_transitions(r.recorded_transitions, r.replayed_transitions);
+    print_transitions(same ? "transitions (recorded and replayed)" : "recorded transitions",
+                      r.recorded_transitions);
+    if (!same) print_transitions("replayed transitions", r.replayed_transitions);
+  }
+  if (r.identical()) {
+    fmt::print("identical: all {} cycles match bit for bit (states, events, supervisor, commands, "
+               "wrench, sensing outputs)\n",
+               r.recorded_rows);
+    return 0;
+  }
+  if (r.first) {
+    const auto at = [](const ReplayDifference& d) {
+      return fmt::format("row {} ({})", d.row + 1,
+                         std::isnan(d.t) ? std::string("settling") : fmt::format("t {:.3f} s", d.t));
+    };
+    const ReplayDifference& d = *r.first;
+    fmt::print("differs: first at {}, column {}: recorded '{}', replayed '{}'; {} of {} cycles "
+               "differ\n",
+               at(d), d.column, d.recorded, d.replayed, r.differing_rows,
+               std::min(r.recorded_rows, r.replayed_rows));
+    if (r.first_command) {
+      fmt::print("  the command written to the robot first differs at {} ({}): from there on the "
+                 "recorded sensing no longer answers the replayed commands\n",
+                 at(*r.first_command), r.first_command->column);
+    } else {
+      fmt::print("  the commands written to the robot are the same in every compared cycle\n");
+    }
+  }
+  if (r.recorded_rows != r.replayed_rows) {
+    fmt::print("differs: the recording has {} cycles, the replay {} (it ended '{}')\n",
+               r.recorded_rows, r.replayed_rows, r.replayed_final_phase);
+  }
+  return 1;
+}
+
+}  // namespace smp::cli

@@ -1,0 +1,48 @@
+#pragma once
+// A run's trace read back (docs/trace.md): what TraceRecorder writes (or the `t,state` traces of smp 0.1's first writer),
+// for the figures (report/figures.h), `smp plot` and `smp replay`.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace smp {
+
+// A trace read back: every column by its header name. Numeric columns hold NaN for empty cells
+// (a sensing output before its first value, t while settling); the text columns `state`,
+// `phase`, `events` and `supervisor` are kept as strings.
+struct Trace {
+  std::string path;                         // where it was read from (for messages)
+  std::vector<std::string> columns;         // header names, file order
+  std::vector<std::vector<double>> values;  // values[i] is column i (NaN throughout for text)
+  std::vector<std::vector<std::string>> text;  // text[i] is text column i (empty for numbers)
+  std::vector<std::string> states;          // the `state` column, one per row
+  std::vector<std::string> header;  // the `# ` comment lines before the header, without "# "
+
+  std::size_t rows() const noexcept { return states.size(); }
+  // Index of a column, or -1 when the trace has none of that name.
+  int index(std::string_view name) const noexcept;
+  bool has(std::string_view name) const noexcept { return index(name) >= 0; }
+  // @throw std::runtime_error naming the trace when there is no such column.
+  const std::vector<double>& column(std::string_view name) const;
+  const std::vector<std::string>& text_column(std::string_view name) const;
+};
+
+bool is_text_column(std::string_view name) noexcept;  // state, phase, events, supervisor
+
+enum class TraceRows {
+  kSkill,  // the rows of the skill's cycles (what the figures draw)
+  kAll,    // the settling cycles' rows too (`phase` settling: empty t and state)
+};
+
+// Reads a trace (docs/trace.md). Lines starting with `#` before the header are kept in
+// Trace::header. The header must start with `seq,t,state` (TraceRecorder) or `t,state`
+// (the first writer's); every row must have as many cells as the header and every cell of a number
+// column must be a number or empty (`t` may be empty only while settling).
+// @throw std::runtime_error "FILE:LINE: message" on malformed input, "FILE: ..." if unreadable.
+Trace read_trace(const std::string& path, TraceRows rows = TraceRows::kSkill);
+// The same from text in memory; `name` stands for the file in messages.
+Trace parse_trace(std::string_view text, const std::string& name = "<trace>",
+                  TraceRows rows = TraceRows::kSkill);
+
+}  // namespace smp

@@ -4,6 +4,7 @@
 // receptacle's near long wall is the plane y = 0 up to its top at z = 0; its opening spans y in
 // [2, 14] mm, where the plug can go down to a floor at z = -5 mm and is held in x within
 // +-0.2 mm of where it entered.
+#include <atomic>
 #include <cmath>
 
 #include "smp/robot/robot_io.h"
@@ -33,8 +34,9 @@ struct ScriptedCell {
   }
 };
 
-// The scripted cell behind the robot interface, with a constant sensor bias.
-class ScriptedRobot final : public SimulatedRobot {
+// The scripted cell behind the robot interface, with a constant sensor bias. Halted (any
+// thread), it holds still: the command is zero from the next advance on.
+class ScriptedRobot final : public SimulatedRobot, public Haltable {
  public:
   explicit ScriptedRobot(const Wrench& bias = Wrench()) : bias_(bias) {}
   void read(RobotState& s) noexcept override {
@@ -45,14 +47,18 @@ class ScriptedRobot final : public SimulatedRobot {
     s.wrench.stamp = t_;
     s.wrench.seq = seq_++;
   }
-  void write(const Twist& v) noexcept override { v_ = v; }
+  void write(const Twist& v) noexcept override { v_ = halted() ? Twist::Zero() : v; }
   void advance(double dt) noexcept override {
+    if (halted()) v_ = Twist::Zero();
     cell.move(v_, dt);
     t_ += dt;
   }
+  void halt() noexcept override { halted_.store(true, std::memory_order_relaxed); }
+  bool halted() const noexcept { return halted_.load(std::memory_order_relaxed); }
   ScriptedCell cell;
 
  private:
+  std::atomic<bool> halted_{false};
   Wrench bias_;
   Twist v_;
   double t_ = 0.0;

@@ -2,7 +2,8 @@
 // The one interface between the control cycle and a robot: the simulated cell implements it
 // today, a hardware driver tomorrow. The cycle reads the robot's state and writes a cartesian
 // velocity command, and talks to nothing else. Both calls are made from the control cycle:
-// they must not allocate, lock, throw or block longer than the driver's own I/O.
+// they must not allocate, lock, throw or block longer than the driver's own I/O. A robot the
+// real-time runner drives implements Haltable too, for its watchdog.
 #include <cstdint>
 
 #include "smp/spatial/pose.h"
@@ -32,6 +33,21 @@ class RobotIo {
   // The reference velocity to track until the next write: tool frame, about the tool point,
   // m/s and rad/s. The robot applies its own velocity and acceleration limits.
   virtual void write(const Twist& v_ref_tool) noexcept = 0;
+};
+
+// A robot that can be stopped from outside the control cycle: what the real-time runner's
+// watchdog (control/realtime_runner.h) calls when the cycle stops beating. It is an interface of
+// its own, not a third call of RobotIo, because only a robot that keeps its own time needs it:
+// a world stepped in lockstep stops when the cycle does. The runner takes it beside the cycle,
+// so a robot cannot be run in real time without one.
+class Haltable {
+ public:
+  virtual ~Haltable() = default;
+  // May be called from any thread, while read() or write() runs on the cycle's thread (and may
+  // be stuck in it); more than once. From then on the robot stops (a velocity robot: its
+  // reference is zero and it decelerates within its own limits) and ignores every later
+  // command, for as long as the object lives. Must not block, allocate or throw.
+  virtual void halt() noexcept = 0;
 };
 
 // A robot whose time the caller drives: a simulator, stepped in lockstep with the cycle.

@@ -22,6 +22,15 @@ if(SMP_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
 endif()
 if(SMP_BUILD_TESTS)
+  # `smp run --realtime` for 3 s of wall-clock time: the runner's counts on screen and in
+  # summary.json, its warnings when SCHED_FIFO or locked memory are refused.
+  add_test(NAME smp_run_realtime
+           COMMAND ${CMAKE_COMMAND} -DSMP=$<TARGET_FILE:smp_cli>
+                   -DSKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_9pin.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_realtime
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_realtime.cmake)
+endif()
+if(SMP_BUILD_TESTS)
   add_test(NAME smp_sweep_same_results_for_any_jobs
            COMMAND ${CMAKE_COMMAND} -DSMP=$<TARGET_FILE:smp_cli>
                    -DSWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "smp/control/realtime_runner.h"
 #include "smp/report/figures.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/world_file.h"
@@ -71,6 +72,9 @@ CLI::App* add_run(CLI::App& app, RunArgs& a) {
   run->add_option("--max-time", a.max_time, "simulated time limit, s");
   run->add_flag("!--no-figures", a.figures, "skip the PNG figures");
   run->add_flag("--quiet", a.quiet, "print only the result line");
+  run->add_flag("--realtime", a.realtime,
+                "pace the run in wall-clock time on the real-time runner (SCHED_FIFO, locked "
+                "memory, watchdog); --max-time is then wall-clock time");
   return run;
 }
 
@@ -130,35 +134,49 @@ int run(const RunArgs& a) {
   }
   std::size_t reported = 0;
   bool announced_start = false;
+  // The skill's start and the transitions not printed yet.
+  const auto print_progress = [&](const ControlCycle& c) {
+    const SkillDefinition& d = skill.definition();
+    if (!announced_start) {
+      fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
+                 d.states[d.initial].name, c.skill_start_time());
+      announced_start = true;
+    }
+    const auto records = skill.transitions();
+    for (; reported < records.size(); ++reported) {
+      const TransitionRecord& t = records[reported];
+      fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name,
+                 d.states[t.to].name, d.instances[t.instance].name, event_name(t.event));
+    }
+  };
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   stop_signal = 0;
-  RunSummary summary = run->run(
-      a.max_time,
-      [&](const ControlCycle& c, const sim::Cell& cell) {
-        depth = cell.insertion_depth();
-        seated = cell.seated() ? 1.0 : 0.0;
-        const Pose& receptacle = cell.layout().task_T_receptacle;
-        const Pose part = cell.part_pose();
-        tip = receptacle.orientation.conjugate() * (part.position - receptacle.position);
-        const Vec3 x_axis = receptacle.orientation.conjugate() * (part.orientation * Vec3::UnitX());
-        yaw = std::atan2(x_axis.y(), x_axis.x());
-        tilt = cell.tilt();
-        trace->record(c);
-        if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
-        const SkillDefinition& d = skill.definition();
-        if (!announced_start) {
-          fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
-                     d.states[d.initial].name, c.skill_start_time());
-          announced_start = true;
-        }
-        const auto records = skill.transitions();
-        for (; reported < records.size(); ++reported) {
-          const TransitionRecord& t = records[reported];
-          fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name,
-                     d.states[t.to].name, d.instances[t.instance].name, event_name(t.event));
-        }
-      },
-      &stop_signal);
+  const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
+    depth = cell.insertion_depth();
+    seated = cell.seated() ? 1.0 : 0.0;
+    const Pose& receptacle = cell.layout().task_T_receptacle;
+    const Pose part = cell.part_pose();
+    tip = receptacle.orientation.conjugate() * (part.position - receptacle.position);
+    const Vec3 x_axis = receptacle.orientation.conjugate() * (part.orientation * Vec3::UnitX());
+    yaw = std::atan2(x_axis.y(), x_axis.x());
+    tilt = cell.tilt();
+    trace->record(c);
+    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
+    if (!a.realtime) print_progress(c);  // in real time: after the run, off the cycle
+  };
+  RunSummary summary;
+  if (!a.realtime) {
+    summary = run->run(a.max_time, observe, &stop_signal);
+  } else {
+    RealtimeOptions options;
+    options.max_time = a.max_time;
+    options.stop = &stop_signal;
+    summary = run->run_realtime(options, observe, [](const RealtimeRunner& runner) {
+      for (const std::string& w : runner.warnings())
+        fmt::print(stderr, "smp run: warning: {}\n", w);
+    });
+    if (!a.quiet && run->cycle().skill_started()) print_progress(run->cycle());
+  }
   trace->stop();  // every record written and flushed
   // CellRun stopped the run: say by what.
   if (stop_signal != 0 && summary.reason == "interrupted")
@@ -178,6 +196,16 @@ int run(const RunArgs& a) {
     } catch (const std::exception& e) {
       fmt::print(stderr, "smp run: warning: no figures: {}\n", e.what());
     }
+  }
+  if (summary.realtime && !a.quiet) {
+    const RunSummary::Realtime& r = *summary.realtime;
+    fmt::print("  real time: {} cycles, {} overruns, {} missed periods, longest cycle {:.3f} ms, "
+               "latest wake-up {:.3f} ms; {}, memory {}{}\n",
+               r.cycles, r.overruns, r.missed_periods, r.max_cycle_time_s * 1e3,
+               r.max_lateness_s * 1e3, r.realtime_scheduling ? "SCHED_FIFO" : "normal priority",
+               r.memory_locked ? "locked" : "not locked",
+               r.watchdog_fired ? fmt::format("; watchdog fired after cycle {}", r.watchdog_cycle)
+                                : "");
   }
   if (summary.fault && !a.quiet) {
     const RunSummary::Fault& f = *summary.fault;

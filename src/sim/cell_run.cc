@@ -27,6 +27,21 @@ CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
       skill_(std::move(skill)),
       cycle_(cell_, sensing_, skill_, 2.0, world.supervisor) {}
 
+namespace {
+
+// The ground truth and the times every summary of a cell run has.
+void add_truth(RunSummary& s, const Cell& cell, const SkillMachine& skill, double wall_time,
+               double peak_force) {
+  s.seed = cell.config().seed;
+  s.sim_time_s = skill.bus().t;
+  s.wall_time_s = wall_time;
+  s.seated = cell.seated();
+  s.insertion_depth_m = cell.insertion_depth();
+  s.peak_force_n = peak_force;
+}
+
+}  // namespace
+
 RunSummary CellRun::run(double max_time, const Observer& observe,
                         const volatile std::sig_atomic_t* stop) {
   double peak_force = 0.0;  // N
@@ -43,12 +58,45 @@ RunSummary CellRun::run(double max_time, const Observer& observe,
     s.result = "failure";
     s.reason = "interrupted";
   }
-  s.seed = cell_.config().seed;
-  s.sim_time_s = skill_.bus().t;
-  s.wall_time_s = r.wall_time;
-  s.seated = cell_.seated();
-  s.insertion_depth_m = cell_.insertion_depth();
-  s.peak_force_n = peak_force;
+  add_truth(s, cell_, skill_, r.wall_time, peak_force);
+  return s;
+}
+
+RunSummary CellRun::run_realtime(RealtimeOptions options, const Observer& observe,
+                                 const std::function<void(const RealtimeRunner&)>& ready) {
+  if (cycle_.cycles() > 0) throw std::logic_error("CellRun::run_realtime: this cell has run");
+  double peak_force = 0.0;  // N
+  const double dt = skill_.definition().control_period;
+  const double timeout = options.watchdog_timeout;  // s
+  options.observer = [&](const ControlCycle& c) {
+    if (c.phase() != CyclePhase::kSettling && c.skill_started())
+      peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
+    if (observe) observe(c, cell_);
+    cell_.advance(dt);
+  };
+  RealtimeRunner runner(cycle_, cell_, std::move(options));
+  if (ready) ready(runner);
+  const RealtimeResult r = runner.run();
+  RunSummary s = summarize(cycle_);
+  if (r.stopped) {
+    s.result = "failure";
+    s.reason = "interrupted";
+  } else if (r.watchdog_fired) {
+    s.result = "failure";
+    s.reason = fmt::format("watchdog: no cycle for {:g} s after cycle {}; the cell was halted",
+                           timeout, r.watchdog_cycle);
+  }
+  add_truth(s, cell_, skill_, r.wall_time, peak_force);
+  s.realtime = RunSummary::Realtime{r.cycles,
+                                    r.overruns,
+                                    r.missed_periods,
+                                    r.max_cycle_time,
+                                    r.max_lateness,
+                                    r.watchdog_fired,
+                                    r.watchdog_cycle,
+                                    r.realtime_scheduling,
+                                    r.memory_locked,
+                                    r.warnings};
   return s;
 }
 

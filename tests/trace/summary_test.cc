@@ -41,5 +41,29 @@ TEST(Summary, SaysWhatTheTraceRecordedAndLostWhenItIsKnown) {
       << to_json(s);
 }
 
+TEST(Summary, SaysWhatTheRealtimeRunnerMeasuredOnlyForARealtimeRun) {
+  RunSummary s;
+  EXPECT_EQ(to_json(s).find("\"realtime\""), std::string::npos);
+  RunSummary::Realtime r;
+  r.cycles = 1000;
+  r.overruns = 3;
+  r.missed_periods = 2;
+  r.max_cycle_time_s = 0.0015;
+  r.max_lateness_s = 0.00025;
+  r.realtime_scheduling = false;
+  r.memory_locked = true;
+  r.warnings = {"SCHED_FIFO priority 80 refused (Operation not permitted): ..."};
+  s.realtime = r;
+  const std::string j = to_json(s);
+  EXPECT_NE(j.find("\"realtime\": {\"cycles\": 1000, \"overruns\": 3, \"missed_periods\": 2, "
+                   "\"max_cycle_time_s\": 0.0015, \"max_lateness_s\": 0.00025,\n    "
+                   "\"watchdog_fired\": false, \"watchdog_cycle\": null, "
+                   "\"realtime_scheduling\": false, \"memory_locked\": true,\n    "
+                   "\"warnings\": [\"SCHED_FIFO priority 80 refused (Operation not permitted): "
+                   "...\"]}"),
+            std::string::npos)
+      << j;
+}
+
 }  // namespace
 }  // namespace smp

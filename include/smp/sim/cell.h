@@ -15,7 +15,10 @@
 // Ground truth the skill never sees is below, under "truth"; it reflects the physics state of
 // the last step (forces and contacts) or the state now (poses, depth).
 //
-// read(), write() and advance() allocate nothing and never throw.
+// read(), write() and advance() allocate nothing and never throw. halt() (any thread: the
+// real-time runner's watchdog) makes the servo's reference zero from the next physics step on,
+// whatever is written later.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -31,7 +34,7 @@ struct mjData_;
 
 namespace smp::sim {
 
-class Cell final : public SimulatedRobot {
+class Cell final : public SimulatedRobot, public Haltable {
  public:
   // Builds and loads the model; throws std::invalid_argument for a bad config and
   // std::runtime_error if MuJoCo refuses the model.
@@ -44,6 +47,8 @@ class Cell final : public SimulatedRobot {
   void write(const Twist& v_ref_tool) noexcept override;
   // Advances by dt (s), a whole number of physics steps (rounded to the nearest, at least one).
   void advance(double dt) noexcept override;
+  void halt() noexcept override { halted_.store(true, std::memory_order_relaxed); }
+  bool halted() const noexcept { return halted_.load(std::memory_order_relaxed); }
 
   const WorldConfig& config() const noexcept { return config_; }
   const CellLayout& layout() const noexcept { return layout_; }
@@ -117,6 +122,7 @@ class Cell final : public SimulatedRobot {
   Wrench wrench_;  // the true wrench of the latest sample
   bool profiling_ = false;
   Profile profile_;
+  std::atomic<bool> halted_{false};  // set by halt(), from any thread
 
   // MuJoCo indices
   int flange_body_ = -1, tool_body_ = -1, plug_body_ = -1, mocap_ = -1;

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "smp/control/cycle.h"
+#include "smp/control/realtime_runner.h"
 #include "smp/sim/cell.h"
 #include "smp/skill/definition.h"
 #include "smp/trace/summary.h"
@@ -31,6 +32,20 @@ class CellRun {
   // boundary: result "failure", reason "interrupted".
   RunSummary run(double max_time, const Observer& observe = {},
                  const volatile std::sig_atomic_t* stop = nullptr);
+
+  // The same run paced in wall-clock time on the real-time runner (control/realtime_runner.h):
+  // one cycle per control period on the runner's thread, the physics advanced by one period
+  // after each cycle (and after `observe`) on that thread, inside the period: here the
+  // simulation stands in for the robot's own servo, and its time is the cycles' (a missed
+  // period pauses it too). The runner's watchdog halts the cell. options.max_time (s, wall
+  // clock) and options.stop as run()'s; options.observer is replaced. `observe` runs on the
+  // cycle's thread and must be real-time safe. `ready` (may be empty) is called once the
+  // runner's setup is done, before the first cycle (to print its warnings). The summary has its
+  // `realtime` part; a watchdog halt is a failure with reason "watchdog ...".
+  // @throw std::invalid_argument for bad options (RealtimeRunner), std::logic_error if this
+  // CellRun has run.
+  RunSummary run_realtime(RealtimeOptions options, const Observer& observe = {},
+                          const std::function<void(const RealtimeRunner&)>& ready = {});
 
   Cell& cell() noexcept { return cell_; }
   const SkillMachine& skill() const noexcept { return skill_; }

@@ -199,13 +199,13 @@ int run(const RunArgs& a) {
   }
   if (summary.realtime && !a.quiet) {
     const RunSummary::Realtime& r = *summary.realtime;
-    fmt::print("  real time: {} cycles, {} overruns, {} missed periods, longest cycle {:.3f} ms, "
-               "latest wake-up {:.3f} ms; {}, memory {}{}\n",
-               r.cycles, r.overruns, r.missed_periods, r.max_cycle_time_s * 1e3,
-               r.max_lateness_s * 1e3, r.realtime_scheduling ? "SCHED_FIFO" : "normal priority",
-               r.memory_locked ? "locked" : "not locked",
-               r.watchdog_fired ? fmt::format("; watchdog fired after cycle {}", r.watchdog_cycle)
-                                : "");
+    fmt::print(
+        "  real time: {} cycles, {} overruns, {} missed periods, longest cycle {:.3f} ms, "
+        "latest wake-up {:.3f} ms; {}, memory {}{}\n",
+        r.cycles, r.overruns, r.missed_periods, r.max_cycle_time_s * 1e3, r.max_lateness_s * 1e3,
+        r.realtime_scheduling ? "SCHED_FIFO" : "normal priority",
+        r.memory_locked ? "locked" : "not locked",
+        r.watchdog_fired ? fmt::format("; watchdog fired after cycle {}", r.watchdog_cycle) : "");
   }
   if (summary.fault && !a.quiet) {
     const RunSummary::Fault& f = *summary.fault;

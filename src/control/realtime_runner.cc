@@ -97,7 +97,8 @@ RealtimeRunner::RealtimeRunner(ControlCycle& cycle, Haltable& robot, Options opt
     throw std::invalid_argument(fmt::format("RealtimeRunner: {}", e));
 
   if (options_.lock_memory && kSanitized) {
-    warnings_.push_back("memory not locked: a sanitizer build (its shadow memory cannot be locked)");
+    warnings_.push_back(
+        "memory not locked: a sanitizer build (its shadow memory cannot be locked)");
   } else if (options_.lock_memory) {
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       memory_locked_ = true;
@@ -111,8 +112,8 @@ RealtimeRunner::RealtimeRunner(ControlCycle& cycle, Haltable& robot, Options opt
   }
   if (options_.priority > 0) {  // a thread that only starts tells whether SCHED_FIFO is granted
     pthread_t probe;
-    const int error =
-        start_thread(probe, [](void*) -> void* { return nullptr; }, nullptr, options_.priority);
+    const int error = start_thread(
+        probe, [](void*) -> void* { return nullptr; }, nullptr, options_.priority);
     pthread_join(probe, nullptr);
     realtime_scheduling_ = error == 0;
     if (error != 0) warnings_.push_back(fifo_refused(options_.priority, error));
@@ -156,7 +157,7 @@ RealtimeResult RealtimeRunner::run() {
   }
   pthread_join(loop, nullptr);
   pthread_join(watchdog, nullptr);  // the loop's end woke it
-  if (fifo_error != 0) {  // granted to the probe, refused now
+  if (fifo_error != 0) {            // granted to the probe, refused now
     realtime_scheduling_ = false;
     warnings_.push_back(fifo_refused(options_.priority, fifo_error));
   }

@@ -87,16 +87,9 @@ RunSummary CellRun::run_realtime(RealtimeOptions options, const Observer& observ
                            timeout, r.watchdog_cycle);
   }
   add_truth(s, cell_, skill_, r.wall_time, peak_force);
-  s.realtime = RunSummary::Realtime{r.cycles,
-                                    r.overruns,
-                                    r.missed_periods,
-                                    r.max_cycle_time,
-                                    r.max_lateness,
-                                    r.watchdog_fired,
-                                    r.watchdog_cycle,
-                                    r.realtime_scheduling,
-                                    r.memory_locked,
-                                    r.warnings};
+  s.realtime = RunSummary::Realtime{
+      r.cycles,         r.overruns,       r.missed_periods,      r.max_cycle_time, r.max_lateness,
+      r.watchdog_fired, r.watchdog_cycle, r.realtime_scheduling, r.memory_locked,  r.warnings};
   return s;
 }
 

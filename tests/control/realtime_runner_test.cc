@@ -150,7 +150,7 @@ TEST(RealtimeRunnerPacing, TheLoopAllocatesNothing) {
   std::size_t at_first = 0, at_last = 0;
   o.observer = [&](const ControlCycle& c) {
     clock.t += c.cycles() % 7 == 0 ? 3 * kPeriod : kPeriod / 2;  // overruns and skips too
-    if (c.cycles() == 1) at_first = test::allocation_count();  // the cycle's thread
+    if (c.cycles() == 1) at_first = test::allocation_count();    // the cycle's thread
     at_last = test::allocation_count();
     run.robot.advance(1e-3);
   };

@@ -53,9 +53,8 @@ TEST(CellRealtime, APacedRunIsTheLockstepRunWithTheRunnersCounts) {
   o.watchdog_timeout = 2.0;  // s, generous: the machine may be shared
   o.max_cycles = 600;        // the tare and the start of the approach
   std::size_t ready = 0;
-  const RunSummary r = paced.run_realtime(o, {}, [&](const RealtimeRunner& runner) {
-    ready = runner.warnings().size() + 1;
-  });
+  const RunSummary r = paced.run_realtime(
+      o, {}, [&](const RealtimeRunner& runner) { ready = runner.warnings().size() + 1; });
   EXPECT_EQ(ready, 1u);  // called once, before the run, with no warning asked for
   ASSERT_TRUE(r.realtime);
   EXPECT_EQ(r.realtime->cycles, 600);

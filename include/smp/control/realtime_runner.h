@@ -58,20 +58,20 @@ struct RealtimeOptions {
 };
 
 struct RealtimeResult {
-  std::int64_t cycles = 0;          // cycles run
-  std::int64_t overruns = 0;        // cycles that ended after the next cycle's release
-  std::int64_t missed_periods = 0;  // releases skipped without a cycle
-  double max_cycle_time = 0.0;      // s, the longest cycle, wake-up to the end of the observer
-  double max_lateness = 0.0;        // s, the latest start of a cycle after its release
-  double wall_time = 0.0;           // s, the whole run on the monotonic clock
-  bool finished = false;            // the skill reached a final state
-  bool faulted = false;             // the supervisor stopped it
-  bool stopped = false;             // *stop or request_stop() asked it to
-  bool watchdog_fired = false;      // the watchdog halted the robot (and ended the run)
+  std::int64_t cycles = 0;           // cycles run
+  std::int64_t overruns = 0;         // cycles that ended after the next cycle's release
+  std::int64_t missed_periods = 0;   // releases skipped without a cycle
+  double max_cycle_time = 0.0;       // s, the longest cycle, wake-up to the end of the observer
+  double max_lateness = 0.0;         // s, the latest start of a cycle after its release
+  double wall_time = 0.0;            // s, the whole run on the monotonic clock
+  bool finished = false;             // the skill reached a final state
+  bool faulted = false;              // the supervisor stopped it
+  bool stopped = false;              // *stop or request_stop() asked it to
+  bool watchdog_fired = false;       // the watchdog halted the robot (and ended the run)
   std::int64_t watchdog_cycle = -1;  // the cycles completed when it fired (-1: it did not)
   // None of finished, faulted, stopped, watchdog_fired: the time or cycle limit ran out.
-  bool realtime_scheduling = false;  // the cycle's thread ran at SCHED_FIFO
-  bool memory_locked = false;        // mlockall succeeded
+  bool realtime_scheduling = false;   // the cycle's thread ran at SCHED_FIFO
+  bool memory_locked = false;         // mlockall succeeded
   std::vector<std::string> warnings;  // what the setup could not have, one line each
 };
 

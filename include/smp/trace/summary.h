@@ -50,10 +50,10 @@ struct RunSummary {
   // for a lockstep run.
   struct Realtime {
     std::int64_t cycles = 0;
-    std::int64_t overruns = 0;          // cycles that ended after the next release
-    std::int64_t missed_periods = 0;    // releases skipped without a cycle
-    double max_cycle_time_s = 0.0;      // the longest cycle (physics and trace included)
-    double max_lateness_s = 0.0;        // the latest start of a cycle after its release
+    std::int64_t overruns = 0;        // cycles that ended after the next release
+    std::int64_t missed_periods = 0;  // releases skipped without a cycle
+    double max_cycle_time_s = 0.0;    // the longest cycle (physics and trace included)
+    double max_lateness_s = 0.0;      // the latest start of a cycle after its release
     bool watchdog_fired = false;
     std::int64_t watchdog_cycle = -1;   // cycles completed when it fired (null in JSON: -1)
     bool realtime_scheduling = false;   // SCHED_FIFO granted

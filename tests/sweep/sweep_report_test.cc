@@ -58,7 +58,9 @@ TEST(SweepReport, SuccessBinsCountEveryTrialOnceAndFollowTheValue) {
   for (std::size_t b = 0; b < bins.size(); ++b) {
     trials += bins[b].trials;
     EXPECT_EQ(bins[b].trials, 10u);
-    if (b > 0) EXPECT_GE(bins[b].low, bins[b - 1].high);  // ordered, in mm
+    if (b > 0) {
+      EXPECT_GE(bins[b].low, bins[b - 1].high);  // ordered, in mm
+    }
     EXPECT_LE(bins[b].wilson.low, static_cast<double>(bins[b].successes) / bins[b].trials);
   }
   EXPECT_EQ(trials, results.size());

@@ -24,13 +24,6 @@ fs::path temp(const std::string& name) {
   return fs::temp_directory_path() / fmt::format("smp_trace_recorder_{}_{}", ::getpid(), name);
 }
 
-std::vector<std::string> lines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 // What one cycle showed the observer, kept to compare with what the trace reads back.
 struct Seen {
   CyclePhase phase;

@@ -8,10 +8,14 @@
 //   allocs                   heap allocations on the cycle's thread during the timed cycles
 //   cycles, running          timed cycles, and those in which the skill stepped (not taring)
 //   episodes                 skill runs on the recording
+//   sched_fifo, memory_locked 1 when the timed thread ran at SCHED_FIFO 80 with its memory
+//                            locked, as the real-time runner runs the cycle (when permitted)
 // Goal (issue 6): p999 <= 10 us, max <= 50 us, no allocation. The writer thread formats the
-// rows on the other core meanwhile, as in a real run; on a shared machine max_us shows the
-// scheduler's noise (a preempted cycle), not the code.
+// rows on the other core meanwhile, as in a real run; without SCHED_FIFO, on a shared machine,
+// max_us shows the scheduler's noise (a preempted cycle), not the code.
 #include <benchmark/benchmark.h>
+#include <pthread.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
@@ -61,8 +65,28 @@ const Setup& setup() {
   return s;
 }
 
+// As RealtimeRunner does for the cycle's thread: SCHED_FIFO 80 and locked memory, when permitted.
+// Undone by the destructor.
+struct RealtimeScope {
+  bool fifo = false, locked = false;
+  int old_policy = SCHED_OTHER;
+  sched_param old_param{};
+  RealtimeScope() {
+    pthread_getschedparam(pthread_self(), &old_policy, &old_param);
+    sched_param p{};
+    p.sched_priority = 80;
+    fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+    locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+  }
+  ~RealtimeScope() {
+    if (locked) munlockall();
+    if (fifo) pthread_setschedparam(pthread_self(), old_policy, &old_param);
+  }
+};
+
 void BM_Cycle(benchmark::State& state) {
   const Setup& s = setup();
+  const RealtimeScope realtime;
   constexpr std::size_t kCycles = 1'000'000;
   std::vector<double> ns;
   ns.reserve(kCycles);
@@ -115,8 +139,34 @@ void BM_Cycle(benchmark::State& state) {
   state.counters["cycles"] = static_cast<double>(ns.size());
   state.counters["episodes"] = static_cast<double>(episodes);        // skill runs on the recording
   state.counters["running"] = static_cast<double>(running);          // cycles the skill stepped in
+  state.counters["sched_fifo"] = realtime.fifo ? 1 : 0;
+  state.counters["memory_locked"] = realtime.locked ? 1 : 0;
 }
 BENCHMARK(BM_Cycle)->Name("BM_Cycle/dconnector_9pin")->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The platform's floor under BM_Cycle: the same 1,000,000 timed windows, at the same priority,
+// with nothing in them but a 300 ns spin (about the cycle's median). Its max_us is what the
+// machine (scheduler, hypervisor, interrupts) adds to any cycle; BM_Cycle's max beyond it is
+// the code's.
+void BM_CycleFloor(benchmark::State& state) {
+  const RealtimeScope realtime;
+  constexpr std::size_t kCycles = 1'000'000;
+  std::vector<double> ns(kCycles);
+  for (auto _ : state) {
+    for (double& n : ns) {
+      const auto a = Clock::now();
+      while (Clock::now() - a < std::chrono::nanoseconds(300)) {
+      }
+      n = std::chrono::duration<double, std::nano>(Clock::now() - a).count();
+    }
+  }
+  std::sort(ns.begin(), ns.end());
+  state.counters["p50_us"] = ns[kCycles / 2] * 1e-3;
+  state.counters["p999_us"] = ns[kCycles * 999 / 1000] * 1e-3;
+  state.counters["max_us"] = ns.back() * 1e-3;
+  state.counters["sched_fifo"] = realtime.fifo ? 1 : 0;
+}
+BENCHMARK(BM_CycleFloor)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace smp::sim

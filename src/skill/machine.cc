@@ -81,9 +81,7 @@ void SkillMachine::step_mask(Mask m) noexcept {
 }
 
 void SkillMachine::clear_raised() noexcept {
-  for (std::size_t i = 0; raised_mask_ != 0 && i < raised_.size(); ++i) {
-    if (raised_mask_ & (Mask{1} << i)) raised_[i].clear();
-  }
+  for (Mask m = raised_mask_; m != 0; m &= m - 1) raised_[static_cast<std::size_t>(__builtin_ctzll(m))].clear();
   raised_mask_ = 0;
 }
 

@@ -46,6 +46,12 @@ std::vector<RobotState> recorded_sensing(const Trace& trace) {
   for (const char* n : names) c.push_back(&need(trace, n));
   if (trace.has("seq")) {
     const std::vector<double>& seq = trace.column("seq");
+    if (!seq.empty() && seq[0] != 0.0) {
+      throw std::runtime_error(fmt::format(
+          "{}: the first row has seq {}: the settling rows are missing (read the trace with "
+          "TraceRows::kAll)",
+          trace.path, seq[0]));
+    }
     for (std::size_t k = 0; k < seq.size(); ++k) {
       if (seq[k] != static_cast<double>(k)) {
         throw std::runtime_error(fmt::format(

@@ -15,6 +15,7 @@
 #include "smp/primitives/guarded_move.h"
 #include "smp/primitives/hole_centering.h"
 #include "smp/primitives/low_pass.h"
+#include "smp/primitives/orientation_hold.h"
 #include "smp/primitives/spiral_search.h"
 #include "smp/primitives/sweep.h"
 #include "smp/primitives/tare.h"
@@ -67,8 +68,9 @@ TEST(NoAllocation, EveryPrimitiveStepsWithoutTouchingTheHeap) {
       {"tare", [&](auto&, auto&) { return std::make_unique<Tare>(Tare::Params{}, raw_wrench); }},
       {"gravity_compensation", [&](auto&, auto&) { return std::make_unique<GravityCompensation>(GravityCompensation::Params{.mass = 0.5}, raw_wrench); }},
       {"low_pass", [&](auto&, auto&) { return std::make_unique<LowPass>(LowPass::Params{.cutoff = 20}, raw_wrench); }},
+      {"orientation_hold", [](auto&, auto&) { return std::make_unique<OrientationHold>(OrientationHold::Params{.axes = Vec3(1, 1, 1)}); }},
   };
-  ASSERT_EQ(std::size(cases), 15u) << "a primitive type is missing from this test";
+  ASSERT_EQ(std::size(cases), 16u) << "a primitive type is missing from this test";
 
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -9,6 +9,7 @@
 #include "smp/primitives/guarded_move.h"
 #include "smp/primitives/hole_centering.h"
 #include "smp/primitives/low_pass.h"
+#include "smp/primitives/orientation_hold.h"
 #include "smp/primitives/spiral_search.h"
 #include "smp/primitives/sweep.h"
 #include "smp/primitives/tare.h"
@@ -18,12 +19,13 @@
 namespace smp {
 
 std::span<const PrimitiveInfo* const> primitive_catalog() {
-  static const std::array<const PrimitiveInfo*, 15> all{
+  static const std::array<const PrimitiveInfo*, 16> all{
       &Velocity::describe(),     &Dither::describe(),        &GuardedMove::describe(),
       &Sweep::describe(),        &Correlation::describe(),   &Accommodation::describe(),
       &HoleCentering::describe(), &SpiralSearch::describe(), &ForceLimit::describe(),
       &TorqueLimit::describe(),  &DistanceLimit::describe(), &Timeout::describe(),
       &Tare::describe(),         &GravityCompensation::describe(), &LowPass::describe(),
+      &OrientationHold::describe(),
   };
   return all;
 }

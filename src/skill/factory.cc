@@ -9,6 +9,7 @@
 #include "smp/primitives/gravity_compensation.h"
 #include "smp/primitives/guarded_move.h"
 #include "smp/primitives/hole_centering.h"
+#include "smp/primitives/orientation_hold.h"
 #include "smp/primitives/low_pass.h"
 #include "smp/primitives/spiral_search.h"
 #include "smp/primitives/sweep.h"
@@ -62,6 +63,7 @@ const std::vector<Entry>& registry() {
       plain<GuardedMove>("guarded_move"),
       plain<Sweep>("sweep"),
       plain<Accommodation>("accommodation"),
+      plain<OrientationHold>("orientation_hold"),
       plain<SpiralSearch>("spiral_search"),
       plain<ForceLimit>("force_limit"),
       plain<TorqueLimit>("torque_limit"),

@@ -1,0 +1,37 @@
+#pragma once
+// Orientation hold: a rotational spring toward the orientation the tool had when the primitive
+// became active. Summed into v_ref beside an accommodation (it is a reference term), it turns
+// the accommodation's pure damping about the held axes into a spring and a damper: a steady
+// torque tau then tilts the tool by A tau time_constant and no further (A: the accommodation's
+// angular admittance, rad/s/Nm), where the accommodation alone would turn the tool without end.
+//   theta = rotation vector of task_R_tool * held^T   (task frame; the error since activation)
+//   omega = -(S theta) / time_constant                S: `axes` (1: held, 0: free) in `frame`
+// Output in the tool frame. Sensing output: "angle" (rad), |S theta|.
+#include "smp/primitives/primitive.h"
+
+namespace smp {
+
+class OrientationHold final : public Primitive {
+ public:
+  struct Params {
+    Vec3 axes = Vec3(1, 1, 0);    // 1, which rotations are held (1) or left free (0)
+    double time_constant = 0.5;   // s, how fast the tool returns to the held orientation
+    Frame frame = Frame::kTask;   // frame of `axes`
+  };
+  static const std::array<ParamSpec<Params>, 3>& param_specs();
+  static const PrimitiveInfo& describe();
+
+  explicit OrientationHold(const Params& p);  // @throw ParamError on an invalid parameter
+
+  const PrimitiveInfo& info() const noexcept override { return describe(); }
+  void reset(const Signals& s) noexcept override;  // holds the orientation it has now
+  void step(const Signals& s) noexcept override;
+  const Params& params() const noexcept { return p_; }
+  const Quat& held() const noexcept { return held_; }  // task_R_tool at activation
+
+ private:
+  Params p_;
+  Quat held_ = Quat::Identity();
+};
+
+}  // namespace smp

@@ -4,13 +4,15 @@
 
 namespace smp {
 
-const std::array<ParamSpec<OrientationHold::Params>, 3>& OrientationHold::param_specs() {
+const std::array<ParamSpec<OrientationHold::Params>, 4>& OrientationHold::param_specs() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 3> specs{
+  static const std::array<ParamSpec<P>, 4> specs{
       vector3("axes", &P::axes, Quantity::kDimensionless, Range::closed(0, 1.8),
               "rotations held (1) or free (0), per axis"),
       real("time_constant", &P::time_constant, Quantity::kTime, Range::open_closed(0, 100),
-           "time to return to the held orientation (1/e)"),
+           "time to return to within free_angle (1/e)"),
+      real("free_angle", &P::free_angle, Quantity::kAngle, Range::closed(0, 1.6),
+           "slack about the held orientation"),
       choice<&P::frame>("frame", "frame of the axes"),
   };
   return specs;
@@ -50,9 +52,12 @@ void OrientationHold::step(const Signals& s) noexcept {
   const Vec3 theta = error.angle() * error.axis();         // rad, task frame
   const Mat3 frame_R_task = rotation_between(p_.frame, Frame::kTask, s.task_T_tool);
   const Vec3 held = frame_R_task.transpose() * p_.axes.cwiseProduct(frame_R_task * theta);
-  const Vec3 omega_task = -held / p_.time_constant;           // rad/s
+  const double angle = held.norm();                         // rad
+  const double excess = angle - p_.free_angle;              // rad, beyond the slack
+  const Vec3 omega_task =
+      excess > 0.0 ? Vec3(-held * (excess / (angle * p_.time_constant))) : Vec3::Zero();  // rad/s
   out_.twist = Twist(Vec3::Zero(), s.task_T_tool.rotation().transpose() * omega_task);
-  out_.sensing[0] = held.norm();
+  out_.sensing[0] = angle;
 }
 
 }  // namespace smp

@@ -83,10 +83,36 @@ TEST(OrientationHold, LeavesFreeAxesAloneInTheGivenFrame) {
   EXPECT_EQ(tool_z.output().twist.linear(), Vec3::Zero());
 }
 
+// Within free_angle it leaves the tool alone; beyond it, the excess decays as exp(-t/T) and the
+// tool comes back to the edge of the slack, not to the held orientation.
+TEST(OrientationHold, IsSlackWithinItsFreeAngle) {
+  const double free = 1.0 * M_PI / 180, T = 0.2;  // rad, s
+  OrientationHold hold({.axes = Vec3(1, 1, 0), .time_constant = T, .free_angle = free});
+  Signals s;
+  hold.reset(s);
+  const Quat held = s.task_T_tool.orientation;
+  s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(0.9 * free, Vec3::UnitY()));
+  hold.step(s);
+  EXPECT_EQ(hold.output().twist.vector, Vec6::Zero());
+  const double theta0 = 3 * free;
+  s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(theta0, Vec3::UnitY()));
+  for (int k = 1; k <= 1000; ++k) {
+    hold.step(s);
+    test::advance(s, hold.output().twist);
+    if (k % 250 == 0) {
+      const double t = k * s.dt;
+      EXPECT_NEAR(angle_about(s, held, Vec3::UnitY()), free + (theta0 - free) * std::exp(-t / T),
+                  (theta0 - free) * 5e-3)
+          << t;
+    }
+  }
+}
+
 TEST(OrientationHold, RefusesAPartialAxisOrANonPositiveTimeConstant) {
   EXPECT_THROW(OrientationHold({.axes = Vec3(0.5, 0, 0)}), ParamError);
   EXPECT_THROW(OrientationHold({.time_constant = 0.0}), ParamError);
   EXPECT_THROW(OrientationHold({.time_constant = NAN}), ParamError);
+  EXPECT_THROW(OrientationHold({.free_angle = -0.1}), ParamError);
 }
 
 }  // namespace

@@ -1,12 +1,16 @@
 #pragma once
 // Orientation hold: a rotational spring toward the orientation the tool had when the primitive
-// became active. Summed into v_ref beside an accommodation (it is a reference term), it turns
-// the accommodation's pure damping about the held axes into a spring and a damper: a steady
-// torque tau then tilts the tool by A tau time_constant and no further (A: the accommodation's
-// angular admittance, rad/s/Nm), where the accommodation alone would turn the tool without end.
-//   theta = rotation vector of task_R_tool * held^T   (task frame; the error since activation)
-//   omega = -(S theta) / time_constant                S: `axes` (1: held, 0: free) in `frame`
-// Output in the tool frame. Sensing output: "angle" (rad), |S theta|.
+// became active, slack within free_angle of it. Summed into v_ref beside an accommodation (it
+// is a reference term), it bounds what the accommodation's pure damping does about the held
+// axes: within free_angle the tool complies freely (a tilt error can be taken out), beyond it a
+// steady torque tau tilts the tool by A tau time_constant more and no further (A: the
+// accommodation's angular admittance, rad/s/Nm), where the accommodation alone would turn the
+// tool without end.
+//   theta = S (rotation vector of task_R_tool * held^T)  (task frame; S: `axes`, 1 held, 0
+//           free, in `frame`)
+//   omega = -theta (|theta| - free_angle) / (|theta| time_constant)  when |theta| > free_angle,
+//           else 0
+// Output in the tool frame. Sensing output: "angle" (rad), |theta|.
 #include "smp/primitives/primitive.h"
 
 namespace smp {
@@ -15,10 +19,11 @@ class OrientationHold final : public Primitive {
  public:
   struct Params {
     Vec3 axes = Vec3(1, 1, 0);    // 1, which rotations are held (1) or left free (0)
-    double time_constant = 0.5;   // s, how fast the tool returns to the held orientation
+    double time_constant = 0.5;   // s, how fast the tool returns to within free_angle
+    double free_angle = 0.0;      // rad, the slack about the held orientation
     Frame frame = Frame::kTask;   // frame of `axes`
   };
-  static const std::array<ParamSpec<Params>, 3>& param_specs();
+  static const std::array<ParamSpec<Params>, 4>& param_specs();
   static const PrimitiveInfo& describe();
 
   explicit OrientationHold(const Params& p);  // @throw ParamError on an invalid parameter

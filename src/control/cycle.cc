@@ -30,6 +30,7 @@ ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& 
 }
 
 void ControlCycle::step() noexcept {
+  stepped_ = false;
   robot_.read(state_);
   Signals& bus = skill_.bus();
   bus.task_T_tool = state_.task_T_tool;
@@ -49,6 +50,7 @@ void ControlCycle::step() noexcept {
     bus.cycle = skill_cycles_;
     bus.t = static_cast<double>(skill_cycles_) * dt_;
     skill_.step();
+    stepped_ = true;
     ++skill_cycles_;
     written_ = supervisor_.command(skill_.reference());
     if (skill_.finished()) phase_ = CyclePhase::kFinished;

@@ -77,7 +77,7 @@ void TraceRecorder::record(const ControlCycle& cycle) noexcept {
   r.phase = static_cast<std::uint8_t>(cycle.phase());
   r.fault = static_cast<std::uint8_t>(cycle.supervisor().fault().kind);
   r.holding = cycle.supervisor().holding();
-  if (!settling) {
+  if (cycle.skill_stepped()) {  // else the events are an earlier cycle's
     for (std::uint64_t m = skill.raised_instances(); m != 0; m &= m - 1) {
       const auto i = static_cast<std::size_t>(__builtin_ctzll(m));
       if (r.event_count == TraceRecord::kMaxEvents) {

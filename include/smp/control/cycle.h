@@ -42,6 +42,7 @@ class ControlCycle {
   double time() const noexcept { return static_cast<double>(cycles_) * dt_; }  // s
   double skill_start_time() const noexcept { return start_time_; }  // s, when the skill started
   bool skill_started() const noexcept { return started_; }
+  bool skill_stepped() const noexcept { return stepped_; }  // the skill stepped this cycle
   const RobotState& robot_state() const noexcept { return state_; }
   const Twist& written() const noexcept { return written_; }  // the command sent this cycle
   bool ended() const noexcept {
@@ -63,6 +64,7 @@ class ControlCycle {
   std::int64_t skill_cycles_ = 0;
   double start_time_ = 0.0;
   bool started_ = false;
+  bool stepped_ = false;
   RobotState state_;
   Twist written_;
 };

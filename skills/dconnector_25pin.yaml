@@ -12,10 +12,13 @@ description: >
   presses lightly (search_admittance: about 2 N), so that friction on the mouth neither stops
   the dithers nor, through the accommodation, walks the plug off the y the edge search found
   (search_y, search_x); the tilt about the tool point (the tip) complies, so that the plug's
-  face settles flat on the mouth (tilt_x_admittance, tilt_y_admittance). Once the push has
+  face settles flat on the mouth (tilt_x_admittance, tilt_y_admittance). If the light search
+  has not gone in after search_time, it widens (insert_wide): a twist of 1.7 deg either side
+  (wide_twist_rate) for the larger yaw errors and a firmer push (firm_admittance: 4 N). Once the push has
   gone entry_depth below where it landed on the receptacle (or has gone direct_depth down
   without landing), the plug is in the shell: the twist stops (the shell sets the yaw, which
-  now complies), and a stiff push (seat_admittance: 20 N) drives the plug through the contacts' friction (25 x 0.5 N). After seat_travel more,
+  now complies), and a stiff push (seat_admittance: 20 N) drives the plug through the
+  contacts' friction (25 x 0.5 N). After seat_travel more,
   the plug is at least 4.5 mm deep: the correlation of the x dither with the reference
   velocity, computed from then on, falls below 0.95 as the shell holds the plug in x, and after
   goal_hold the skill declares the connector mated. (A correlation run from the start of the
@@ -46,6 +49,9 @@ parameters:
   entry_depth: 1.5 mm         # travel down after landing on the mouth that means "went in"
   direct_depth: 4 mm          # ... or travel down from above the shell (2.1 mm above the mouth)
   seat_travel: 4.2 mm         # travel down in the shell before the correlation starts
+  search_time: 10 s           # in the light search before it widens (13 twist, 7 wiggle periods)
+  wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
+  firm_admittance: 0.5 mm/s/N # z, the widened search: the 2 mm/s push stalls at 4 N
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 2.5 s            # ... for this long (while the seat push goes on: 25 pins rub)
 
@@ -89,6 +95,18 @@ primitives:
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
       angular: [$tilt_x_admittance, $tilt_y_admittance, $seat_yaw_admittance]
+  wide_twist:                 # starts where the twist was when it stopped: 10 s is 13 periods
+    type: dither
+    angular_amplitude: [0, 0, $wide_twist_rate]
+    frequency: 1.3 Hz
+    phase: 90 deg
+    frame: task
+  firm_search:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [$search_x, $search_y, $firm_admittance]
+      angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
   twist:
     type: dither
     angular_amplitude: [0, 0, $twist_rate]
@@ -147,7 +165,14 @@ states:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
-    timeout: {after: 20 s, to: timed_out}
+    timeout: {after: $search_time, to: insert_wide}
+  insert_wide:
+    run: [wide_twist, wiggle, push, firm_search]
+    on:
+      push.contact_lost: enter
+      push.over_force: over_force
+    distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
+    timeout: {after: 15 s, to: timed_out}
   enter:
     run: [wiggle, seat, seat_compliant]
     on:

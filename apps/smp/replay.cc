@@ -8,26 +8,12 @@
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
 #include "smp/trace/replay.h"
-#include "smp/version.h"
+#include "smp/trace/trace_header.h"
 
 namespace smp::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The header's "KEY: VALUE" lines of one key, values in order.
-std::vector<std::string> header_values(const Trace& trace, std::string_view key) {
-  std::vector<std::string> out;
-  for (const std::string& line : trace.header) {
-    if (line.size() > key.size() && line.starts_with(key) && line[key.size()] == ':') {
-      std::string_view v(line);
-      v.remove_prefix(key.size() + 1);
-      if (v.starts_with(' ')) v.remove_prefix(1);
-      out.emplace_back(v);
-    }
-  }
-  return out;
-}
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string s;
@@ -80,7 +66,7 @@ int replay(const ReplayArgs& a) {
     return 2;
   }
   std::vector<Override> skill_sets, world_sets;
-  std::vector<std::string> sets = header_values(recorded, "set");
+  std::vector<std::string> sets = header_values(recorded.header, "set");
   sets.insert(sets.end(), a.sets.begin(), a.sets.end());
   for (const std::string& s : sets) {
     const auto o = parse_override(s);
@@ -91,7 +77,7 @@ int replay(const ReplayArgs& a) {
     (o->name.find('.') != std::string::npos ? world_sets : skill_sets).push_back(*o);
   }
 
-  const std::vector<std::string> skill_lines = header_values(recorded, "skill-file");
+  const std::vector<std::string> skill_lines = header_values(recorded.header, "skill-file");
   if (a.skill.empty() && skill_lines.empty()) {
     fmt::print(stderr, "smp replay: error: {} stores no skill file: name the skill\n", a.trace);
     return 2;
@@ -103,7 +89,7 @@ int replay(const ReplayArgs& a) {
                          : load_skill_file(a.skill, skill_sets);
   if (print_errors(skill.diagnostics)) return 2;
 
-  const std::vector<std::string> world_lines = header_values(recorded, "world-file");
+  const std::vector<std::string> world_lines = header_values(recorded.header, "world-file");
   if (world_lines.empty()) {
     fmt::print(stderr, "smp replay: error: {} stores no world file (the supervisor's limits)\n",
                a.trace);
@@ -115,8 +101,9 @@ int replay(const ReplayArgs& a) {
 
   const std::string out =
       a.out.empty() ? (fs::path(a.trace).parent_path() / "replay.csv").string() : a.out;
-  std::vector<std::string> header{"smp-trace: 1", fmt::format("version: {}", version()),
-                                  "replay-of: " + a.trace, "skill: " + skill_name};
+  std::vector<std::string> header = trace_preamble();
+  header.push_back("replay-of: " + a.trace);
+  header.push_back("skill: " + skill_name);
   for (const std::string& s : sets) header.push_back("set: " + s);
   ReplayReport r;
   try {

@@ -198,11 +198,11 @@ int run(const RunArgs& a) {
     }
   }
   if (summary.realtime && !a.quiet) {
-    const RunSummary::Realtime& r = *summary.realtime;
+    const RealtimeResult& r = *summary.realtime;
     fmt::print(
         "  real time: {} cycles, {} overruns, {} missed periods, longest cycle {:.3f} ms, "
         "latest wake-up {:.3f} ms; {}, memory {}{}\n",
-        r.cycles, r.overruns, r.missed_periods, r.max_cycle_time_s * 1e3, r.max_lateness_s * 1e3,
+        r.cycles, r.overruns, r.missed_periods, r.max_cycle_time * 1e3, r.max_lateness * 1e3,
         r.realtime_scheduling ? "SCHED_FIFO" : "normal priority",
         r.memory_locked ? "locked" : "not locked",
         r.watchdog_fired ? fmt::format("; watchdog fired after cycle {}", r.watchdog_cycle) : "");

@@ -124,9 +124,7 @@ void Cell::read(RobotState& state) noexcept {
   state.wrench = sensor_.latest();
 }
 
-void Cell::write(const Twist& v_ref_tool) noexcept {
-  servo_.set_reference(halted() ? Twist::Zero() : v_ref_tool);
-}
+void Cell::write(const Twist& v_ref_tool) noexcept { servo_.set_reference(v_ref_tool); }
 
 void Cell::advance(double dt) noexcept {
   const long n = std::max(1L, std::lround(dt / timestep_));
@@ -148,7 +146,7 @@ void Cell::mujoco(F&& f) noexcept {
 
 void Cell::step_physics() noexcept {
   profile_.steps += profiling_;
-  if (halted()) servo_.set_reference(Twist::Zero());  // halted since the last write
+  if (halted()) servo_.set_reference(Twist::Zero());  // halted: whatever was written
   servo_.step(timestep_);
   const Pose target = servo_.pose() * tool_T_flange_;
   double* p = d_->mocap_pos + 3 * mocap_;

@@ -40,6 +40,15 @@ void add_truth(RunSummary& s, const Cell& cell, const SkillMachine& skill, doubl
   s.peak_force_n = peak_force;
 }
 
+// After every cycle of either run: the peak |f| (N) of the conditioned wrench while the skill
+// runs, then the caller's observer.
+void after_cycle(const ControlCycle& c, const Cell& cell, const CellRun::Observer& observe,
+                 double& peak_force) {
+  if (c.skill_started())
+    peak_force = std::max(peak_force, c.skill().bus().wrench.force().norm());
+  if (observe) observe(c, cell);
+}
+
 }  // namespace
 
 RunSummary CellRun::run(double max_time, const Observer& observe,
@@ -47,12 +56,7 @@ RunSummary CellRun::run(double max_time, const Observer& observe,
   double peak_force = 0.0;  // N
   const LockstepResult r = run_lockstep(
       cycle_, cell_, max_time,
-      [&](const ControlCycle& c) {
-        if (c.phase() != CyclePhase::kSettling && c.skill_started())
-          peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
-        if (observe) observe(c, cell_);
-      },
-      stop);
+      [&](const ControlCycle& c) { after_cycle(c, cell_, observe, peak_force); }, stop);
   RunSummary s = summarize(cycle_);  // a supervisor fault ends the run as a failure
   if (r.stopped) {
     s.result = "failure";
@@ -69,9 +73,7 @@ RunSummary CellRun::run_realtime(RealtimeOptions options, const Observer& observ
   const double dt = skill_.definition().control_period;
   const double timeout = options.watchdog_timeout;  // s
   options.observer = [&](const ControlCycle& c) {
-    if (c.phase() != CyclePhase::kSettling && c.skill_started())
-      peak_force = std::max(peak_force, skill_.bus().wrench.force().norm());
-    if (observe) observe(c, cell_);
+    after_cycle(c, cell_, observe, peak_force);
     cell_.advance(dt);
   };
   RealtimeRunner runner(cycle_, cell_, std::move(options));
@@ -87,9 +89,7 @@ RunSummary CellRun::run_realtime(RealtimeOptions options, const Observer& observ
                            timeout, r.watchdog_cycle);
   }
   add_truth(s, cell_, skill_, r.wall_time, peak_force);
-  s.realtime = RunSummary::Realtime{
-      r.cycles,         r.overruns,       r.missed_periods,      r.max_cycle_time, r.max_lateness,
-      r.watchdog_fired, r.watchdog_cycle, r.realtime_scheduling, r.memory_locked,  r.warnings};
+  s.realtime = r;
   return s;
 }
 

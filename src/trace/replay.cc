@@ -14,7 +14,7 @@
 namespace smp {
 namespace {
 
-const std::vector<double>& need(const Trace& trace, const char* column) {
+const std::vector<double>& need(const Trace& trace, std::string_view column) {
   if (!trace.has(column)) {
     throw std::runtime_error(fmt::format(
         "{}: no column '{}': the trace does not hold the recorded sensing (a trace from an "
@@ -38,12 +38,9 @@ std::string cell(const Trace& trace, std::size_t column, std::size_t row) {
 }  // namespace
 
 std::vector<RobotState> recorded_sensing(const Trace& trace) {
-  const char* names[] = {"x",        "y",        "z",        "robot.t",  "robot.qw", "robot.qx",
-                         "robot.qy", "robot.qz", "robot.vx", "robot.vy", "robot.vz", "robot.wx",
-                         "robot.wy", "robot.wz", "robot.fx", "robot.fy", "robot.fz", "robot.tx",
-                         "robot.ty", "robot.tz", "robot.stamp", "robot.seq"};
-  std::vector<const std::vector<double>*> c;
-  for (const char* n : names) c.push_back(&need(trace, n));
+  std::vector<const std::vector<double>*> c;  // x y z, then kRobotColumns in their order
+  for (const std::string_view n : {"x", "y", "z"}) c.push_back(&need(trace, n));
+  for (const std::string_view n : kRobotColumns) c.push_back(&need(trace, n));
   if (trace.has("seq")) {
     const std::vector<double>& seq = trace.column("seq");
     if (!seq.empty() && seq[0] != 0.0) {

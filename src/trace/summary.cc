@@ -97,7 +97,7 @@ std::string to_json(const RunSummary& s) {
     j += fmt::format(",\n  \"trace\": {{\"records\": {}, \"dropped\": {}}}", s.trace->records,
                      s.trace->dropped);
   if (s.realtime) {
-    const RunSummary::Realtime& r = *s.realtime;
+    const RealtimeResult& r = *s.realtime;
     std::string warnings = "[";
     for (std::size_t i = 0; i < r.warnings.size(); ++i)
       warnings += (i ? ", " : "") + quoted(r.warnings[i]);
@@ -107,8 +107,8 @@ std::string to_json(const RunSummary& s) {
         "\"max_cycle_time_s\": {}, \"max_lateness_s\": {},\n    \"watchdog_fired\": {}, "
         "\"watchdog_cycle\": {}, \"realtime_scheduling\": {}, \"memory_locked\": {},\n    "
         "\"warnings\": {}}}",
-        r.cycles, r.overruns, r.missed_periods, number(r.max_cycle_time_s),
-        number(r.max_lateness_s), r.watchdog_fired ? "true" : "false",
+        r.cycles, r.overruns, r.missed_periods, number(r.max_cycle_time),
+        number(r.max_lateness), r.watchdog_fired ? "true" : "false",
         r.watchdog_cycle >= 0 ? std::to_string(r.watchdog_cycle) : "null",
         r.realtime_scheduling ? "true" : "false", r.memory_locked ? "true" : "false", warnings);
   }

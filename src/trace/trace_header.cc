@@ -22,8 +22,24 @@ void add_file(std::vector<std::string>& out, const std::string& key, const std::
 
 }  // namespace
 
+std::vector<std::string> trace_preamble() {
+  return {"smp-trace: 1", fmt::format("version: {}", version())};
+}
+
+std::vector<std::string> header_values(const std::vector<std::string>& header, std::string_view key) {
+  std::vector<std::string> out;
+  for (const std::string& line : header) {
+    std::string_view v(line);
+    if (v.size() <= key.size() || !v.starts_with(key) || v[key.size()] != ':') continue;
+    v.remove_prefix(key.size() + 1);
+    if (v.starts_with(' ')) v.remove_prefix(1);
+    out.emplace_back(v);
+  }
+  return out;
+}
+
 std::vector<std::string> rerun_header(const RerunInfo& info) {
-  std::vector<std::string> out{"smp-trace: 1", fmt::format("version: {}", version())};
+  std::vector<std::string> out = trace_preamble();
   std::string rerun = fmt::format("rerun: smp run {} --world {} --seed {}", info.skill_path,
                                   info.world_path, info.seed);
   for (const std::string& s : info.sets) rerun += " --set " + s;

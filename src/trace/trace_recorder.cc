@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <csignal>
-#include <limits>
 #include <stdexcept>
 
 namespace smp {
@@ -22,10 +21,8 @@ std::string header_line(const std::vector<std::pair<std::string, const double*>>
   for (const char* axis : kWrenchAxes) h += fmt::format(",{}", axis);
   h += ",x,y,z";
   for (const auto& [name, _] : columns) h += "," + name;
-  h += ",robot.t,robot.qw,robot.qx,robot.qy,robot.qz";
-  for (const char* axis : kAxes) h += fmt::format(",robot.{}", axis);
-  for (const char* axis : kWrenchAxes) h += fmt::format(",robot.{}", axis);
-  return h + ",robot.stamp,robot.seq\n";
+  for (const std::string_view name : kRobotColumns) h += fmt::format(",{}", name);
+  return h + "\n";
 }
 
 // A double as the shortest text that reads back to the same bits (NaN: an empty cell).
@@ -68,10 +65,9 @@ void TraceRecorder::record(const ControlCycle& cycle) noexcept {
   if (stopped_) return;
   const SkillMachine& skill = cycle.skill();
   const Signals& bus = skill.bus();
-  const bool settling = cycle.phase() == CyclePhase::kSettling;
   TraceRecord r;
   r.seq = seq_++;
-  r.t = settling ? std::numeric_limits<double>::quiet_NaN() : bus.t;
+  r.t = bus.t;  // not written for a settling row
   r.state = static_cast<std::uint32_t>(skill.state());
   r.columns = static_cast<std::uint32_t>(columns_.size());
   r.phase = static_cast<std::uint8_t>(cycle.phase());

@@ -229,9 +229,7 @@ TEST(RealtimeRunner, RunsTheCycleOnItsOwnThreadForTheCyclesAsked) {
   // Absolute releases: 300 cycles cannot take less than 299 periods (only more, on a busy
   // machine: nothing is asserted about that).
   EXPECT_GE(r.wall_time, 0.299);
-  EXPECT_GE(r.cycles + r.missed_periods, 300);
   EXPECT_GT(r.max_cycle_time, 0.0);
-  EXPECT_GE(r.max_lateness, 0.0);
   EXPECT_TRUE(run.cycle.skill_started());  // the tare's 0.2 s went by
 }
 

@@ -44,12 +44,12 @@ TEST(Summary, SaysWhatTheTraceRecordedAndLostWhenItIsKnown) {
 TEST(Summary, SaysWhatTheRealtimeRunnerMeasuredOnlyForARealtimeRun) {
   RunSummary s;
   EXPECT_EQ(to_json(s).find("\"realtime\""), std::string::npos);
-  RunSummary::Realtime r;
+  RealtimeResult r;
   r.cycles = 1000;
   r.overruns = 3;
   r.missed_periods = 2;
-  r.max_cycle_time_s = 0.0015;
-  r.max_lateness_s = 0.00025;
+  r.max_cycle_time = 0.0015;
+  r.max_lateness = 0.00025;
   r.realtime_scheduling = false;
   r.memory_locked = true;
   r.warnings = {"SCHED_FIFO priority 80 refused (Operation not permitted): ..."};

@@ -17,7 +17,7 @@ struct TraceRecord {
   static constexpr std::size_t kMaxEvents = 8;    // instances raising events in one cycle
 
   std::uint64_t seq = 0;           // 0, 1, 2, ... one per record, dropped ones included
-  double t = 0.0;                  // s, skill time (NaN while settling)
+  double t = 0.0;                  // s, skill time (not written while settling)
   std::uint32_t state = 0;         // the skill state's index (SkillDefinition::states)
   std::uint32_t columns = 0;       // how many of `extra` are used
   std::uint8_t phase = 0;          // CyclePhase

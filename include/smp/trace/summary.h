@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "smp/control/cycle.h"
+#include "smp/control/realtime_runner.h"
 #include "smp/skill/machine.h"
 
 namespace smp {
@@ -46,21 +47,9 @@ struct RunSummary {
     std::uint64_t dropped = 0;
   };
   std::optional<TraceStats> trace;
-  // A run paced in wall-clock time on the real-time runner (control/realtime_runner.h); absent
-  // for a lockstep run.
-  struct Realtime {
-    std::int64_t cycles = 0;
-    std::int64_t overruns = 0;        // cycles that ended after the next release
-    std::int64_t missed_periods = 0;  // releases skipped without a cycle
-    double max_cycle_time_s = 0.0;    // the longest cycle (physics and trace included)
-    double max_lateness_s = 0.0;      // the latest start of a cycle after its release
-    bool watchdog_fired = false;
-    std::int64_t watchdog_cycle = -1;   // cycles completed when it fired (null in JSON: -1)
-    bool realtime_scheduling = false;   // SCHED_FIFO granted
-    bool memory_locked = false;         // mlockall granted
-    std::vector<std::string> warnings;  // the runner's setup warnings
-  };
-  std::optional<Realtime> realtime;
+  // What the real-time runner measured, for a run paced in wall-clock time on it; absent for a
+  // lockstep run. JSON: its counts, times (s), watchdog and scheduling fields and warnings.
+  std::optional<RealtimeResult> realtime;
 };
 
 // One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s", t in s.

@@ -4,6 +4,7 @@
 // the --set overrides and the time limit. Each string is one comment line, without its "# ".
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace smp {
@@ -21,5 +22,12 @@ struct RerunInfo {
 // "skill-file: LINE" and of the world file as "world-file: LINE".
 // @throw std::runtime_error if a file cannot be read.
 std::vector<std::string> rerun_header(const RerunInfo& info);
+
+// The lines every trace's header starts with: "smp-trace: 1", "version: 0.1.0".
+std::vector<std::string> trace_preamble();
+
+// The values of a header's "KEY: VALUE" lines (as Trace::header keeps them, without "# ") of one
+// key, in order: header_values(h, "set") gives every --set NAME=VALUE.
+std::vector<std::string> header_values(const std::vector<std::string>& header, std::string_view key);
 
 }  // namespace smp

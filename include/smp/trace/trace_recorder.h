@@ -6,11 +6,13 @@
 // at least every flush_period or flush_records records, so a run killed outright leaves a trace
 // that reads back complete up to its last flush. Records the ring had no room for are dropped,
 // counted (dropped()), and visible as a gap in `seq`.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -19,6 +21,13 @@
 #include "smp/trace/record_ring.h"
 
 namespace smp {
+
+// The columns, last in every row, that hold what RobotIo::read returned besides the position
+// (`x y z`): what a replay (trace/replay.h) serves again. docs/trace.md gives their units.
+inline constexpr std::array<std::string_view, 19> kRobotColumns = {
+    "robot.t",  "robot.qw", "robot.qx", "robot.qy", "robot.qz", "robot.vx", "robot.vy",
+    "robot.vz", "robot.wx", "robot.wy", "robot.wz", "robot.fx", "robot.fy", "robot.fz",
+    "robot.tx", "robot.ty", "robot.tz", "robot.stamp", "robot.seq"};
 
 struct TraceRecorderOptions {
   std::size_t capacity = 16384;  // records (1 kHz: 16 s of cycles the writer may fall behind)

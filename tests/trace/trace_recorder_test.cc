@@ -221,7 +221,8 @@ TEST(TraceRecorder, RefusesMoreColumnsThanARecordHoldsAtSetup) {
     TraceRecorder recorder(path.string(), run.skill, extra);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("room for 32"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fmt::format("room for {}", TraceRecord::kMaxColumns)), std::string::npos)
+        << e.what();
   }
   fs::remove(path);
 }

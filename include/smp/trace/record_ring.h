@@ -13,7 +13,7 @@ namespace smp {
 // One control cycle as the trace records it: fixed-size, no pointers, no strings. What the
 // cycle read from the robot is recorded whole, so that the run can be replayed (trace/replay.h).
 struct TraceRecord {
-  static constexpr std::size_t kMaxColumns = 32;  // sensing outputs + caller's (truth) columns
+  static constexpr std::size_t kMaxColumns = 64;  // sensing outputs + caller's (truth) columns
   static constexpr std::size_t kMaxEvents = 8;    // instances raising events in one cycle
 
   std::uint64_t seq = 0;           // 0, 1, 2, ... one per record, dropped ones included

@@ -1,7 +1,13 @@
-# `smp sweep` must give the same results.csv whatever -j is, and a summary with every trial.
+# `smp sweep` must give the same results.csv whatever -j is, and a summary with every trial;
+# `--traces failed` (with -j 2) must run each failed trial again into trials/<trial>/, ending as
+# it did in the sweep (every smoke trial fails: 3 s is short of any goal).
 file(REMOVE_RECURSE ${OUT}/j1 ${OUT}/j2)
 foreach(jobs 1 2)
-  execute_process(COMMAND ${SMP} sweep ${SWEEP} -j ${jobs} --out ${OUT}/j${jobs} --no-figures
+  set(traces "")
+  if(jobs EQUAL 2)
+    set(traces --traces failed)
+  endif()
+  execute_process(COMMAND ${SMP} sweep ${SWEEP} -j ${jobs} --out ${OUT}/j${jobs} --no-figures ${traces}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("${out}${err}")
   if(NOT rc EQUAL 0)
@@ -21,4 +27,16 @@ endif()
 file(READ ${OUT}/j2/summary.json summary)
 if(NOT summary MATCHES "\"trials\": 6," OR NOT summary MATCHES "\"jobs\": 2,")
   message(FATAL_ERROR "summary.json lacks the trial count or the jobs:\n${summary}")
+endif()
+foreach(trial 000 005)
+  if(NOT EXISTS ${OUT}/j2/trials/${trial}/trace.csv OR NOT EXISTS ${OUT}/j2/trials/${trial}/summary.json)
+    message(FATAL_ERROR "--traces failed wrote no trace or summary for trial ${trial}")
+  endif()
+  file(READ ${OUT}/j2/trials/${trial}/summary.json rerun)
+  if(NOT rerun MATCHES "\"result\": \"failure\"" OR NOT rerun MATCHES "\"seed\": 50[05],")
+    message(FATAL_ERROR "trial ${trial} run again is not the sweep's failure with its seed:\n${rerun}")
+  endif()
+endforeach()
+if(EXISTS ${OUT}/j1/trials)
+  message(FATAL_ERROR "a sweep without --traces wrote trials/")
 endif()

@@ -31,15 +31,17 @@ struct Trial {
   sweep::TrialValues values;
   SkillDefinition skill;
   sim::WorldConfig world;
+  std::vector<std::string> sets;  // its values as `smp run --set name=value`
 };
 
 // Loads every trial's skill and world with its values. A value the loaders refuse is reported
-// at the parameter's place in the sweep file. Nothing when a trial does not load.
-std::optional<std::vector<Trial>> load_trials(const sweep::SweepDefinition& s) {
+// at the parameter's place in the sweep file. Nothing when a trial does not load. world_path:
+// the world file the trials use.
+std::optional<std::vector<Trial>> load_trials(const sweep::SweepDefinition& s, std::string& world_path) {
   std::vector<Trial> trials;
   trials.reserve(s.total_trials());
   std::vector<Override> skill_sets, world_sets;
-  std::string world_path = s.world;
+  world_path = s.world;
   for (std::size_t i = 0; i < s.total_trials(); ++i) {
     sweep::TrialValues v = sweep::sample_trial(s, i);
     sweep::overrides_of(s, v, skill_sets, world_sets);
@@ -67,7 +69,10 @@ std::optional<std::vector<Trial>> load_trials(const sweep::SweepDefinition& s) {
     }
     if (!skill.skill) return std::nullopt;
     world->world->seed = v.seed;
-    trials.push_back({std::move(v), std::move(*skill.skill), *world->world});
+    std::vector<std::string> sets;
+    for (const auto* list : {&skill_sets, &world_sets})
+      for (const Override& o : *list) sets.push_back(o.name + "=" + o.value);
+    trials.push_back({std::move(v), std::move(*skill.skill), *world->world, std::move(sets)});
   }
   return trials;
 }
@@ -119,6 +124,44 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
+// Runs the chosen trials again, one after the other, as `smp run` would with their seed and
+// values, into OUT/trials/<trial>/ (trace.csv, summary.json, figures). The runs are
+// deterministic, so each must end as it did in the sweep; false if one did not.
+bool write_traces(const sweep::SweepDefinition& s, const std::string& world_path,
+                  const std::vector<Trial>& trials, const std::vector<TrialResult>& done,
+                  const SweepArgs& a, const fs::path& out) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t i = 0; i < done.size(); ++i)
+    if (done[i].error.empty() && (a.traces == "all" || done[i].summary.result != "success"))
+      chosen.push_back(i);  // (a trial that could not run is in results.csv's error column)
+  if (chosen.empty()) return true;
+  fmt::print("writing the traces of {} trial{} into {}\n", chosen.size(),
+             chosen.size() == 1 ? "" : "s", (out / "trials").string());
+  std::fflush(stdout);
+  bool same = true;
+  for (const std::size_t i : chosen) {
+    RunArgs r;
+    r.skill = s.skill;
+    r.world = world_path;
+    r.out = (out / "trials" / fmt::format("{:03}", i)).string();
+    r.seed = static_cast<std::int64_t>(trials[i].values.seed);
+    r.sets = trials[i].sets;
+    r.max_time = s.max_time;
+    r.figures = a.figures;
+    r.quiet = true;
+    fmt::print("trial {}: ", i);
+    std::fflush(stdout);
+    const int rc = run(r);
+    const int expected = done[i].summary.result == "success" ? 0 : 1;
+    if (rc != expected) {
+      fmt::print(stderr, "smp sweep: error: trial {} ended {} when run again (exit {}): not reproducible\n",
+                 i, done[i].summary.result, rc);
+      same = false;
+    }
+  }
+  return same;
+}
+
 }  // namespace
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
@@ -129,6 +172,10 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
   s->add_option("--out", a.out, "output folder (default: runs/<sweep>-<timestamp>)");
   s->add_flag("!--no-figures", a.figures, "skip the PNG plots");
   s->add_flag("--quiet", a.quiet, "no progress line");
+  s->add_option("--traces", a.traces,
+                "afterwards, run these trials again with their trace and figures into "
+                "OUT/trials/<trial>/: none, failed or all")
+      ->check(CLI::IsMember({"none", "failed", "all"}));
   return s;
 }
 
@@ -138,7 +185,8 @@ int sweep(const SweepArgs& a) {
   if (!loaded.sweep) return 2;
   sweep::SweepDefinition& s = *loaded.sweep;
   if (a.trials > 0) s.trials = a.trials;
-  auto trials = load_trials(s);
+  std::string world_path;
+  auto trials = load_trials(s, world_path);
   if (!trials) return 2;
 
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -210,7 +258,9 @@ int sweep(const SweepArgs& a) {
              60.0 * static_cast<double>(done.size()) / std::max(wall, 1e-9), jobs, jobs == 1 ? "" : "s",
              errors ? fmt::format("; {} trials could not run (see results.csv)", errors) : "",
              interrupted ? fmt::format("; interrupted after {} of {} trials", done.size(), results.size()) : "");
-  return (errors || interrupted) ? 1 : 0;
+  std::fflush(stdout);
+  const bool traced = a.traces == "none" || interrupted || write_traces(s, world_path, *trials, done, a, out);
+  return (errors || interrupted || !traced) ? 1 : 0;
 }
 
 }  // namespace smp::cli

@@ -1,11 +1,12 @@
 #pragma once
-// `smp sweep FILE [-j N] [--trials N] [--out DIR]`: runs a sweep file's trials (docs/sweeps.md)
-// in the simulated cell on N threads (default: every core) with a progress line, and writes
-// results.csv, summary.json and success_vs_<parameter>.png into DIR (default
-// runs/<sweep>-<timestamp>/). Every trial's values are checked before the first one runs. The
-// results are the same whatever N is. Exit 0 when every trial ran (whatever their results), 1
-// when a trial could not run or the sweep was interrupted (Ctrl-C: the trials done are
-// written), 2 for bad input.
+// `smp sweep FILE [-j N] [--trials N] [--out DIR] [--traces failed|all]`: runs a sweep file's
+// trials (docs/sweeps.md) in the simulated cell on N threads (default: every core) with a
+// progress line, and writes results.csv, summary.json and success_vs_<parameter>.png into DIR
+// (default runs/<sweep>-<timestamp>/). Every trial's values are checked before the first one
+// runs. The results are the same whatever N is. --traces then runs the failed (or all) trials
+// again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran (whatever
+// their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the trials
+// done are written) or a trial run again ended otherwise, 2 for bad input.
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -18,6 +19,7 @@ struct SweepArgs {
   std::string out;  // empty: runs/<sweep>-<timestamp>
   bool figures = true;
   bool quiet = false;
+  std::string traces = "none";  // none, failed, all: trials run again with their trace
 };
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& args);

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Every measurement of docs/results.md, into OUT (default runs/experiments/): the paper's Figures
 # 5 and 6 (section 5.2), its "approximately twenty" insertions, the robustness claims of section
-# 6.1 and the 500-trial goal sweeps. About 75 minutes on 2 cores; `J=N` sets the trials run at
+# 6.1 and the 500-trial goal sweeps. About 30 minutes on 2 cores; `J=N` sets the trials run at
 # once (default: every core), `SMP=path` the smp binary. Run from anywhere.
 set -eu
 cd "$(dirname "$0")/.."

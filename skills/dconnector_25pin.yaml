@@ -11,10 +11,12 @@ description: >
   downward offset (a guarded move) under linear accommodation. The search over the mouth
   presses lightly (search_admittance: about 2 N), so that friction on the mouth neither stops
   the dithers nor, through the accommodation, walks the plug off the y the edge search found
-  (search_y, search_x); the tilt about the tool point (the tip) complies, so that the plug's
+  (search_x; search_y is 0: a flank of the D caught by the x dither turns its push into a
+  y force); the tilt about the tool point (the tip) complies, so that the plug's
   face settles flat on the mouth (tilt_x_admittance, tilt_y_admittance). If the light search
-  has not gone in after search_time, it widens (insert_wide): a twist of 1.7 deg either side
-  (wide_twist_rate) for the larger yaw errors and a firmer push (firm_admittance: 4 N). Once the push has
+  has not gone in after search_time, it widens (insert_wide): a twist of 1.7 deg
+  (wide_twist_rate) and an x dither of 3 mm (wide_wiggle_rate) either side, for the larger yaw
+  errors, and a firmer push (firm_admittance: 4 N). Once the push has
   gone entry_depth below where it landed on the receptacle (or has gone direct_depth down
   without landing), the plug is in the shell: the twist stops (the shell sets the yaw, which
   now complies), and a stiff push (seat_admittance: 20 N) drives the plug through the
@@ -41,7 +43,8 @@ parameters:
   wiggle_rate: 9 mm/s         # peak; 2.0 mm either side of the start x at 0.7 Hz
   search_admittance: 1 mm/s/N # z, over the mouth: the 2 mm/s push stalls at 2 N
   search_x: 0.5 mm/s/N        # x, over the mouth
-  search_y: 0.1 mm/s/N        # y, over the mouth: keep the edge search's y
+  search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
+                              # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
   seat_admittance: 0.1 mm/s/N # z, in the shell: the push stalls at 20 N (25 contacts rub 12.5 N)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
   tilt_x_admittance: 1 rad/s/Nm    # about x, on the mouth and in the shell: the plug's face
@@ -51,6 +54,7 @@ parameters:
   seat_travel: 4.2 mm         # travel down in the shell before the correlation starts
   search_time: 10 s           # in the light search before it widens (13 twist, 7 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
+  wide_wiggle_rate: 13 mm/s   # peak; 3.0 mm either side at 0.7 Hz, the same
   firm_admittance: 0.5 mm/s/N # z, the widened search: the 2 mm/s push stalls at 4 N
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 2.5 s            # ... for this long (while the seat push goes on: 25 pins rub)
@@ -99,6 +103,12 @@ primitives:
     type: dither
     angular_amplitude: [0, 0, $wide_twist_rate]
     frequency: 1.3 Hz
+    phase: 90 deg
+    frame: task
+  wide_wiggle:                # ... and where the wiggle was: 10 s is 7 periods
+    type: dither
+    linear_amplitude: [$wide_wiggle_rate, 0, 0]
+    frequency: 0.7 Hz
     phase: 90 deg
     frame: task
   firm_search:
@@ -167,7 +177,7 @@ states:
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: $search_time, to: insert_wide}
   insert_wide:
-    run: [wide_twist, wiggle, push, firm_search]
+    run: [wide_twist, wide_wiggle, push, firm_search]
     on:
       push.contact_lost: enter
       push.over_force: over_force

@@ -9,13 +9,17 @@ description: >
   downward offset (a guarded move) under linear accommodation. The search over the mouth
   presses lightly (search_admittance: about 2 N), so that friction on the mouth neither stops
   the dithers nor, through the accommodation, walks the plug off the y the edge search found
-  (search_y, search_x). Once the push has gone entry_depth below where it landed on the
+  (search_x; search_y is 0: a flank of the D caught by the x dither turns its push into a
+  y force). If the light search has not gone in after search_time, it widens (insert_wide): a
+  twist of 1.7 deg (wide_twist_rate) and an x dither of 3 mm (wide_wiggle_rate) either side.
+  Once the push has gone entry_depth below where it landed on the
   receptacle (or has gone direct_depth down without landing), the plug is in the shell: the
   twist stops (the shell sets the yaw, which now complies), and a stiffer push (seat_admittance:
   8 N) drives the plug through the contacts' friction (9 x 0.5 N). After seat_travel more,
   the plug is at least 4.5 mm deep: the correlation of the x dither with the reference
   velocity, computed from then on, falls below 0.95 as the shell holds the plug in x, and after
-  goal_hold the skill declares the connector mated. (A correlation run from the start of the
+  goal_hold the skill declares the connector mated, unless a torque about x above jam_torque
+  says the plug is jammed tilted in the shell (a failure, jammed). (A correlation run from the start of the
   dither also falls while the plug is wedged on the mouth of the shell, before it enters, and
   falls as soon as the plug is in the shell, short of the floor: measured in the simulated
   cell, docs/results.md.)
@@ -35,14 +39,19 @@ parameters:
   wiggle_rate: 9 mm/s         # peak; 2.0 mm either side of the start x at 0.7 Hz
   search_admittance: 1 mm/s/N # z, over the mouth: the 2 mm/s push stalls at 2 N
   search_x: 0.5 mm/s/N        # x, over the mouth
-  search_y: 0.1 mm/s/N        # y, over the mouth: keep the edge search's y
+  search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
+                              # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
   seat_admittance: 0.25 mm/s/N # z, in the shell: the push stalls at 8 N (9 contacts rub 4.5 N)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
   entry_depth: 1.5 mm         # travel down after landing on the mouth that means "went in"
   direct_depth: 4 mm          # ... or travel down from above the shell (2.1 mm above the mouth)
   seat_travel: 3.6 mm         # travel down in the shell before the correlation starts
+  search_time: 10 s           # in the light search before it widens (13 twist, 7 wiggle periods)
+  wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
+  wide_wiggle_rate: 13 mm/s   # peak; 3.0 mm either side at 0.7 Hz, the same
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 1.5 s            # ... for this long (while the seat push goes on)
+  jam_torque: 0.06 N m        # about x, in seating: a plug jammed tilted in the shell (0.12-0.17)
 
 sensing:
   tare:
@@ -90,6 +99,18 @@ primitives:
     frequency: 1.3 Hz
     phase: 90 deg             # the yaw swings either side of where it starts, not to one side
     frame: task
+  wide_twist:                 # starts where the twist was when it stopped: 10 s is 13 periods
+    type: dither
+    angular_amplitude: [0, 0, $wide_twist_rate]
+    frequency: 1.3 Hz
+    phase: 90 deg
+    frame: task
+  wide_wiggle:                # ... and where the wiggle was: 10 s is 7 periods
+    type: dither
+    linear_amplitude: [$wide_wiggle_rate, 0, 0]
+    frequency: 0.7 Hz
+    phase: 90 deg
+    frame: task
   wiggle:
     type: dither
     linear_amplitude: [$wiggle_rate, 0, 0]
@@ -121,6 +142,19 @@ primitives:
     command: wiggle
     threshold: $goal_threshold
     hold: $goal_hold
+  # A plug jammed tilted about x in the shell holds x as a seated one does, so the correlation
+  # cannot tell them apart; the 8 N push on it leaves a torque about x that a seated plug's
+  # does not (measured: 0.12-0.17 N m jammed 4.9 mm deep at 3 deg, at most 0.022 seated).
+  jam_plus:
+    type: torque_limit
+    limit: $jam_torque
+    direction: [1, 0, 0]
+    frame: task
+  jam_minus:
+    type: torque_limit
+    limit: $jam_torque
+    direction: [-1, 0, 0]
+    frame: task
   # The same correlation from the start of the dither, watched only (no transition uses it):
   # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
   watch:
@@ -148,7 +182,14 @@ states:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
-    timeout: {after: 20 s, to: timed_out}
+    timeout: {after: $search_time, to: insert_wide}
+  insert_wide:                # watch stops here: it reads wiggle
+    run: [wide_twist, wide_wiggle, push, search]
+    on:
+      push.contact_lost: enter
+      push.over_force: over_force
+    distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
+    timeout: {after: 15 s, to: timed_out}
   enter:
     run: [wiggle, seat, seat_compliant, watch]
     on:
@@ -156,14 +197,19 @@ states:
     distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant, watch]
+    run: [wiggle, seat, mated, seat_compliant, watch, jam_plus, jam_minus]
     on:
       mated.goal: {to: mated, when: $goal_detection}
+      jam_plus.limit: jammed
+      jam_minus.limit: jammed
       seat.over_force: over_force
     timeout: {after: 20 s, to: timed_out}
   mated:
     final: success
     reason: connector mated (correlation of the x dither below the threshold)
+  jammed:
+    final: failure
+    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating)
   no_edge:
     final: failure
     reason: no contact with the mating shell within 30 mm along y

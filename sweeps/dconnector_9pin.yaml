@@ -10,7 +10,7 @@ skill: ../skills/dconnector_9pin.yaml
 world: ../worlds/dconnector_9pin.yaml
 trials: 500
 seed: 10000
-max_time: 65 s   # the states' own time limits add up to 60 s after the tare
+max_time: 65 s   # the slowest success in 500 trials took 30.8 s; the states' limits add up to 80 s
 parameters:
   connector.clearance: 0.2 mm
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}

@@ -21,6 +21,8 @@ if(SMP_BUILD_TESTS)
                 REFERENCE=${PROJECT_SOURCE_DIR}/docs/primitives.md)
   smp_cli_check(smp_run_dconnector_9pin check_run.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin EXPECT_SEATED=ON)
+  smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
+                SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
   # `smp run --realtime` for 3 s of wall-clock time: the runner's counts on screen and in
   # summary.json, its warnings when SCHED_FIFO or locked memory are refused.
   smp_cli_check(smp_run_realtime check_realtime.cmake

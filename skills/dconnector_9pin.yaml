@@ -19,10 +19,10 @@ description: >
   the plug is at least 4.5 mm deep: the correlation of the x dither with the reference
   velocity, computed from then on, falls below 0.95 as the shell holds the plug in x, and after
   goal_hold the skill declares the connector mated, unless a torque about x above jam_torque
-  says the plug is jammed tilted in the shell (a failure, jammed). (A correlation run from the start of the
-  dither also falls while the plug is wedged on the mouth of the shell, before it enters, and
-  falls as soon as the plug is in the shell, short of the floor: measured in the simulated
-  cell, docs/results.md.)
+  says the plug is jammed tilted in the shell (a failure, jammed). (A correlation run from the
+  start of the dither also falls while the plug is wedged on the mouth of the shell, before it
+  enters, and falls as soon as the plug is in the shell, short of the floor: measured in the
+  simulated cell, docs/results.md.)
 
 settings:
   control_period: 1 ms
@@ -144,7 +144,7 @@ primitives:
     hold: $goal_hold
   # A plug jammed tilted about x in the shell holds x as a seated one does, so the correlation
   # cannot tell them apart; the 8 N push on it leaves a torque about x that a seated plug's
-  # does not (measured: 0.12-0.17 N m jammed 4.9 mm deep at 3 deg, at most 0.022 seated).
+  # does not (measured: 0.12-0.17 N m jammed 4.5-4.8 mm deep at 3 deg, at most 0.022 seated).
   jam_plus:
     type: torque_limit
     limit: $jam_torque

@@ -13,6 +13,11 @@ endif()
 if(NOT out MATCHES "real time: [0-9]+ cycles, [0-9]+ overruns, [0-9]+ missed periods, longest cycle")
   message(FATAL_ERROR "smp run --realtime did not print the runner's counts")
 endif()
+# The states, printed off the cycle's thread: the start and the edge contact (at 0.585 s), before
+# the counts.
+if(NOT out MATCHES "start in 'find_edge' \\(sensor tared for [0-9.]+ s\\)\n +[0-9.]+ s  find_edge -> lift_clear on edge.contact\n.*real time:")
+  message(FATAL_ERROR "smp run --realtime did not print the states before its counts")
+endif()
 file(READ ${OUT}/summary.json summary)
 set(number "-?[0-9.e+-]+")
 if(NOT summary MATCHES "\"realtime\": {\"cycles\": ([0-9]+), \"overruns\": [0-9]+, \"missed_periods\": [0-9]+, \"max_cycle_time_s\": ${number}, \"max_lateness_s\": ${number},")

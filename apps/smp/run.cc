@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "live_transitions.h"
 #include "smp/control/realtime_runner.h"
 #include "smp/report/figures.h"
 #include "smp/sim/cell_run.h"
@@ -149,6 +150,8 @@ int run(const RunArgs& a) {
                  d.states[t.to].name, d.instances[t.instance].name, event_name(t.event));
     }
   };
+  std::unique_ptr<LiveTransitions> live;  // --realtime: the states as they happen
+  if (a.realtime && !a.quiet) live = std::make_unique<LiveTransitions>(skill);
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   stop_signal = 0;
   const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
@@ -161,8 +164,9 @@ int run(const RunArgs& a) {
     yaw = std::atan2(x_axis.y(), x_axis.x());
     tilt = cell.tilt();
     trace->record(c);
-    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet) return;
-    if (!a.realtime) print_progress(c);  // in real time: after the run, off the cycle
+    if (live) live->publish(c);  // in real time: printed off the cycle's thread
+    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet || a.realtime) return;
+    print_progress(c);
   };
   RunSummary summary;
   if (!a.realtime) {
@@ -175,7 +179,7 @@ int run(const RunArgs& a) {
       for (const std::string& w : runner.warnings())
         fmt::print(stderr, "smp run: warning: {}\n", w);
     });
-    if (!a.quiet && run->cycle().skill_started()) print_progress(run->cycle());
+    if (live) live->finish();
   }
   trace->stop();  // every record written and flushed
   // CellRun stopped the run: say by what.

@@ -6,9 +6,9 @@
 // fields by their dotted name (`start.position_error=[0, 1 mm, 0]`). The default world of a skill
 // is worlds/<skill name>.yaml beside its skills/ folder. Exit 0 on a success state, 1 on a failure
 // state or the time limit, 2 for bad input. --realtime paces the run in wall-clock time on the
-// real-time runner (docs/realtime.md): its setup warnings first, the states after the run (no
-// I/O on the cycle's thread), then its overruns, missed periods and longest cycle, also in
-// summary.json's `realtime` object; --max-time is then wall-clock time.
+// real-time runner (docs/realtime.md): its setup warnings first, the states as they happen
+// (printed by another thread: no I/O on the cycle's), then its overruns, missed periods and
+// longest cycle, also in summary.json's `realtime` object; --max-time is then wall-clock time.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>

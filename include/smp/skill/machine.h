@@ -51,6 +51,9 @@ class SkillMachine {
   std::size_t state() const noexcept { return state_; }
   bool finished() const noexcept { return def_.states[state_].final; }
   bool succeeded() const noexcept { return finished() && def_.states[state_].success; }
+  // Since start(), in order. The storage is reserved at construction (kTransitionCapacity) and
+  // a record is never moved or changed once written, so another thread may read the first n
+  // records once the stepping thread has published n (apps/smp/live_transitions.h).
   std::span<const TransitionRecord> transitions() const noexcept { return records_; }
   // The events instance i raised in the last step() (every pass of it, so an event that fired a
   // transition is there too); empty for an instance that did not step. raised_instances() has

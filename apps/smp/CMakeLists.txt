@@ -1,8 +1,7 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc describe.cc live_transitions.cc plot.cc replay.cc run.cc sweep.cc
-                       validate.cc)
+add_executable(smp_cli main.cc describe.cc plot.cc replay.cc run.cc sweep.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt Threads::Threads)

@@ -9,9 +9,9 @@
 #include <memory>
 #include <optional>
 
-#include "live_transitions.h"
 #include "smp/control/realtime_runner.h"
 #include "smp/report/figures.h"
+#include "smp/report/live_transitions.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
@@ -139,15 +139,12 @@ int run(const RunArgs& a) {
   const auto print_progress = [&](const ControlCycle& c) {
     const SkillDefinition& d = skill.definition();
     if (!announced_start) {
-      fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
-                 d.states[d.initial].name, c.skill_start_time());
+      std::fputs(start_line(d, c.skill_start_time()).c_str(), stdout);
       announced_start = true;
     }
     const auto records = skill.transitions();
     for (; reported < records.size(); ++reported) {
-      const TransitionRecord& t = records[reported];
-      fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name,
-                 d.states[t.to].name, d.instances[t.instance].name, event_name(t.event));
+      std::fputs(transition_line(d, records[reported]).c_str(), stdout);
     }
   };
   std::unique_ptr<LiveTransitions> live;  // --realtime: the states as they happen

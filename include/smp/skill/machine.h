@@ -53,7 +53,7 @@ class SkillMachine {
   bool succeeded() const noexcept { return finished() && def_.states[state_].success; }
   // Since start(), in order. The storage is reserved at construction (kTransitionCapacity) and
   // a record is never moved or changed once written, so another thread may read the first n
-  // records once the stepping thread has published n (apps/smp/live_transitions.h).
+  // records once the stepping thread has published n (report/live_transitions.h).
   std::span<const TransitionRecord> transitions() const noexcept { return records_; }
   // The events instance i raised in the last step() (every pass of it, so an event that fired a
   // transition is there too); empty for an instance that did not step. raised_instances() has

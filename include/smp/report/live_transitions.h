@@ -1,21 +1,30 @@
 #pragma once
-// The states of a run on the real-time runner, printed as they happen, off the cycle's thread.
-// The cycle's thread only publishes how far the skill has got (atomic stores: no lock, no
+// A skill's states printed as they happen, off the cycle's thread (`smp run --realtime`). The
+// cycle's thread only publishes how far the skill has got (atomic stores: no lock, no
 // allocation, no I/O); a printer thread polls every 20 ms and prints the new transitions. A
 // transition record is never moved or changed once written (SkillMachine::transitions()), so
-// the printer reads the ones published without a lock.
+// the printer reads the ones published without a lock. The lines are `smp run`'s:
+//       0.000 s  start in 'find_edge' (sensor tared for 0.221 s)
+//       0.585 s  find_edge -> lift_clear on edge.contact
 #include <atomic>
 #include <cstddef>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 #include "smp/control/cycle.h"
 #include "smp/skill/machine.h"
 
-namespace smp::cli {
+namespace smp {
+
+// The lines, each with its newline: the skill's start after the tare (s), and a transition.
+std::string start_line(const SkillDefinition& skill, double tare_time);
+std::string transition_line(const SkillDefinition& skill, const TransitionRecord& t);
 
 class LiveTransitions {
  public:
-  explicit LiveTransitions(const SkillMachine& skill);
+  // Starts the printer thread, which writes to `out`. Setup: @throw std::system_error.
+  explicit LiveTransitions(const SkillMachine& skill, std::FILE* out = stdout);
   ~LiveTransitions();  // finish()es
   LiveTransitions(const LiveTransitions&) = delete;
   LiveTransitions& operator=(const LiveTransitions&) = delete;
@@ -29,6 +38,7 @@ class LiveTransitions {
   void print_new();
 
   const SkillMachine& skill_;
+  std::FILE* out_;
   const TransitionRecord* records_;  // the machine's, reserved at its construction
   std::atomic<bool> started_{false};
   std::atomic<double> tare_{0.0};        // s, the tare before the skill's start
@@ -39,4 +49,4 @@ class LiveTransitions {
   std::thread printer_;
 };
 
-}  // namespace smp::cli
+}  // namespace smp

@@ -1,4 +1,4 @@
-#include "live_transitions.h"
+#include "smp/report/live_transitions.h"
 
 #include <fmt/format.h>
 
@@ -6,10 +6,20 @@
 
 #include "smp/primitives/event.h"
 
-namespace smp::cli {
+namespace smp {
 
-LiveTransitions::LiveTransitions(const SkillMachine& skill)
-    : skill_(skill), records_(skill.transitions().data()) {
+std::string start_line(const SkillDefinition& skill, double tare_time) {
+  return fmt::format("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
+                     skill.states[skill.initial].name, tare_time);
+}
+
+std::string transition_line(const SkillDefinition& skill, const TransitionRecord& t) {
+  return fmt::format("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, skill.states[t.from].name,
+                     skill.states[t.to].name, skill.instances[t.instance].name, event_name(t.event));
+}
+
+LiveTransitions::LiveTransitions(const SkillMachine& skill, std::FILE* out)
+    : skill_(skill), out_(out), records_(skill.transitions().data()) {
   printer_ = std::thread([this] {
     while (!done_.load(std::memory_order_acquire)) {
       print_new();
@@ -40,17 +50,12 @@ void LiveTransitions::print_new() {
   if (!started_.load(std::memory_order_acquire)) return;
   const SkillDefinition& d = skill_.definition();
   if (!announced_) {
-    fmt::print("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
-               d.states[d.initial].name, tare_.load(std::memory_order_relaxed));
+    std::fputs(start_line(d, tare_.load(std::memory_order_relaxed)).c_str(), out_);
     announced_ = true;
   }
   const std::size_t n = count_.load(std::memory_order_acquire);
-  for (; printed_ < n; ++printed_) {
-    const TransitionRecord& t = records_[printed_];
-    fmt::print("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, d.states[t.from].name, d.states[t.to].name,
-               d.instances[t.instance].name, event_name(t.event));
-  }
-  std::fflush(stdout);
+  for (; printed_ < n; ++printed_) std::fputs(transition_line(d, records_[printed_]).c_str(), out_);
+  std::fflush(out_);
 }
 
-}  // namespace smp::cli
+}  // namespace smp

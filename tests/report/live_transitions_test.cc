@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "smp/control/lockstep.h"
+#include "support/alloc_counter.h"
 #include "support/scripted_run.h"
 
 namespace smp {
@@ -63,6 +64,26 @@ TEST(LiveTransitions, LinesGiveTheTimeTheStatesAndTheEvent) {
                                        " on " + d.instances[0].name + ".contact\n");
   EXPECT_EQ(start_line(d, 0.221), "     0.000 s  start in '" + d.states[d.initial].name +
                                       "' (sensor tared for 0.221 s)\n");
+}
+
+// publish() runs on the cycle's thread after every cycle: it allocates nothing (the printer
+// thread's formatting is not counted: the counter is per thread).
+TEST(LiveTransitions, PublishMakesNoHeapAllocation) {
+  test::ScriptedRun run;
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  LiveTransitions live(run.skill, out);
+  std::size_t allocations = 0, cycles = 0;
+  run_lockstep(run.cycle, run.robot, 60.0, [&](const ControlCycle& c) {
+    const test::AllocationScope scope;
+    live.publish(c);
+    allocations += scope.allocations();
+    ++cycles;
+  });
+  live.finish();
+  EXPECT_GT(cycles, 1000u);
+  EXPECT_EQ(allocations, 0u);
+  std::fclose(out);
 }
 
 TEST(LiveTransitions, PrintsNothingBeforeTheSkillStarts) {

@@ -133,22 +133,9 @@ int run(const RunArgs& a) {
     fmt::print("{} in {} (seed {}), output in {}\n", skill.definition().name, world_path,
                world.world->seed, out);
   }
-  std::size_t reported = 0;
-  bool announced_start = false;
-  // The skill's start and the transitions not printed yet.
-  const auto print_progress = [&](const ControlCycle& c) {
-    const SkillDefinition& d = skill.definition();
-    if (!announced_start) {
-      std::fputs(start_line(d, c.skill_start_time()).c_str(), stdout);
-      announced_start = true;
-    }
-    const auto records = skill.transitions();
-    for (; reported < records.size(); ++reported) {
-      std::fputs(transition_line(d, records[reported]).c_str(), stdout);
-    }
-  };
-  std::unique_ptr<LiveTransitions> live;  // --realtime: the states as they happen
-  if (a.realtime && !a.quiet) live = std::make_unique<LiveTransitions>(skill);
+  // The states as they happen, printed off the cycle's thread (it must not print in real time).
+  std::unique_ptr<LiveTransitions> live;
+  if (!a.quiet) live = std::make_unique<LiveTransitions>(skill);
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   stop_signal = 0;
   const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
@@ -161,9 +148,7 @@ int run(const RunArgs& a) {
     yaw = std::atan2(x_axis.y(), x_axis.x());
     tilt = cell.tilt();
     trace->record(c);
-    if (live) live->publish(c);  // in real time: printed off the cycle's thread
-    if (c.phase() == CyclePhase::kSettling || !c.skill_started() || a.quiet || a.realtime) return;
-    print_progress(c);
+    if (live) live->publish(c);
   };
   RunSummary summary;
   if (!a.realtime) {
@@ -176,8 +161,8 @@ int run(const RunArgs& a) {
       for (const std::string& w : runner.warnings())
         fmt::print(stderr, "smp run: warning: {}\n", w);
     });
-    if (live) live->finish();
   }
+  if (live) live->finish();  // every state printed
   trace->stop();  // every record written and flushed
   // CellRun stopped the run: say by what.
   if (stop_signal != 0 && summary.reason == "interrupted")

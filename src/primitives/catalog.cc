@@ -20,12 +20,12 @@ namespace smp {
 
 std::span<const PrimitiveInfo* const> primitive_catalog() {
   static const std::array<const PrimitiveInfo*, 16> all{
-      &Velocity::describe(),      &Dither::describe(),       &GuardedMove::describe(),
-      &Sweep::describe(),         &Correlation::describe(),  &Accommodation::describe(),
+      &Velocity::describe(),        &Dither::describe(),        &GuardedMove::describe(),
+      &Sweep::describe(),           &Correlation::describe(),   &Accommodation::describe(),
       &OrientationHold::describe(), &HoleCentering::describe(), &SpiralSearch::describe(),
-      &ForceLimit::describe(),
-      &TorqueLimit::describe(),  &DistanceLimit::describe(), &Timeout::describe(),
-      &Tare::describe(),         &GravityCompensation::describe(), &LowPass::describe(),
+      &ForceLimit::describe(),      &TorqueLimit::describe(),   &DistanceLimit::describe(),
+      &Timeout::describe(),         &Tare::describe(),          &GravityCompensation::describe(),
+      &LowPass::describe(),
   };
   return all;
 }

@@ -33,7 +33,7 @@ LiveTransitions::~LiveTransitions() { finish(); }
 void LiveTransitions::publish(const ControlCycle& c) noexcept {
   if (!c.skill_started()) return;
   if (!started_.load(std::memory_order_relaxed)) {
-    tare_.store(c.skill_start_time(), std::memory_order_relaxed);
+    tare_ = c.skill_start_time();  // published by the release below
     started_.store(true, std::memory_order_release);
   }
   count_.store(skill_.transitions().size(), std::memory_order_release);
@@ -50,7 +50,7 @@ void LiveTransitions::print_new() {
   if (!started_.load(std::memory_order_acquire)) return;
   const SkillDefinition& d = skill_.definition();
   if (!announced_) {
-    std::fputs(start_line(d, tare_.load(std::memory_order_relaxed)).c_str(), out_);
+    std::fputs(start_line(d, tare_).c_str(), out_);
     announced_ = true;
   }
   const std::size_t n = count_.load(std::memory_order_acquire);

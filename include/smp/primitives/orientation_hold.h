@@ -32,11 +32,10 @@ class OrientationHold final : public Primitive {
   void reset(const Signals& s) noexcept override;  // holds the orientation it has now
   void step(const Signals& s) noexcept override;
   const Params& params() const noexcept { return p_; }
-  const Quat& held() const noexcept { return held_; }  // task_R_tool at activation
 
  private:
   Params p_;
-  Quat held_ = Quat::Identity();
+  Quat held_ = Quat::Identity();  // task_R_tool at activation
 };
 
 }  // namespace smp

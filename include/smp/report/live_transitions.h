@@ -1,5 +1,5 @@
 #pragma once
-// A skill's states printed as they happen, off the cycle's thread (`smp run --realtime`). The
+// A skill's states printed as they happen, off the cycle's thread (`smp run`). The
 // cycle's thread only publishes how far the skill has got (atomic stores: no lock, no
 // allocation, no I/O); a printer thread polls every 20 ms and prints the new transitions. A
 // transition record is never moved or changed once written (SkillMachine::transitions()), so
@@ -41,7 +41,7 @@ class LiveTransitions {
   std::FILE* out_;
   const TransitionRecord* records_;  // the machine's, reserved at its construction
   std::atomic<bool> started_{false};
-  std::atomic<double> tare_{0.0};        // s, the tare before the skill's start
+  double tare_ = 0.0;                    // s, the tare: written once, before started_
   std::atomic<std::size_t> count_{0};    // transitions written so far
   std::atomic<bool> done_{false};
   bool announced_ = false;               // printer thread only, then finish()

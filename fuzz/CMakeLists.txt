@@ -1,6 +1,13 @@
 # libFuzzer targets (clang only): configure with
 #   CXX=clang++-14 cmake -S . -B build-fuzz -DSMP_BUILD_FUZZERS=ON -DSMP_SANITIZE=address
-add_executable(skill_loader_fuzz skill_loader_fuzz.cc)
-target_link_libraries(skill_loader_fuzz PRIVATE smp::smp)
-target_compile_options(skill_loader_fuzz PRIVATE -fsanitize=fuzzer)
-target_link_options(skill_loader_fuzz PRIVATE -fsanitize=fuzzer)
+# skill_loader_fuzz: skill files; trace_reader_fuzz: traces; world_sweep_fuzz: world and sweep
+# files (links the simulated cell, whose library holds the world loader).
+function(smp_fuzzer name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+smp_fuzzer(skill_loader_fuzz smp::smp)
+smp_fuzzer(trace_reader_fuzz smp::smp)
+smp_fuzzer(world_sweep_fuzz smp::sim smp::smp)

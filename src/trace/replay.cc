@@ -49,13 +49,24 @@ std::vector<RobotState> recorded_sensing(const Trace& trace) {
           "TraceRows::kAll)",
           trace.path, seq[0]));
     }
-    for (std::size_t k = 0; k < seq.size(); ++k) {
-      if (seq[k] != static_cast<double>(k)) {
+    for (std::size_t k = 1; k < seq.size(); ++k) {
+      if (seq[k] == static_cast<double>(k)) continue;
+      // FILE:LINE of the row, where the reader kept it (a trace built in memory has no lines).
+      const std::string at = k < trace.row_lines.size()
+                                 ? fmt::format("{}:{}", trace.path, trace.row_lines[k])
+                                 : fmt::format("{}: row {}", trace.path, k + 1);
+      if (std::isnan(seq[k])) throw std::runtime_error(fmt::format("{}: the row has no seq", at));
+      if (seq[k] > seq[k - 1] + 1.0) {
+        const double lost = seq[k] - seq[k - 1] - 1.0;
         throw std::runtime_error(fmt::format(
-            "{}: row {} has seq {}, not {}: the run lost records (its ring was full), the "
+            "{}: seq jumps from {} to {}: the run lost {} record{} (its ring was full), the "
             "cycles in the gap cannot be replayed",
-            trace.path, k + 1, seq[k], k));
+            at, seq[k - 1], seq[k], lost, lost == 1.0 ? "" : "s"));
       }
+      throw std::runtime_error(fmt::format(
+          "{}: seq {} after {}: rows repeated or out of order (the trace was edited or joined), "
+          "not a run's record",
+          at, seq[k], seq[k - 1]));
     }
   }
   std::vector<RobotState> out(trace.rows());

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "smp/files/read_file.h"
 
 namespace smp {
 namespace {
@@ -35,6 +35,23 @@ std::string_view trim(std::string_view s) {
 
 [[noreturn]] void malformed(const std::string& name, std::size_t line, const std::string& what) {
   throw std::runtime_error(fmt::format("{}:{}: {}", name, line, what));
+}
+
+// A header line `smp-trace: N` (docs/trace.md) must name the format this reader reads.
+void check_format(std::string_view line, const std::string& name, std::size_t line_no) {
+  constexpr std::string_view key = "smp-trace:";
+  if (!line.starts_with(key)) return;
+  const std::string_view value = trim(line.substr(key.size()));
+  int format = 0;
+  const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), format);
+  if (ec != std::errc() || ptr != value.data() + value.size()) {
+    malformed(name, line_no, fmt::format("'smp-trace: {}': the format is a whole number", value));
+  }
+  if (format != kTraceFormat) {
+    malformed(name, line_no,
+              fmt::format("trace format {}; this smp reads format {} (docs/trace.md)", format,
+                          kTraceFormat));
+  }
 }
 
 }  // namespace
@@ -77,9 +94,16 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
+    if (line.size() > kMaxTraceLine) {
+      malformed(name, line_no,
+                fmt::format("a line of {} bytes, more than the {} a trace's line may have: not a "
+                            "trace",
+                            line.size(), kMaxTraceLine));
+    }
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (!have_header && line.starts_with('#')) {  // the rerun header (docs/trace.md)
       line.remove_prefix(line.starts_with("# ") ? 2 : 1);
+      check_format(line, name, line_no);
       trace.header.emplace_back(line);
       continue;
     }
@@ -116,6 +140,7 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
     const bool settling =
         phase_col >= 0 && trim(cells[static_cast<std::size_t>(phase_col)]) == "settling";
     if (settling && rows == TraceRows::kSkill) continue;
+    trace.row_lines.push_back(line_no);
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string_view cell = trim(cells[i]);
       if (is_text_column(trace.columns[i])) {
@@ -145,12 +170,7 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
 }
 
 Trace read_trace(const std::string& path, TraceRows rows) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the trace");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": cannot read the trace");
-  return parse_trace(text.str(), path, rows);
+  return parse_trace(files::read_regular_file(path, kMaxTraceBytes, "a trace"), path, rows);
 }
 
 }  // namespace smp

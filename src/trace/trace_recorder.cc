@@ -3,9 +3,15 @@
 #include <fmt/format.h>
 #include <pthread.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <stdexcept>
+
+#include "smp/files/write_file.h"
 
 namespace smp {
 namespace {
@@ -49,13 +55,12 @@ TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
   for (const auto& [_, value] : columns) columns_.push_back(value);
   for (const StateDef& s : skill.definition().states) state_names_.push_back(s.name);
   for (const InstanceDef& i : skill.definition().instances) instance_names_.push_back(i.name);
-  file_ = std::fopen(path.c_str(), "w");
-  if (file_ == nullptr) throw std::runtime_error("cannot write the trace " + path);
-  std::setvbuf(file_, nullptr, _IONBF, 0);  // each flush is one write of whole rows
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw std::runtime_error(files::write_error_text(path, errno));
   std::string head;
   for (const std::string& line : options_.header) head += "# " + line + "\n";
   head += header_line(columns);
-  if (std::fwrite(head.data(), 1, head.size(), file_) != head.size()) failed_ = true;
+  write_whole(head);
   writer_ = std::thread([this] { drain(); });
 }
 
@@ -111,8 +116,8 @@ void TraceRecorder::stop() noexcept {
   stopped_ = true;
   stop_.store(true, std::memory_order_release);
   if (writer_.joinable()) writer_.join();
-  std::fclose(file_);
-  file_ = nullptr;
+  ::close(fd_);
+  fd_ = -1;
 }
 
 void TraceRecorder::format(const TraceRecord& r, std::string& out) const {
@@ -148,6 +153,25 @@ void TraceRecorder::format(const TraceRecord& r, std::string& out) const {
   fmt::format_to(to, ",{}\n", r.sample_seq);
 }
 
+// One write of whole rows, or none: a write that fails part way (a full disk) is cut back to
+// the last whole row and ends the writing; the error is kept for write_error().
+bool TraceRecorder::write_whole(std::string_view text) noexcept {
+  if (failed_.load(std::memory_order_relaxed)) return false;
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error_ = n < 0 ? errno : ENOSPC;
+      if (::ftruncate(fd_, static_cast<off_t>(bytes_)) != 0) error_ = errno;
+      failed_.store(true, std::memory_order_release);  // publishes error_
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  bytes_ += text.size();
+  return true;
+}
+
 // Pops every record, formats it, and writes the rows in one write per flush: when
 // flush_records rows are waiting or flush_period has passed since the last write; polls the
 // ring every millisecond when it is empty. On stop: what is left, then the last write.
@@ -160,9 +184,7 @@ void TraceRecorder::drain() {
   std::size_t waiting = 0;
   auto last = Clock::now();
   const auto write_out = [&] {
-    if (!rows.empty() && std::fwrite(rows.data(), 1, rows.size(), file_) != rows.size())
-      failed_.store(true, std::memory_order_release);
-    written_.fetch_add(waiting, std::memory_order_acq_rel);
+    if (write_whole(rows)) written_.fetch_add(waiting, std::memory_order_acq_rel);
     rows.clear();
     waiting = 0;
     last = Clock::now();

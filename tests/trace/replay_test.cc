@@ -124,9 +124,24 @@ TEST(Replay, RefusesATraceThatLostRecordsOrHoldsNoSensing) {
   RecordedRun run;
   Trace gap = run.trace;
   gap.values[0][50] = 51;  // seq: record 50 lost
+  const std::string line = std::to_string(gap.row_lines.at(50));
   EXPECT_THROW(
       try { recorded_sensing(gap); } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("lost records"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()),
+                  run.trace.path + ":" + line +
+                      ": seq jumps from 49 to 51: the run lost 1 record (its ring was full), the "
+                      "cycles in the gap cannot be replayed");
+        throw;
+      },
+      std::runtime_error);
+  Trace repeated = run.trace;
+  repeated.values[0][50] = 49;  // seq: row 49 written twice, not a loss
+  EXPECT_THROW(
+      try { recorded_sensing(repeated); } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  run.trace.path + ":" + line +
+                      ": seq 49 after 49: rows repeated or out of order (the trace was edited or "
+                      "joined), not a run's record");
         throw;
       },
       std::runtime_error);

@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -207,6 +210,42 @@ TEST(TraceRecorder, FlushesWholeRowsWhileRunning) {
   EXPECT_EQ(t.rows(), 10u);
   EXPECT_EQ(recorder.written(), 10u);
   recorder.stop();
+  fs::remove(path);
+}
+
+// A full disk part way through: the file keeps only whole rows, written() counts them, and the
+// error is kept. A file-size limit stands in for the full disk (EFBIG where a disk gives ENOSPC).
+TEST(TraceRecorder, KeepsOnlyWholeRowsWhenTheDiskFills) {
+  test::ScriptedRun run;
+  auto& [definition, sensing, skill, robot, cycle] = run;
+  const fs::path path = temp("full.csv");
+  TraceRecorder::Options options;
+  options.capacity = 4096;
+  options.flush_records = 7;  // small writes, so that one fails part way through a row
+  TraceRecorder recorder(path.string(), skill, {}, options);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old_limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  rlimit small = old_limit;
+  small.rlim_cur = fs::file_size(path) + 20000;  // the header and some 20 kB of rows
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  for (int k = 0; k < 1000; ++k) {
+    cycle.step();
+    recorder.record(cycle);
+    robot.advance(1e-3);
+  }
+  recorder.stop();
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_TRUE(recorder.write_failed());
+  EXPECT_EQ(recorder.write_error(), EFBIG);
+  EXPECT_GT(recorder.written(), 0u);
+  EXPECT_LT(recorder.written(), 1000u);
+  EXPECT_LE(fs::file_size(path), small.rlim_cur);
+  const Trace t = read_trace(path.string(), TraceRows::kAll);  // whole rows only: reads back
+  EXPECT_EQ(t.rows(), recorder.written());
+  const std::vector<double>& seq = t.column("seq");
+  for (std::size_t i = 0; i < seq.size(); ++i) ASSERT_EQ(seq[i], static_cast<double>(i));
   fs::remove(path);
 }
 

@@ -2,6 +2,7 @@
 // A run's trace read back (docs/trace.md): what TraceRecorder writes (or the `t,state` traces of smp 0.1's first writer),
 // for the figures (report/figures.h), `smp plot` and `smp replay`.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,7 @@ struct Trace {
   std::vector<std::vector<std::string>> text;  // text[i] is text column i (empty for numbers)
   std::vector<std::string> states;          // the `state` column, one per row
   std::vector<std::string> header;  // the `# ` comment lines before the header, without "# "
+  std::vector<std::size_t> row_lines;  // the file's line of each row (1-based), for messages
 
   std::size_t rows() const noexcept { return states.size(); }
   // Index of a column, or -1 when the trace has none of that name.
@@ -30,6 +32,13 @@ struct Trace {
 
 bool is_text_column(std::string_view name) noexcept;  // state, phase, events, supervisor
 
+// The format version this reader reads: a header line `# smp-trace: N` with another N is refused.
+inline constexpr int kTraceFormat = 1;
+// The bounds of a trace: a larger file, or a longer line, is refused (not read until memory runs
+// out). A 1 kHz run of half an hour is about 2 GB; a row of 64 columns about 1.5 kB.
+inline constexpr std::uintmax_t kMaxTraceBytes = std::uintmax_t{2} << 30;
+inline constexpr std::size_t kMaxTraceLine = std::size_t{1} << 20;
+
 enum class TraceRows {
   kSkill,  // the rows of the skill's cycles (what the figures draw)
   kAll,    // the settling cycles' rows too (`phase` settling: empty t and state)
@@ -38,7 +47,9 @@ enum class TraceRows {
 // Reads a trace (docs/trace.md). Lines starting with `#` before the header are kept in
 // Trace::header. The header must start with `seq,t,state` (TraceRecorder) or `t,state`
 // (the first writer's); every row must have as many cells as the header and every cell of a number
-// column must be a number or empty (`t` may be empty only while settling).
+// column must be a number or empty (`t` may be empty only while settling); no line may be longer
+// than kMaxTraceLine. Only a regular file of at most kMaxTraceBytes is read (a folder or a
+// device is refused before a byte is read).
 // @throw std::runtime_error "FILE:LINE: message" on malformed input, "FILE: ..." if unreadable.
 Trace read_trace(const std::string& path, TraceRows rows = TraceRows::kSkill);
 // The same from text in memory; `name` stands for the file in messages.

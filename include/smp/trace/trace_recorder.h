@@ -5,7 +5,8 @@
 // (docs/trace.md), one per cycle with `seq` first. The writer flushes whole rows
 // at least every flush_period or flush_records records, so a run killed outright leaves a trace
 // that reads back complete up to its last flush. Records the ring had no room for are dropped,
-// counted (dropped()), and visible as a gap in `seq`.
+// counted (dropped()), and visible as a gap in `seq`. A write that fails (a full disk) leaves the
+// file cut back to its last whole row; written() says how many rows it holds.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -61,14 +62,20 @@ class TraceRecorder {
 
   std::uint64_t records() const noexcept { return seq_; }             // recorded (seq's next value)
   std::uint64_t dropped() const noexcept { return ring_.dropped(); }  // lost to a full ring
+  // Rows on disk, all whole: after a failed write the file is cut back to the last whole row.
   std::uint64_t written() const noexcept { return written_.load(std::memory_order_acquire); }
   bool write_failed() const noexcept { return failed_.load(std::memory_order_acquire); }
+  // The errno of the failed write (ENOSPC for a full disk); 0 while writing succeeds.
+  int write_error() const noexcept { return write_failed() ? error_ : 0; }
 
  private:
   void drain();  // the writer thread
   void format(const TraceRecord& r, std::string& out) const;
+  bool write_whole(std::string_view text) noexcept;  // the writer thread (and the constructor)
 
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  std::uint64_t bytes_ = 0;  // bytes of whole rows (and the header) in the file
+  int error_ = 0;            // errno of the failed write, published by failed_
   std::vector<const double*> columns_;  // sensing outputs, then extra (the cycle's thread)
   std::vector<std::string> state_names_;
   std::vector<std::string> instance_names_;

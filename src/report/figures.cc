@@ -330,18 +330,31 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
     if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + data.string());
   }
 
-  std::vector<std::string> pngs, scripts;
+  // Each figure is drawn into STEM.png.part and renamed STEM.png once gnuplot has drawn it
+  // whole, so a failed figure leaves no empty or cut PNG; one that fails does not stop the
+  // others. (A kept script names STEM.png itself, so that it can be run again as it is.)
+  std::vector<std::string> pngs, scripts, failures;
+  const auto drawn_as = [&](const std::string& stem) {
+    return out / (stem + (options.keep_scripts ? ".png" : ".png.part"));
+  };
   const auto draw = [&](const std::string& stem, const std::string& script) {
     const fs::path gp = c.work / (stem + ".gp");
     const fs::path png = out / (stem + ".png");
     write_text(gp, script);
-    run_gnuplot(c, gp, png);
-    pngs.push_back(png.string());
+    try {
+      run_gnuplot(c, gp, drawn_as(stem));
+      if (!options.keep_scripts) fs::rename(drawn_as(stem), png);
+      pngs.push_back(png.string());
+    } catch (const GnuplotError& e) {
+      std::error_code ignored;
+      fs::remove(drawn_as(stem), ignored);
+      failures.push_back(e.what());
+    }
     scripts.push_back((out / gp.filename()).string());
   };
   // A PNG as its script names it: beside a kept script, else by its absolute path.
   const auto in_dir = [&](const std::string& stem) {
-    return options.keep_scripts ? fs::path(stem + ".png") : fs::absolute(out / (stem + ".png"));
+    return options.keep_scripts ? fs::path(stem + ".png") : fs::absolute(drawn_as(stem));
   };
 
   // Fig. 5a: v_cmd, linear (mm/s) above angular (deg/s), the states marked on both.
@@ -452,6 +465,11 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
   if (options.keep_scripts) {
     written.push_back((out / c.data_ref).string());
     written.insert(written.end(), scripts.begin(), scripts.end());
+  }
+  if (!failures.empty()) {
+    std::string message = fmt::format("drew {} of {} figures", pngs.size(), pngs.size() + failures.size());
+    for (const std::string& f : failures) message += "; " + f;
+    throw FiguresIncomplete(message, written);
   }
   return written;
 }

@@ -111,6 +111,40 @@ TEST(Figures, KeepsTheScriptsAndDataWhenAskedAndPlotsARunWithoutGoalDetection) {
   EXPECT_EQ(fs::path(files[5]).filename(), "figures.dat");
 }
 
+// A figure gnuplot fails on leaves no PNG (not an empty one), the others are drawn, and the
+// error says how many were drawn and which failed. A gnuplot that fails on Fig. 6c stands in
+// for the data a figure cannot draw.
+TEST(Figures, AFigureThatFailsLeavesNoPngAndTheOthersAreDrawn) {
+  ASSERT_TRUE(gnuplot_installed())
+      << "gnuplot is not installed: it is a project dependency (Debian: gnuplot-nox)";
+  TempDir dir("partial");
+  const Trace trace = read_trace(scripted_trace(dir.path, true).string());
+  const fs::path fake = dir.path / "gnuplot-failing-on-fig6c";
+  std::ofstream(fake) << "#!/bin/sh\n"
+                         "case \"$1\" in fig6c_force.gp) echo 'all points y value undefined!';"
+                         " exit 1;; esac\n"
+                         "exec gnuplot \"$@\"\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  FigureOptions options;
+  options.gnuplot = fake.string();
+  const fs::path out = dir.path / "figures";
+  try {
+    write_figures(trace, out.string(), options);
+    ADD_FAILURE() << "expected FiguresIncomplete";
+  } catch (const FiguresIncomplete& e) {
+    EXPECT_TRUE(std::string(e.what()).starts_with("drew 4 of 5 figures; gnuplot failed to draw "
+                                                  "fig6c_force.png.part (exit status 1)"))
+        << e.what();
+    ASSERT_EQ(e.written().size(), 4u);
+    for (const std::string& png : e.written()) expect_png(png);
+  }
+  EXPECT_FALSE(fs::exists(out / "fig6c_force.png"));
+  EXPECT_FALSE(fs::exists(out / "fig6c_force.png.part"));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 4u);
+}
+
 TEST(Figures, RejectsABadAxisAnAbsentCorrelationColumnAndAMissingGnuplot) {
   const Trace trace = parse_trace(
       "t,state,cmd_vx,cmd_vy,cmd_vz,cmd_wx,cmd_wy,cmd_wz,ref_vx,ref_vy,ref_vz,ref_wx,ref_wy,ref_wz,"

@@ -34,10 +34,24 @@ struct FigureOptions {
 // instance name mentions "corr"; else the first `*.value` column; else empty.
 std::string correlation_column(const Trace& trace, const FigureOptions& options);
 
+// Some figures were drawn and some were not: written() lists the files that were, what() says
+// "drew 3 of 5 figures; gnuplot failed to draw fig6c_force.png.part (...)".
+class FiguresIncomplete : public GnuplotError {
+ public:
+  FiguresIncomplete(const std::string& message, std::vector<std::string> written)
+      : GnuplotError(message), written_(std::move(written)) {}
+  const std::vector<std::string>& written() const noexcept { return written_; }
+
+ private:
+  std::vector<std::string> written_;
+};
+
 // Writes the figures into out_dir (created when missing) and returns the files written, PNGs
-// first. The correlation figures are left out when the trace has no correlation column and
+// first. Each PNG is written whole or not at all; a figure gnuplot fails on does not stop the
+// others. The correlation figures are left out when the trace has no correlation column and
 // none was named. @throw std::runtime_error for a trace without the columns a figure needs, a
-// named correlation column that is absent, a bad axis, an unwritable folder; GnuplotError.
+// named correlation column that is absent, a bad axis, an unwritable folder; GnuplotError when
+// gnuplot is missing; FiguresIncomplete when some figures could not be drawn.
 std::vector<std::string> write_figures(const Trace& trace, const std::string& out_dir,
                                        const FigureOptions& options = {});
 

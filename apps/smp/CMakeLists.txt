@@ -19,6 +19,11 @@ if(SMP_BUILD_TESTS)
   # docs/primitives.md is what `smp describe --markdown` prints: the reference cannot go stale.
   smp_cli_check(primitives_reference_up_to_date check_reference.cmake
                 REFERENCE=${PROJECT_SOURCE_DIR}/docs/primitives.md)
+  # The field tables of docs/world-files.md and docs/sweeps.md are generated from the readers'.
+  smp_cli_check(world_reference_up_to_date check_fields_reference.cmake
+                FLAG=--world-markdown DOC=${PROJECT_SOURCE_DIR}/docs/world-files.md)
+  smp_cli_check(sweep_reference_up_to_date check_fields_reference.cmake
+                FLAG=--sweep-markdown DOC=${PROJECT_SOURCE_DIR}/docs/sweeps.md)
   smp_cli_check(smp_run_dconnector_9pin check_run.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin EXPECT_SEATED=ON)
   smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake

@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   CLI::App* describe = app.add_subcommand("describe", "list primitive types, their parameters and events");
   describe->add_option("type", types, "primitive types to describe (default: all)");
   describe->add_flag("--markdown", markdown, "print Markdown (docs/primitives.md)");
+  bool world_markdown = false, sweep_markdown = false;
+  describe->add_flag("--world-markdown", world_markdown,
+                     "print the world file reference (docs/world-files.md)");
+  describe->add_flag("--sweep-markdown", sweep_markdown,
+                     "print the sweep file reference (docs/sweeps.md)");
 
   std::vector<std::string> files, sets;
   CLI::App* validate = app.add_subcommand("validate", "check skill files; errors as FILE:LINE:COLUMN");
@@ -45,6 +50,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (describe->parsed() && world_markdown) return smp::cli::describe_world_markdown();
+  if (describe->parsed() && sweep_markdown) return smp::cli::describe_sweep_markdown();
   if (describe->parsed()) return smp::cli::describe(types, markdown);
   if (plot->parsed()) return smp::cli::plot(plot_args);
   // A command's unexpected error (not a bad file: those are exit 2 with their place) is one line.

@@ -6,8 +6,9 @@
 #include <charconv>
 #include <map>
 
-#include "smp/skill/units.h"
+#include "smp/config/fields.h"
 #include "smp/config/yaml_text.h"
+#include "smp/skill/units.h"
 
 namespace smp::config {
 namespace {
@@ -31,7 +32,9 @@ std::vector<std::string> names_of(const std::map<std::string, SkillParameter>& m
 
 }  // namespace
 
-Location ValueReader::loc(const YAML::Node& n) const { return at(file_, n); }
+Location ValueReader::loc(const YAML::Node& n) const {
+  return lines_ ? at(file_, n) : Location{file_, 0, 0};
+}
 
 std::optional<YAML::Node> ValueReader::resolve(const YAML::Node& n, const std::string& what,
                                                std::string& via) {
@@ -109,15 +112,36 @@ std::optional<int> ValueReader::integer(const YAML::Node& n0, const std::string&
   return std::nullopt;
 }
 
-std::optional<Vec3> ValueReader::vector3(const YAML::Node& n0, Quantity q, const std::string& what) {
+std::optional<Vec3> ValueReader::vector3(const YAML::Node& n0, Quantity q, const std::string& what,
+                                         const Vec3* base) {
   std::string via;
   const auto n = resolve(n0, what, via);
   if (!n) return std::nullopt;
+  if (base != nullptr && n->IsMap()) {  // {y: 1 mm}: only the components it names
+    const auto entries = mapping(*n, what);
+    if (!entries) return std::nullopt;
+    unknown_keys(*entries, {"x", "y", "z"}, what);
+    Vec3 v = *base;
+    bool ok = true;
+    for (const MapEntry& e : *entries) {
+      const int i = e.key == "x" ? 0 : e.key == "y" ? 1 : e.key == "z" ? 2 : -1;
+      if (i < 0) {
+        ok = false;
+        continue;
+      }
+      const auto x = quantity(e.value, q, what + "." + e.key);
+      if (x) v[i] = *x;
+      ok = ok && x.has_value();
+    }
+    return ok ? std::optional<Vec3>(v) : std::nullopt;
+  }
   if (!n->IsSequence() || n->size() != 3) {
     const std::string of = q == Quantity::kDimensionless
                                ? std::string()
                                : fmt::format(" of {} values such as [0, 0, {}]", quantity_name(q), example_of(q));
-    error(n0, fmt::format("{}: expected a 3-vector [x, y, z]{}, got {}{}", what, of, kind_of(*n), via));
+    error(n0,
+          fmt::format("{}: expected a 3-vector [x, y, z]{}{}, got {}{}", what, of,
+                      base != nullptr ? " or a mapping of some of x, y, z" : "", kind_of(*n), via));
     return std::nullopt;
   }
   Vec3 v;
@@ -190,6 +214,73 @@ std::optional<Mat6> ValueReader::matrix6(const YAML::Node& n0, const std::string
   return ok ? std::optional<Mat6>(m) : std::nullopt;
 }
 
+std::optional<Vec6> ValueReader::wrench6(const YAML::Node& n, const ParamInfo& p,
+                                         const std::string& what, const Vec6& base) {
+  const auto entries = mapping(n, what);
+  if (!entries) return std::nullopt;
+  unknown_keys(*entries, {"force", "torque"}, what);
+  Vec6 w = base;
+  bool ok = true;
+  for (const MapEntry& e : *entries) {
+    const bool force = e.key == "force";
+    if (!force && e.key != "torque") {
+      ok = false;
+      continue;
+    }
+    const Vec3 part = force ? Vec3(base.head<3>()) : Vec3(base.tail<3>());
+    const auto v =
+        vector3(e.value, force ? p.quantity : p.torque_quantity, what + "." + e.key, &part);
+    if (v) (force ? w.head<3>() : w.tail<3>()) = *v;
+    ok = ok && v.has_value();
+  }
+  return ok ? std::optional<Vec6>(w) : std::nullopt;
+}
+
+std::optional<Array5> ValueReader::array5(const YAML::Node& n0, const ParamInfo& p,
+                                          const std::string& what) {
+  std::string via;
+  const auto n = resolve(n0, what, via);
+  if (!n) return std::nullopt;
+  if (!n->IsSequence() || n->size() != 5) {
+    std::string names;
+    for (const ArrayElement& e : p.elements)
+      names += (names.empty() ? "" : ", ") + std::string(e.name);
+    error(n0,
+          fmt::format("{}: expected the 5 numbers [{}], got {}{}", what, names, kind_of(*n), via));
+    return std::nullopt;
+  }
+  Array5 a{};
+  bool ok = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Quantity q = i < p.elements.size() ? p.elements[i].quantity : Quantity::kDimensionless;
+    const auto x = quantity((*n)[i], q, fmt::format("{}[{}]", what, i));
+    if (x) a[i] = *x;
+    ok = ok && x.has_value();
+  }
+  return ok ? std::optional<Array5>(a) : std::nullopt;
+}
+
+std::optional<std::uint64_t> ValueReader::uint64(const YAML::Node& n0, const std::string& what) {
+  std::string via;
+  const auto n = resolve(n0, what, via);
+  if (!n) return std::nullopt;
+  if (n->IsScalar()) {
+    const std::string& s = n->Scalar();
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec == std::errc() && end == s.data() + s.size()) return v;
+    long long negative = 0;
+    const auto [end2, ec2] = std::from_chars(s.data(), s.data() + s.size(), negative);
+    if (ec2 == std::errc() && end2 == s.data() + s.size() && negative < 0) {
+      error(n0, fmt::format("{} = {} is out of range [0, 2^64 - 1]{}", what, negative, via));
+      return std::nullopt;
+    }
+  }
+  error(n0, fmt::format("{}: expected a whole number from 0 to 2^64 - 1, got {}{}", what,
+                        kind_of(*n), via));
+  return std::nullopt;
+}
+
 bool ValueReader::in_range(const YAML::Node& n, const ParamInfo& p, double value,
                            const std::string& shown, const std::string& what, const std::string& via) {
   if (p.range.contains(value)) return true;
@@ -198,18 +289,36 @@ bool ValueReader::in_range(const YAML::Node& n, const ParamInfo& p, double value
 }
 
 std::optional<ParamValue> ValueReader::param(const YAML::Node& n, const ParamInfo& p,
-                                             const std::string& what) {
+                                             const std::string& what, const ParamValue* base) {
   std::string via;
   const auto resolved = resolve(n, what, via);
   if (!resolved) return std::nullopt;
+  // A value of the new kinds, checked against the table as validate() checks it.
+  const auto checked = [&](auto v) -> std::optional<ParamValue> {
+    if (!v) return std::nullopt;
+    ParamValue value(std::in_place_type<typename decltype(v)::value_type>, *v);
+    if (const auto problem = value_problem(p, value)) {
+      error(n, problem->message(what) + via);
+      return std::nullopt;
+    }
+    return value;
+  };
   switch (p.type) {
+    case ParamType::kWrench6: {
+      const Vec6 b = base != nullptr ? std::get<Vec6>(*base) : Vec6(Vec6::Zero());
+      return checked(wrench6(*resolved, p, what, b));
+    }
+    case ParamType::kArray5: return checked(array5(n, p, what));
+    case ParamType::kUint64: return checked(uint64(n, what));
+    case ParamType::kText: return checked(text(*resolved, what));
     case ParamType::kReal: {
       const auto v = quantity(n, p.quantity, what);
       if (!v || !in_range(n, p, *v, format_value(*v, p.quantity), what, via)) return std::nullopt;
       return ParamValue(*v);
     }
     case ParamType::kVector3: {
-      const auto v = vector3(n, p.quantity, what);
+      const Vec3* b = base != nullptr ? &std::get<Vec3>(*base) : nullptr;
+      const auto v = vector3(n, p.quantity, what, b);
       if (!v) return std::nullopt;
       if (!in_range(n, p, v->norm(), format_value(*v, p.quantity) + fmt::format(" (norm {:g})", v->norm()),
                     what, via)) {

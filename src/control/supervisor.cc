@@ -1,20 +1,13 @@
 #include "smp/control/supervisor.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace smp {
 namespace {
-
-void positive(const char* field, double v, const char* unit) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    std::ostringstream os;
-    os << "supervisor." << field << " must be > 0 " << unit << ", is " << v;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 // Scales v (a 3-vector block) to norm at most `max`; true if it had to.
 template <class V>
@@ -40,33 +33,63 @@ FaultChannel offset(FaultChannel first, int i) noexcept {
 
 }  // namespace
 
-void validate(const SupervisorLimits& l) {
-  positive("max_linear_velocity", l.max_linear_velocity, "m/s");
-  positive("max_angular_velocity", l.max_angular_velocity, "rad/s");
-  positive("max_linear_acceleration", l.max_linear_acceleration, "m/s^2");
-  positive("max_angular_acceleration", l.max_angular_acceleration, "rad/s^2");
-  positive("max_force", l.max_force, "N");
-  positive("max_torque", l.max_torque, "N m");
-  positive("stale_time", l.stale_time, "s");
-  positive("stale_fault_time", l.stale_fault_time, "s");
+const std::array<ParamSpec<SupervisorLimits>, 11>& supervisor_limit_fields() {
+  using P = SupervisorLimits;
+  using Q = Quantity;
+  constexpr Range kPositive = Range::positive();
+  static const std::array<ParamSpec<P>, 11> t{
+      real("max_linear_velocity", &P::max_linear_velocity, Q::kVelocity, kPositive,
+           "norm of the commanded linear velocity; above it the command is clamped, not a fault"),
+      real("max_angular_velocity", &P::max_angular_velocity, Q::kAngularVelocity, kPositive,
+           "norm of the commanded angular velocity; clamped"),
+      real("max_linear_acceleration", &P::max_linear_acceleration, Q::kAcceleration, kPositive,
+           "the command moves toward v_ref by at most this times the period per cycle"),
+      real("max_angular_acceleration", &P::max_angular_acceleration, Q::kAngularAcceleration,
+           kPositive, "the same for the angular part"),
+      real("max_force", &P::max_force, Q::kForce, kPositive,
+           "norm of the conditioned force: above it, stop and fault"),
+      real("max_torque", &P::max_torque, Q::kTorque, kPositive,
+           "norm of the conditioned torque: above it, stop and fault"),
+      real("stale_time", &P::stale_time, Q::kTime, kPositive,
+           "no new force/torque sample for longer: hold still (zero command)"),
+      real("stale_fault_time", &P::stale_fault_time, Q::kTime, kPositive,
+           "still none this long into the hold: fault stale_sensor; stale_time + this <= 0.5 s"),
+      integer("frozen_samples", &P::frozen_samples, Range::non_negative(),
+              "new samples in a row bit-identical to the one before: fault frozen_sensor (0: off)"),
+      real("retreat_speed", &P::retreat_speed, Q::kVelocity, Range::non_negative(),
+           "a force or torque stop first backs off along the sensed force at this speed; at "
+           "most max_linear_velocity"),
+      real("retreat_time", &P::retreat_time, Q::kTime, Range::closed(0, 0.5),
+           "... for this long, then holds still (0: a plain stop)"),
+  };
+  return t;
+}
+
+std::vector<config::FieldProblem> limit_rule_problems(const SupervisorLimits& l) {
+  std::vector<config::FieldProblem> out;
   if (l.stale_time + l.stale_fault_time > 0.5) {
-    std::ostringstream os;
-    os << "supervisor.stale_fault_time must be <= 0.5 s - supervisor.stale_time, is "
-       << l.stale_fault_time;
-    throw std::invalid_argument(os.str());
+    out.push_back({"supervisor.stale_fault_time",
+                   fmt::format("supervisor.stale_fault_time = {} must be <= 0.5 s - "
+                               "supervisor.stale_time ({})",
+                               format_value(l.stale_fault_time, Quantity::kTime),
+                               format_value(l.stale_time, Quantity::kTime))});
   }
-  if (!(l.retreat_speed >= 0.0) || l.retreat_speed > l.max_linear_velocity) {
-    throw std::invalid_argument("supervisor.retreat_speed must be >= 0 m/s and at most max_linear_velocity, is " +
-                                std::to_string(l.retreat_speed));
+  if (l.retreat_speed > l.max_linear_velocity) {
+    out.push_back({"supervisor.retreat_speed",
+                   fmt::format("supervisor.retreat_speed = {} must be <= "
+                               "supervisor.max_linear_velocity = {}",
+                               format_value(l.retreat_speed, Quantity::kVelocity),
+                               format_value(l.max_linear_velocity, Quantity::kVelocity))});
   }
-  if (!(l.retreat_time >= 0.0) || l.retreat_time > 0.5) {
-    throw std::invalid_argument("supervisor.retreat_time must be >= 0 s and <= 0.5 s, is " +
-                                std::to_string(l.retreat_time));
+  return out;
+}
+
+void validate(const SupervisorLimits& l) {
+  if (const auto problem = config::check_fields("supervisor", supervisor_limit_fields(), l)) {
+    throw std::invalid_argument(problem->message);
   }
-  if (l.frozen_samples < 0) {
-    throw std::invalid_argument("supervisor.frozen_samples must be >= 0, is " +
-                                std::to_string(l.frozen_samples));
-  }
+  const auto rules = limit_rule_problems(l);
+  if (!rules.empty()) throw std::invalid_argument(rules.front().message);
 }
 
 const char* fault_name(FaultKind kind) noexcept {

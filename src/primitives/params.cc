@@ -25,6 +25,10 @@ std::string_view param_type_name(ParamType t) noexcept {
     case ParamType::kBoolean: return "boolean";
     case ParamType::kInteger: return "integer";
     case ParamType::kChoice: return "choice";
+    case ParamType::kWrench6: return "wrench";
+    case ParamType::kArray5: return "5 numbers";
+    case ParamType::kUint64: return "whole number";
+    case ParamType::kText: return "text";
   }
   return "?";
 }

@@ -17,6 +17,16 @@ std::string_view si_unit(Quantity q) noexcept {
     case Quantity::kAcceleration: return "m/s^2";
     case Quantity::kLinearAdmittance: return "(m/s)/N";
     case Quantity::kAngularAdmittance: return "(rad/s)/(N m)";
+    case Quantity::kAngularAcceleration: return "rad/s^2";
+    case Quantity::kLinearStiffness: return "N/m";
+    case Quantity::kAngularStiffness: return "N m/rad";
+    case Quantity::kLinearDamping: return "N s/m";
+    case Quantity::kAngularDamping: return "N m s/rad";
+    case Quantity::kInertia: return "kg m^2";
+    case Quantity::kForceRate: return "N/s";
+    case Quantity::kTorqueRate: return "N m/s";
+    case Quantity::kForceRandomWalk: return "N/sqrt(s)";
+    case Quantity::kTorqueRandomWalk: return "N m/sqrt(s)";
   }
   return "?";
 }
@@ -36,6 +46,16 @@ std::string_view quantity_name(Quantity q) noexcept {
     case Quantity::kAcceleration: return "acceleration";
     case Quantity::kLinearAdmittance: return "linear admittance";
     case Quantity::kAngularAdmittance: return "angular admittance";
+    case Quantity::kAngularAcceleration: return "angular acceleration";
+    case Quantity::kLinearStiffness: return "linear stiffness";
+    case Quantity::kAngularStiffness: return "angular stiffness";
+    case Quantity::kLinearDamping: return "linear damping";
+    case Quantity::kAngularDamping: return "angular damping";
+    case Quantity::kInertia: return "inertia";
+    case Quantity::kForceRate: return "force rate";
+    case Quantity::kTorqueRate: return "torque rate";
+    case Quantity::kForceRandomWalk: return "force random walk";
+    case Quantity::kTorqueRandomWalk: return "torque random walk";
   }
   return "?";
 }

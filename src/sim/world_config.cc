@@ -1,37 +1,186 @@
 #include "smp/sim/world_config.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "smp/config/field_reader.h"
 
 namespace smp::sim {
 namespace {
 
-[[noreturn]] void fail(const std::string& field, const std::string& rule, double value) {
-  std::ostringstream os;
-  os << field << " must be " << rule << ", is " << value;
-  throw std::invalid_argument(os.str());
+using Q = Quantity;
+constexpr Range kPositive = Range::positive();
+constexpr Range kNonNegative = Range::non_negative();
+constexpr Range kAny = Range::any();
+constexpr Range kUnit = {0.0, 1.0, true, true};  // (0, 1)
+
+const std::array<ParamSpec<ConnectorConfig>, 10>& connector_fields() {
+  using P = ConnectorConfig;
+  static const std::array<ParamSpec<P>, 10> t{
+      choice<&P::type>("type", "de9 (9 contacts, shell size E) or db25 (25 contacts, shell B)"),
+      real("clearance", &P::clearance, Q::kLength, Range::open_closed(0, 2e-3),
+           "total: cavity minus plug across each pair of walls"),
+      real("engagement_depth", &P::engagement_depth, Q::kLength, kPositive,
+           "cavity depth from the mating face to its floor"),
+      real("wall_thickness", &P::wall_thickness, Q::kLength, kPositive,
+           "receptacle wall thickness normal to each wall"),
+      real("base_thickness", &P::base_thickness, Q::kLength, kPositive,
+           "receptacle base below the cavity floor, on the table"),
+      real("pin_force_per_contact", &P::pin_force_per_contact, Q::kForce, kNonNegative,
+           "socket fingers' Coulomb friction on each pin (0: off)"),
+      real("pin_engagement_length", &P::pin_engagement_length, Q::kLength, kNonNegative,
+           "the last part of the stroke over which the pins rub; at most engagement_depth"),
+      real("pin_friction_stiffness", &P::pin_friction_stiffness, Q::kLinearStiffness, kPositive,
+           "pre-sliding stiffness of the pins' friction"),
+      real("plug_mass", &P::plug_mass, Q::kMass, kPositive,
+           "the part in the gripper (shell + housing)"),
+      real("friction", &P::friction, Q::kDimensionless, kNonNegative,
+           "Coulomb coefficient of every contact"),
+  };
+  return t;
 }
 
-void positive(const char* field, double v, const char* unit) {
-  if (!(v > 0.0) || !std::isfinite(v)) fail(field, std::string("> 0 ") + unit, v);
+const std::array<ParamSpec<ReceptacleConfig>, 3>& receptacle_fields() {
+  using P = ReceptacleConfig;
+  static const std::array<ParamSpec<P>, 3> t{
+      real("x", &P::x, Q::kLength, kAny, "centre of the mating face, task frame"),
+      real("y", &P::y, Q::kLength, kAny, "centre of the mating face, task frame"),
+      real("yaw", &P::yaw, Q::kAngle, kAny,
+           "about task z; 0: the connector's long axis along task x"),
+  };
+  return t;
 }
-void non_negative(const char* field, double v, const char* unit) {
-  if (!(v >= 0.0) || !std::isfinite(v)) fail(field, std::string(">= 0 ") + unit, v);
+
+const std::array<ParamSpec<PlugStartConfig>, 4>& start_fields() {
+  using P = PlugStartConfig;
+  static const std::array<ParamSpec<P>, 4> t{
+      vector3("position", &P::position, Q::kLength, kAny,
+              "commanded tool point from the centre of the mating face, task axes"),
+      vector3("rotation", &P::rotation, Q::kAngle, kAny,
+              "rotation vector of the tool from upright, task frame"),
+      vector3("position_error", &P::position_error, Q::kLength, kAny,
+              "added to position, unknown to the skill, task frame"),
+      vector3("rotation_error", &P::rotation_error, Q::kAngle, kAny,
+              "rotation vector applied after rotation, unknown to the skill, task frame"),
+  };
+  return t;
 }
-void finite(const char* field, const Vec3& v) {
-  if (!v.allFinite()) fail(field, "finite", v.norm());
+
+const std::array<ParamSpec<SensorConfig>, 7>& sensor_fields() {
+  using P = SensorConfig;
+  static const std::array<ParamSpec<P>, 7> t{
+      wrench6("bias", &P::bias, Q::kForce, Q::kTorque, kAny, "constant offset, tool frame"),
+      wrench6("drift_rate", &P::drift_rate, Q::kForceRate, Q::kTorqueRate, kAny,
+              "linear ramp of the offset"),
+      wrench6("drift_walk", &P::drift_walk, Q::kForceRandomWalk, Q::kTorqueRandomWalk, kNonNegative,
+              "random-walk intensity of the offset"),
+      wrench6("noise_std", &P::noise_std, Q::kForce, Q::kTorque, kNonNegative,
+              "white Gaussian noise per sample (standard deviation)"),
+      real("force_resolution", &P::force_resolution, Q::kForce, kNonNegative,
+           "quantization step of the force channels (0: none)"),
+      real("torque_resolution", &P::torque_resolution, Q::kTorque, kNonNegative,
+           "quantization step of the torque channels (0: none)"),
+      real("sample_rate", &P::sample_rate, Q::kFrequency, kPositive,
+           "samples held between (zero-order hold)"),
+  };
+  return t;
 }
-void non_negative(const char* field, const Vec6& v) {
-  if (!v.allFinite() || (v.array() < 0.0).any()) fail(field, ">= 0 in every axis", v.minCoeff());
+
+const std::array<ParamSpec<GraspConfig>, 10>& grasp_fields() {
+  using P = GraspConfig;
+  static const std::array<ParamSpec<P>, 10> t{
+      choice<&P::kind>("kind",
+                       "rigid, or compliant: 3 slide + 3 hinge springs and a friction hold"),
+      real("linear_stiffness", &P::linear_stiffness, Q::kLinearStiffness, kPositive,
+           "each of the 3 slide springs (gripper frame)"),
+      real("angular_stiffness", &P::angular_stiffness, Q::kAngularStiffness, kPositive,
+           "each of the 3 hinge springs about the grasp point"),
+      real("linear_damping", &P::linear_damping, Q::kLinearDamping, kNonNegative, "each slide"),
+      real("angular_damping", &P::angular_damping, Q::kAngularDamping, kNonNegative, "each hinge"),
+      real("hinge_armature", &P::hinge_armature, Q::kInertia, kNonNegative,
+           "added rotor inertia of each hinge (stabilises)"),
+      real("slip_force", &P::slip_force, Q::kForce, kPositive,
+           "past this norm of the slide spring forces the part slides in the jaws"),
+      real("slip_torque", &P::slip_torque, Q::kTorque, kPositive,
+           "past this norm of the hinge spring torques the part turns in the jaws"),
+      real("gripper_mass", &P::gripper_mass, Q::kMass, kPositive,
+           "the sensor's tool plate and the gripper, below the sensor"),
+      real("sensor_to_grasp", &P::sensor_to_grasp, Q::kLength, kPositive,
+           "from the sensor's measuring point down to the jaw centre"),
+  };
+  return t;
 }
-void solimp(const char* field, const std::array<double, 5>& s) {
-  if (!(s[0] > 0.0 && s[0] < 1.0) || !(s[1] > 0.0 && s[1] < 1.0))
-    fail(field, "dmin, dmax in (0, 1)", s[0] > 0.0 && s[0] < 1.0 ? s[1] : s[0]);
-  if (!(s[2] > 0.0)) fail(field, "width > 0 m", s[2]);
-  if (!(s[3] > 0.0 && s[3] < 1.0)) fail(field, "midpoint in (0, 1)", s[3]);
-  if (!(s[4] >= 1.0)) fail(field, "power >= 1", s[4]);
+
+// MuJoCo's solimp: the impedance of a soft constraint as a function of its violation.
+constexpr std::array<ArrayElement, 5> kSolimp{{
+    {"dmin", Q::kDimensionless, kUnit},
+    {"dmax", Q::kDimensionless, kUnit},
+    {"width", Q::kLength, kPositive},
+    {"midpoint", Q::kDimensionless, kUnit},
+    {"power", Q::kDimensionless, {1.0, std::numeric_limits<double>::infinity(), false, false}},
+}};
+
+const std::array<ParamSpec<ServoConfig>, 9>& servo_fields() {
+  using P = ServoConfig;
+  static const std::array<ParamSpec<P>, 9> t{
+      real("flange_mass", &P::flange_mass, Q::kMass, kPositive,
+           "the free flange body the servo drives"),
+      real("weld_timeconst", &P::weld_timeconst, Q::kTime, kPositive,
+           "solref time constant of the weld from the servo's target to the flange"),
+      real("weld_dampratio", &P::weld_dampratio, Q::kDimensionless, kPositive,
+           "solref damping ratio of that weld"),
+      array5("weld_solimp", &P::weld_solimp, kSolimp, "solimp of that weld"),
+      real("flange_to_sensor", &P::flange_to_sensor, Q::kLength, kPositive,
+           "from the flange face down to the sensor's measuring point"),
+      real("max_linear_velocity", &P::max_linear_velocity, Q::kVelocity, kPositive,
+           "norm of the commanded linear velocity"),
+      real("max_angular_velocity", &P::max_angular_velocity, Q::kAngularVelocity, kPositive,
+           "norm of the commanded angular velocity"),
+      real("max_linear_acceleration", &P::max_linear_acceleration, Q::kAcceleration, kPositive,
+           "of the commanded velocity"),
+      real("max_angular_acceleration", &P::max_angular_acceleration, Q::kAngularAcceleration,
+           kPositive, "of the commanded angular velocity"),
+  };
+  return t;
+}
+
+const std::array<ParamSpec<PhysicsConfig>, 10>& physics_fields() {
+  using P = PhysicsConfig;
+  static const std::array<ParamSpec<P>, 10> t{
+      real("control_period", &P::control_period, Q::kTime, kPositive,
+           "one advance() of the lockstep runner"),
+      real("timestep", &P::timestep, Q::kTime, kPositive,
+           "physics step; control_period must be a whole number of them"),
+      real("gravity", &P::gravity, Q::kAcceleration, kNonNegative, "along task -z"),
+      array5("contact_solimp", &P::contact_solimp, kSolimp, "solimp of every contact"),
+      real("contact_timeconst", &P::contact_timeconst, Q::kTime, kNonNegative,
+           "solref time constant of every contact (0: twice the step)"),
+      real("contact_dampratio", &P::contact_dampratio, Q::kDimensionless, kPositive,
+           "solref damping ratio of every contact"),
+      integer("solver_iterations", &P::solver_iterations, Range{1.0, Range{}.max},
+              "Newton iterations at most"),
+      real("solver_tolerance", &P::solver_tolerance, Q::kDimensionless, kPositive,
+           "relative cost improvement that stops the solver"),
+      integer("max_constraints", &P::max_constraints, Range{100.0, Range{}.max},
+              "MuJoCo's njmax: constraint rows allocated once"),
+      integer("max_contacts", &P::max_contacts, Range{20.0, Range{}.max},
+              "MuJoCo's nconmax: contacts allocated once"),
+  };
+  return t;
+}
+
+const std::array<ParamSpec<TruthConfig>, 2>& truth_fields() {
+  using P = TruthConfig;
+  static const std::array<ParamSpec<P>, 2> t{
+      real("seated_depth_tolerance", &P::seated_depth_tolerance, Q::kLength, kPositive,
+           "seated: within this of the full depth"),
+      real("seated_tilt_tolerance", &P::seated_tilt_tolerance, Q::kAngle, kPositive,
+           "and the plug's axis within this of the cavity's"),
+  };
+  return t;
 }
 
 }  // namespace
@@ -44,79 +193,59 @@ double contact_timeconst(const PhysicsConfig& p) noexcept {
   return p.contact_timeconst > 0.0 ? p.contact_timeconst : 2.0 * p.timestep;
 }
 
-void validate(const WorldConfig& c) {
+const std::vector<config::Section<WorldConfig>>& world_sections() {
+  using W = WorldConfig;
+  using config::section;
+  static const std::vector<config::Section<W>> sections{
+      section("connector", "the D-connector and its receptacle", &W::connector, connector_fields()),
+      section("receptacle", "where the receptacle stands on the table", &W::receptacle,
+              receptacle_fields()),
+      section("start", "where the plug starts, and the pose error the robot does not know about",
+              &W::start, start_fields()),
+      section("sensor",
+              "the force/torque sensor's errors, tool frame about the tool point (`model: "
+              "lord_15_50` first sets them to that preset; `ideal`, the default, to none)",
+              &W::sensor, sensor_fields()),
+      section("grasp", "how the gripper holds the plug", &W::grasp, grasp_fields()),
+      section("servo", "the robot's velocity servo", &W::servo, servo_fields()),
+      section("physics", "the simulation's step and contact model", &W::physics, physics_fields()),
+      section("truth", "ground truth thresholds (never seen by a skill)", &W::truth,
+              truth_fields()),
+      section("supervisor", "the robot's safety envelope (smp::Supervisor)", &W::supervisor,
+              supervisor_limit_fields()),
+  };
+  return sections;
+}
+
+std::vector<config::FieldProblem> world_rule_problems(const WorldConfig& c) {
+  std::vector<config::FieldProblem> out;
   const ConnectorConfig& k = c.connector;
-  positive("connector.clearance", k.clearance, "m");
-  if (k.clearance > 2e-3) fail("connector.clearance", "<= 2e-3 m", k.clearance);
-  positive("connector.engagement_depth", k.engagement_depth, "m");
-  positive("connector.wall_thickness", k.wall_thickness, "m");
-  positive("connector.base_thickness", k.base_thickness, "m");
-  non_negative("connector.pin_force_per_contact", k.pin_force_per_contact, "N");
-  non_negative("connector.pin_engagement_length", k.pin_engagement_length, "m");
-  if (k.pin_engagement_length > k.engagement_depth)
-    fail("connector.pin_engagement_length", "<= connector.engagement_depth",
-         k.pin_engagement_length);
-  positive("connector.pin_friction_stiffness", k.pin_friction_stiffness, "N/m");
-  positive("connector.plug_mass", k.plug_mass, "kg");
-  non_negative("connector.friction", k.friction, "");
-
-  if (!std::isfinite(c.receptacle.x) || !std::isfinite(c.receptacle.y) ||
-      !std::isfinite(c.receptacle.yaw))
-    fail("receptacle", "finite", c.receptacle.x + c.receptacle.y + c.receptacle.yaw);
-  finite("start.position", c.start.position);
-  finite("start.rotation", c.start.rotation);
-  finite("start.position_error", c.start.position_error);
-  finite("start.rotation_error", c.start.rotation_error);
-
-  const SensorConfig& s = c.sensor;
-  if (!s.bias.allFinite()) fail("sensor.bias", "finite", s.bias.norm());
-  if (!s.drift_rate.allFinite()) fail("sensor.drift_rate", "finite", s.drift_rate.norm());
-  non_negative("sensor.drift_walk", s.drift_walk);
-  non_negative("sensor.noise_std", s.noise_std);
-  non_negative("sensor.force_resolution", s.force_resolution, "N");
-  non_negative("sensor.torque_resolution", s.torque_resolution, "N m");
-  positive("sensor.sample_rate", s.sample_rate, "Hz");
-
-  const GraspConfig& g = c.grasp;
-  positive("grasp.linear_stiffness", g.linear_stiffness, "N/m");
-  positive("grasp.angular_stiffness", g.angular_stiffness, "N m/rad");
-  non_negative("grasp.linear_damping", g.linear_damping, "N s/m");
-  non_negative("grasp.angular_damping", g.angular_damping, "N m s/rad");
-  non_negative("grasp.hinge_armature", g.hinge_armature, "kg m^2");
-  positive("grasp.slip_force", g.slip_force, "N");
-  positive("grasp.slip_torque", g.slip_torque, "N m");
-  positive("grasp.gripper_mass", g.gripper_mass, "kg");
-  positive("grasp.sensor_to_grasp", g.sensor_to_grasp, "m");
-
-  const ServoConfig& v = c.servo;
-  positive("servo.flange_mass", v.flange_mass, "kg");
-  positive("servo.weld_timeconst", v.weld_timeconst, "s");
-  positive("servo.weld_dampratio", v.weld_dampratio, "");
-  solimp("servo.weld_solimp", v.weld_solimp);
-  positive("servo.flange_to_sensor", v.flange_to_sensor, "m");
-  positive("servo.max_linear_velocity", v.max_linear_velocity, "m/s");
-  positive("servo.max_angular_velocity", v.max_angular_velocity, "rad/s");
-  positive("servo.max_linear_acceleration", v.max_linear_acceleration, "m/s^2");
-  positive("servo.max_angular_acceleration", v.max_angular_acceleration, "rad/s^2");
-
+  if (k.pin_engagement_length > k.engagement_depth) {
+    out.push_back({"connector.pin_engagement_length",
+                   fmt::format("connector.pin_engagement_length = {} must be <= "
+                               "connector.engagement_depth = {}",
+                               format_value(k.pin_engagement_length, Q::kLength),
+                               format_value(k.engagement_depth, Q::kLength))});
+  }
   const PhysicsConfig& p = c.physics;
-  positive("physics.control_period", p.control_period, "s");
-  positive("physics.timestep", p.timestep, "s");
   const int n = substeps(p);
-  if (n < 1 || std::abs(n * p.timestep - p.control_period) > 1e-9 * p.control_period)
-    fail("physics.timestep", "a whole fraction of physics.control_period", p.timestep);
-  non_negative("physics.gravity", p.gravity, "m/s^2");
-  solimp("physics.contact_solimp", p.contact_solimp);
-  non_negative("physics.contact_timeconst", p.contact_timeconst, "s");
-  positive("physics.contact_dampratio", p.contact_dampratio, "");
-  if (p.solver_iterations < 1) fail("physics.solver_iterations", ">= 1", p.solver_iterations);
-  positive("physics.solver_tolerance", p.solver_tolerance, "");
-  if (p.max_constraints < 100) fail("physics.max_constraints", ">= 100", p.max_constraints);
-  if (p.max_contacts < 20) fail("physics.max_contacts", ">= 20", p.max_contacts);
+  if (n < 1 || std::abs(n * p.timestep - p.control_period) > 1e-9 * p.control_period) {
+    out.push_back(
+        {"physics.timestep", fmt::format("physics.timestep = {} must be a whole fraction of "
+                                         "physics.control_period = {}",
+                                         format_value(p.timestep, Q::kTime),
+                                         format_value(p.control_period, Q::kTime))});
+  }
+  for (config::FieldProblem& s : limit_rule_problems(c.supervisor)) out.push_back(std::move(s));
+  return out;
+}
 
-  positive("truth.seated_depth_tolerance", c.truth.seated_depth_tolerance, "m");
-  positive("truth.seated_tilt_tolerance", c.truth.seated_tilt_tolerance, "rad");
-  smp::validate(c.supervisor);
+void validate(const WorldConfig& c) {
+  for (const config::Section<WorldConfig>& s : world_sections()) {
+    if (const auto problem = s.check(c)) throw std::invalid_argument(problem->message);
+  }
+  const auto rules = world_rule_problems(c);
+  if (!rules.empty()) throw std::invalid_argument(rules.front().message);
 }
 
 }  // namespace smp::sim

@@ -47,6 +47,27 @@ constexpr std::array kUnits{
     Unit{"(deg/s)/(Nm)", Quantity::kAngularAdmittance, kDeg},
     Unit{"deg/s/Nm", Quantity::kAngularAdmittance, kDeg},
     Unit{"%", Quantity::kDimensionless, 1e-2},
+    Unit{"rad/s^2", Quantity::kAngularAcceleration, 1.0},
+    Unit{"deg/s^2", Quantity::kAngularAcceleration, kDeg},
+    Unit{"N/m", Quantity::kLinearStiffness, 1.0},
+    Unit{"N/mm", Quantity::kLinearStiffness, 1e3},
+    Unit{"Nm/rad", Quantity::kAngularStiffness, 1.0},
+    Unit{"N*m/rad", Quantity::kAngularStiffness, 1.0},
+    Unit{"Nm/deg", Quantity::kAngularStiffness, 1.0 / kDeg},
+    Unit{"Ns/m", Quantity::kLinearDamping, 1.0},
+    Unit{"N*s/m", Quantity::kLinearDamping, 1.0},
+    Unit{"Nms/rad", Quantity::kAngularDamping, 1.0},
+    Unit{"N*m*s/rad", Quantity::kAngularDamping, 1.0},
+    Unit{"kgm^2", Quantity::kInertia, 1.0},
+    Unit{"kg*m^2", Quantity::kInertia, 1.0},
+    Unit{"N/s", Quantity::kForceRate, 1.0},
+    Unit{"mN/s", Quantity::kForceRate, 1e-3},
+    Unit{"Nm/s", Quantity::kTorqueRate, 1.0},
+    Unit{"N*m/s", Quantity::kTorqueRate, 1.0},
+    Unit{"N/sqrt(s)", Quantity::kForceRandomWalk, 1.0},
+    Unit{"mN/sqrt(s)", Quantity::kForceRandomWalk, 1e-3},
+    Unit{"Nm/sqrt(s)", Quantity::kTorqueRandomWalk, 1.0},
+    Unit{"N*m/sqrt(s)", Quantity::kTorqueRandomWalk, 1.0},
 };
 
 std::string squeeze(std::string_view s) {
@@ -91,6 +112,16 @@ std::string example_of(Quantity q) {
     case Quantity::kAcceleration: return "'9.81 m/s^2'";
     case Quantity::kLinearAdmittance: return "'2 mm/s/N'";
     case Quantity::kAngularAdmittance: return "'0.05 rad/s/Nm'";
+    case Quantity::kAngularAcceleration: return "'50 rad/s^2'";
+    case Quantity::kLinearStiffness: return "'2e4 N/m'";
+    case Quantity::kAngularStiffness: return "'20 N m/rad'";
+    case Quantity::kLinearDamping: return "'10 N s/m'";
+    case Quantity::kAngularDamping: return "'0.05 N m s/rad'";
+    case Quantity::kInertia: return "'2e-4 kg m^2'";
+    case Quantity::kForceRate: return "'0.01 N/s'";
+    case Quantity::kTorqueRate: return "'1e-4 N m/s'";
+    case Quantity::kForceRandomWalk: return "'0.002 N/sqrt(s)'";
+    case Quantity::kTorqueRandomWalk: return "'1e-4 N m/sqrt(s)'";
   }
   return "''";
 }

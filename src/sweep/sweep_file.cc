@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "smp/config/value_reader.h"
+#include "smp/config/field_reader.h"
 #include "smp/config/yaml_text.h"
 #include "smp/skill/units.h"
 
@@ -19,13 +19,6 @@ namespace fs = std::filesystem;
 using config::MapEntry;
 using config::ValueReader;
 
-constexpr Quantity kQuantities[] = {
-    Quantity::kDimensionless, Quantity::kLength,          Quantity::kAngle,
-    Quantity::kTime,          Quantity::kFrequency,       Quantity::kVelocity,
-    Quantity::kAngularVelocity, Quantity::kForce,         Quantity::kTorque,
-    Quantity::kMass,          Quantity::kAcceleration,    Quantity::kLinearAdmittance,
-    Quantity::kAngularAdmittance};
-
 // A number as written, of whatever quantity its unit says ("0.5 mm": 5e-4 m, unit "mm").
 struct Number {
   double si = 0.0;
@@ -35,7 +28,7 @@ struct Number {
 };
 
 std::optional<Number> number_of(const std::string& text) {
-  for (const Quantity q : kQuantities) {
+  for (const Quantity q : kAllQuantities) {
     const QuantityParse p = parse_quantity(text, q);
     if (!p.error.empty()) continue;
     Number n{p.value, q, "", 1.0};
@@ -193,6 +186,29 @@ std::string resolved(const std::string& sweep_file, const std::string& path) {
   return (fs::path(sweep_file).parent_path() / p).lexically_normal().string();
 }
 
+const std::array<ParamSpec<SweepDefinition>, 7>& top_fields() {
+  using P = SweepDefinition;
+  static const std::array<ParamSpec<P>, 7> t{
+      text("sweep", &P::name, "a name for reports", true),
+      text("description", &P::description, "one line for reports"),
+      text("skill", &P::skill, "the skill file, relative to this file", true),
+      text("world", &P::world, "the world file, relative to this file (default: the skill's)"),
+      integer("trials", &P::trials, Range{1.0, Range{}.max},
+              "per grid point (without a grid: in all)", true),
+      uint64("seed", &P::seed, "base seed: trial i runs with seed + i"),
+      real("max_time", &P::max_time, Quantity::kTime, Range::positive(),
+           "simulated time limit of each trial"),
+  };
+  return t;
+}
+
+// What the file must say for each required key.
+std::string missing_text(std::string_view key) {
+  if (key == "sweep") return "missing 'sweep: NAME'";
+  if (key == "skill") return "missing 'skill: FILE' (the skill file, relative to this file)";
+  return "missing 'trials: N'";
+}
+
 }  // namespace
 
 std::string_view distribution_name(DistributionKind k) noexcept {
@@ -222,55 +238,34 @@ SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
   const auto root = config::parse_yaml(text, file, d);
   if (!root) return out;
   ValueReader r(file, d);
-  const auto top = r.mapping(*root, "sweep file");
-  if (!top) return out;
-  r.unknown_keys(*top, {"sweep", "description", "skill", "world", "trials", "seed", "max_time", "parameters"},
-                 "sweep file");
   SweepDefinition s;
   s.file = file;
-  bool have_name = false, have_skill = false, have_trials = false;
   ParameterReader parameters(r);
-  for (const MapEntry& e : *top) {
-    if (e.key == "sweep") {
-      if (auto v = r.text(e.value, "sweep")) s.name = *v, have_name = true;
-    } else if (e.key == "description") {
-      if (auto v = r.text(e.value, "description")) s.description = *v;
-    } else if (e.key == "skill") {
-      if (auto v = r.text(e.value, "skill")) s.skill = resolved(file, *v), have_skill = true;
-    } else if (e.key == "world") {
-      if (auto v = r.text(e.value, "world")) s.world = resolved(file, *v);
-    } else if (e.key == "trials") {
-      const auto v = r.integer(e.value, "trials");
-      if (v && *v < 1) r.error(e.value, "trials: must be >= 1");
-      else if (v) s.trials = *v, have_trials = true;
-    } else if (e.key == "seed") {
-      const auto v = r.integer(e.value, "seed");
-      if (v && *v < 0) r.error(e.value, "seed: must be >= 0");
-      else if (v) s.seed = static_cast<std::uint64_t>(*v);
-    } else if (e.key == "max_time") {
-      const auto v = r.quantity(e.value, Quantity::kTime, "max_time");
-      if (v && !(*v > 0.0)) r.error(e.value, "max_time: must be > 0 s");
-      else if (v) s.max_time = *v;
-    } else if (e.key == "parameters") {
-      const auto entries = r.mapping(e.value, "parameters");
-      if (!entries) continue;
-      for (const MapEntry& p : *entries) {
-        auto dist = parameters.read(p.value, fmt::format("parameter '{}'", p.key));
-        if (!dist) continue;
-        s.parameters.push_back({p.key, p.key.find('.') != std::string::npos, std::move(*dist),
-                                r.loc(p.key_node)});
-      }
+  config::FieldReadOptions top{.what = "sweep file", .other_keys = {"parameters"}};
+  top.other = [&](const MapEntry& e) {
+    const auto entries = r.mapping(e.value, "parameters");
+    if (!entries) return;
+    for (const MapEntry& p : *entries) {
+      auto dist = parameters.read(p.value, fmt::format("parameter '{}'", p.key));
+      if (!dist) continue;
+      s.parameters.push_back(
+          {p.key, p.key.find('.') != std::string::npos, std::move(*dist), r.loc(p.key_node)});
     }
-  }
+  };
+  const auto missing = config::read_fields(r, *root, top_fields(), s, top);
+  if (!s.skill.empty()) s.skill = resolved(file, s.skill);
+  if (!s.world.empty()) s.world = resolved(file, s.world);
   const Location whole{file, 0, 0};
-  if (!have_name && !d.has_errors()) d.error(whole, "missing 'sweep: NAME'");
-  if (!have_skill && !d.has_errors()) d.error(whole, "missing 'skill: FILE' (the skill file, relative to this file)");
-  if (!have_trials && !d.has_errors()) d.error(whole, "missing 'trials: N'");
+  for (const std::string_view key : missing) {
+    if (!d.has_errors()) d.error(whole, missing_text(key));
+  }
   if (!d.has_errors() && s.total_trials() > 10'000'000) d.error(whole, "more than 10,000,000 trials");
   if (d.has_errors()) return out;
   out.sweep = std::move(s);
   return out;
 }
+
+std::vector<ParamInfo> sweep_fields() { return config::field_infos(top_fields()); }
 
 SweepLoad load_sweep_file(const std::string& path) {
   SweepLoad r;

@@ -319,7 +319,7 @@ TEST(Supervisor, BadLimitsAreRejectedByName) {
     Supervisor sup(l, kDt);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "supervisor.max_force must be > 0 N, is -1");
+    EXPECT_STREQ(e.what(), "supervisor.max_force = -1 N is out of range (0, inf) N");
   }
   l = SupervisorLimits();
   l.stale_time = kNaN;
@@ -327,6 +327,39 @@ TEST(Supervisor, BadLimitsAreRejectedByName) {
   l = SupervisorLimits();
   l.frozen_samples = -2;
   EXPECT_THROW(validate(l), std::invalid_argument);
+}
+
+TEST(Supervisor, TheLimitsTableCarriesEveryUnitAndTheRulesNameTheirField) {
+  for (const ParamSpec<SupervisorLimits>& s : supervisor_limit_fields()) {
+    if (s.info.name == "frozen_samples") continue;
+    EXPECT_NE(s.info.quantity, Quantity::kDimensionless) << s.info.name;
+  }
+  EXPECT_EQ(supervisor_limit_fields()[3].info.quantity, Quantity::kAngularAcceleration);
+  SupervisorLimits l;
+  EXPECT_TRUE(limit_rule_problems(l).empty());
+  l.stale_time = 0.3;
+  l.stale_fault_time = 0.3;
+  l.retreat_speed = 0.3;
+  const auto problems = limit_rule_problems(l);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].field, "supervisor.stale_fault_time");
+  EXPECT_EQ(problems[0].message,
+            "supervisor.stale_fault_time = 0.3 s must be <= 0.5 s - supervisor.stale_time (0.3 s)");
+  EXPECT_EQ(problems[1].field, "supervisor.retreat_speed");
+  try {
+    validate(l);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(e.what(), problems[0].message);
+  }
+  l = SupervisorLimits();
+  l.retreat_time = 0.6;
+  try {
+    validate(l);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "supervisor.retreat_time = 0.6 s is out of range [0, 0.5] s");
+  }
 }
 
 TEST(Supervisor, NamesAreStatic) {

@@ -23,7 +23,9 @@ TEST(WorldFile, ErrorsSayWhereAndWhat) {
   EXPECT_FALSE(w.world);
   ASSERT_EQ(w.diagnostics.error_count(), 3) << w.diagnostics.text();
   EXPECT_EQ(w.diagnostics.all()[0].text(), "w.yaml:4:3: error: connector: unknown key 'clearence'; did you mean 'clearance'?");
-  EXPECT_EQ(w.diagnostics.all()[1].text(), "w.yaml:3:9: error: connector.type: expected 'de9' or 'db25'; did you mean 'de9'?");
+  EXPECT_EQ(w.diagnostics.all()[1].text(),
+            "w.yaml:3:9: error: connector.type: expected 'de9' or 'db25', got 'de10'; did you mean "
+            "'de9'?");
   EXPECT_EQ(w.diagnostics.all()[2].text(),
             "w.yaml:6:17: error: start.position[1]: expected a length such as '16 mm', got a force ('1 N')");
 }
@@ -36,7 +38,8 @@ TEST(WorldFile, OverridesNameFieldsByTheirDottedNameAndRulesAreChecked) {
   const WorldLoad bad = load_world_text(text, "w.yaml", {{"connector.clearance", "-1 mm"}});
   ASSERT_FALSE(bad.world);
   EXPECT_EQ(bad.diagnostics.all()[0].text(),
-            "--set connector.clearance=-1 mm: error: connector.clearance must be > 0 m, is -0.001");
+            "--set connector.clearance=-1 mm: error: connector.clearance = -0.001 m is out of "
+            "range (0, 0.002] m");
 }
 
 TEST(WorldFile, AComponentOverrideChangesOneComponentOfAVectorAndKeepsTheOthers) {
@@ -87,7 +90,7 @@ TEST(WorldFile, TheSupervisorsLimitsAreReadWithUnitsAndChecked) {
   const WorldLoad bad = load_world_text("world: w\nsupervisor:\n  max_force: -3 N\n", "w.yaml");
   ASSERT_FALSE(bad.world);
   EXPECT_EQ(bad.diagnostics.all()[0].text(),
-            "w.yaml:3:3: error: supervisor.max_force must be > 0 N, is -3");
+            "w.yaml:3:14: error: supervisor.max_force = -3 N is out of range (0, inf) N");
   const WorldLoad unit = load_world_text("world: w\nsupervisor: {max_torque: 2 N}\n", "w.yaml");
   ASSERT_FALSE(unit.world);
   EXPECT_EQ(unit.diagnostics.all()[0].text(),
@@ -98,6 +101,128 @@ TEST(WorldFile, TheSupervisorsLimitsAreReadWithUnitsAndChecked) {
   EXPECT_EQ(key.diagnostics.all()[0].text(),
             "w.yaml:2:14: error: supervisor: unknown key 'max_forse'; did you mean 'max_force' or "
             "'max_torque'?");
+}
+
+TEST(WorldFile, EveryPhysicalFieldTakesItsUnit) {
+  const std::string text =
+      "world: w\n"
+      "connector: {pin_friction_stiffness: 30 N/mm}\n"
+      "sensor:\n"
+      "  drift_rate: {force: [1 mN/s, 0, 0], torque: [0, 0, 2 N m/s]}\n"
+      "  drift_walk: {force: [0, 0.002 N/sqrt(s), 0], torque: [0, 1e-4 N m/sqrt(s), 0]}\n"
+      "grasp:\n"
+      "  linear_stiffness: 20 N/mm\n"
+      "  angular_stiffness: 1 N m/deg\n"
+      "  linear_damping: 12 N s/m\n"
+      "  angular_damping: 0.04 N m s/rad\n"
+      "  hinge_armature: 3e-4 kg m^2\n"
+      "servo: {max_angular_acceleration: 90 deg/s^2, weld_solimp: [0.5, 0.8, 1 mm, 0.5, 2]}\n"
+      "supervisor: {max_angular_acceleration: 40 rad/s^2}\n";
+  const WorldLoad w = load_world_text(text, "w.yaml");
+  ASSERT_TRUE(w.world) << w.diagnostics.text();
+  const double deg = 3.14159265358979323846 / 180.0;
+  EXPECT_DOUBLE_EQ(w.world->connector.pin_friction_stiffness, 3e4);
+  EXPECT_DOUBLE_EQ(w.world->sensor.drift_rate[0], 1e-3);
+  EXPECT_DOUBLE_EQ(w.world->sensor.drift_rate[5], 2.0);
+  EXPECT_DOUBLE_EQ(w.world->sensor.drift_walk[1], 0.002);
+  EXPECT_DOUBLE_EQ(w.world->sensor.drift_walk[4], 1e-4);
+  EXPECT_DOUBLE_EQ(w.world->grasp.linear_stiffness, 2e4);
+  EXPECT_DOUBLE_EQ(w.world->grasp.angular_stiffness, 1.0 / deg);
+  EXPECT_DOUBLE_EQ(w.world->grasp.linear_damping, 12.0);
+  EXPECT_DOUBLE_EQ(w.world->grasp.angular_damping, 0.04);
+  EXPECT_DOUBLE_EQ(w.world->grasp.hinge_armature, 3e-4);
+  EXPECT_DOUBLE_EQ(w.world->servo.max_angular_acceleration, 90 * deg);
+  EXPECT_DOUBLE_EQ(w.world->servo.weld_solimp[2], 1e-3);
+  EXPECT_DOUBLE_EQ(w.world->supervisor.max_angular_acceleration, 40.0);
+
+  // A unit of another quantity is an error now that each has its own.
+  const WorldLoad bad = load_world_text(
+      "world: w\ngrasp: {linear_stiffness: 5 N, angular_damping: 1 N s/m}\n"
+      "supervisor: {max_angular_acceleration: 3 m/s^2}\n",
+      "w.yaml");
+  ASSERT_FALSE(bad.world);
+  ASSERT_EQ(bad.diagnostics.all().size(), 3u) << bad.diagnostics.text();
+  EXPECT_EQ(bad.diagnostics.all()[0].text(),
+            "w.yaml:2:27: error: grasp.linear_stiffness: expected a linear stiffness such as "
+            "'2e4 N/m', got a force ('5 N')");
+  EXPECT_EQ(bad.diagnostics.all()[1].text(),
+            "w.yaml:2:49: error: grasp.angular_damping: expected an angular damping such as "
+            "'0.05 N m s/rad', got a linear damping ('1 N s/m')");
+  EXPECT_EQ(bad.diagnostics.all()[2].text(),
+            "w.yaml:3:40: error: supervisor.max_angular_acceleration: expected an angular "
+            "acceleration such as '50 rad/s^2', got an acceleration ('3 m/s^2')");
+}
+
+TEST(WorldFile, RangesAndRulesAreReportedAtTheFieldsOwnNode) {
+  const WorldLoad range = load_world_text(
+      "world: w\nsensor:\n  noise_std: {torque: [0, -1 N m, 0]}\nservo:\n"
+      "  weld_solimp: [0.5, 1.2, 1 mm, 0.5, 2]\nphysics: {max_contacts: 10}\n",
+      "w.yaml");
+  ASSERT_FALSE(range.world);
+  ASSERT_EQ(range.diagnostics.all().size(), 3u) << range.diagnostics.text();
+  EXPECT_EQ(range.diagnostics.all()[0].text(),
+            "w.yaml:3:14: error: sensor.noise_std.torque[1] = -1 N m is out of range [0, inf) N m");
+  EXPECT_EQ(range.diagnostics.all()[1].text(),
+            "w.yaml:5:16: error: servo.weld_solimp[1] (dmax) = 1.2 is out of range (0, 1)");
+  EXPECT_EQ(range.diagnostics.all()[2].text(),
+            "w.yaml:6:25: error: physics.max_contacts = 10 is out of range [20, inf)");
+
+  const WorldLoad rules = load_world_text(
+      "world: w\nconnector:\n  engagement_depth: 5 mm\n  pin_engagement_length: 5.5 mm\n"
+      "physics: {control_period: 1 ms, timestep: 0.3 ms}\n"
+      "supervisor: {max_linear_velocity: 0.1 m/s, retreat_speed: 0.2 m/s}\n",
+      "w.yaml");
+  ASSERT_FALSE(rules.world);
+  ASSERT_EQ(rules.diagnostics.all().size(), 3u) << rules.diagnostics.text();
+  EXPECT_EQ(rules.diagnostics.all()[0].text(),
+            "w.yaml:4:26: error: connector.pin_engagement_length = 0.0055 m must be <= "
+            "connector.engagement_depth = 0.005 m");
+  EXPECT_EQ(rules.diagnostics.all()[1].text(),
+            "w.yaml:5:43: error: physics.timestep = 0.0003 s must be a whole fraction of "
+            "physics.control_period = 0.001 s");
+  EXPECT_EQ(rules.diagnostics.all()[2].text(),
+            "w.yaml:6:59: error: supervisor.retreat_speed = 0.2 m/s must be <= "
+            "supervisor.max_linear_velocity = 0.1 m/s");
+
+  // A rule broken by an override is reported at the --set.
+  const WorldLoad set =
+      load_world_text("world: w\n", "w.yaml", {{"connector.pin_engagement_length", "8 mm"}});
+  ASSERT_FALSE(set.world);
+  EXPECT_EQ(set.diagnostics.all()[0].text(),
+            "--set connector.pin_engagement_length=8 mm: error: connector.pin_engagement_length = "
+            "0.008 m must be <= connector.engagement_depth = 0.006 m");
+}
+
+TEST(WorldFile, TheSeedIsAWhole64BitNumber) {
+  const WorldLoad w = load_world_text("world: w\nseed: 12345678901234567890\n", "w.yaml");
+  ASSERT_TRUE(w.world) << w.diagnostics.text();
+  EXPECT_EQ(w.world->seed, 12345678901234567890u);
+  const WorldLoad bad = load_world_text("world: w\nseed: -1\n", "w.yaml");
+  ASSERT_FALSE(bad.world);
+  EXPECT_EQ(bad.diagnostics.all()[0].text(),
+            "w.yaml:2:7: error: seed = -1 is out of range [0, 2^64 - 1]");
+}
+
+TEST(WorldFile, EveryDefaultFitsItsTableAndTheTablesCoverEverySection) {
+  std::vector<std::string> names;
+  for (const auto& s : world_sections()) {
+    names.emplace_back(s.name);
+    EXPECT_FALSE(s.check(WorldConfig{})) << s.name;
+    EXPECT_FALSE(s.fields.empty()) << s.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"connector", "receptacle", "start", "sensor", "grasp",
+                                             "servo", "physics", "truth", "supervisor"}));
+  // Every physical field has a unit: the dimensionless ones are only these.
+  std::vector<std::string> dimensionless;
+  for (const auto& s : world_sections()) {
+    for (const ParamInfo& p : s.fields) {
+      if (p.quantity == Quantity::kDimensionless && p.type == ParamType::kReal)
+        dimensionless.push_back(std::string(s.name) + "." + std::string(p.name));
+    }
+  }
+  EXPECT_EQ(dimensionless,
+            (std::vector<std::string>{"connector.friction", "servo.weld_dampratio",
+                                      "physics.contact_dampratio", "physics.solver_tolerance"}));
 }
 
 }  // namespace

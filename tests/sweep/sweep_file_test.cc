@@ -64,7 +64,7 @@ TEST(SweepFile, ErrorsSayWhereAndWhat) {
   const auto& all = l.diagnostics.all();
   ASSERT_EQ(all.size(), 6u) << l.diagnostics.text();
   EXPECT_EQ(all[0].text(), "s.yaml:9:1: error: sweep file: unknown key 'trails'; did you mean 'trials'?");
-  EXPECT_EQ(all[1].text(), "s.yaml:3:9: error: trials: must be >= 1");
+  EXPECT_EQ(all[1].text(), "s.yaml:3:9: error: trials = 0 is out of range [1, inf)");
   EXPECT_EQ(all[2].text(),
             "s.yaml:5:23: error: parameter 'a': uniform: '1 deg' is an angle, '1 mm' a length");
   EXPECT_EQ(all[3].text(), "s.yaml:6:30: error: parameter 'b': normal.std: must be > 0");
@@ -72,6 +72,32 @@ TEST(SweepFile, ErrorsSayWhereAndWhat) {
             "s.yaml:7:7: error: parameter 'c': unknown distribution 'gird', expected 'fixed', "
             "'uniform', 'normal' or 'grid'; did you mean 'grid'?");
   EXPECT_EQ(all[5].text(), "s.yaml:8:16: error: parameter 'd': uniform: low must be below high");
+}
+
+TEST(SweepFile, TheTopLevelKeysAreReadByTheirTable) {
+  const SweepLoad l = load_sweep_text(
+      "sweep: s\nskill: a.yaml\nworld: w/b.yaml\ntrials: 2\nseed: 18446744073709551615\n"
+      "max_time: 2 min\n",
+      "d/s.yaml");
+  ASSERT_TRUE(l.sweep) << l.diagnostics.text();
+  EXPECT_EQ(l.sweep->skill, "d/a.yaml");
+  EXPECT_EQ(l.sweep->world, "d/w/b.yaml");
+  EXPECT_EQ(l.sweep->seed, 18446744073709551615u);  // every 64-bit seed
+  EXPECT_DOUBLE_EQ(l.sweep->max_time, 120.0);
+
+  const SweepLoad bad =
+      load_sweep_text("sweep: [s]\nskill: a.yaml\ntrials: 2\nseed: -1\nmax_time: 3 mm\n", "s.yaml");
+  const auto& all = bad.diagnostics.all();
+  ASSERT_EQ(all.size(), 3u) << bad.diagnostics.text();
+  EXPECT_EQ(all[0].text(), "s.yaml:1:8: error: sweep: expected text, got a list of 1");
+  EXPECT_EQ(all[1].text(), "s.yaml:4:7: error: seed = -1 is out of range [0, 2^64 - 1]");
+  EXPECT_EQ(all[2].text(),
+            "s.yaml:5:11: error: max_time: expected a time such as '50 ms', got a length ('3 mm')");
+
+  std::vector<std::string> names;
+  for (const ParamInfo& p : sweep_fields()) names.emplace_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"sweep", "description", "skill", "world", "trials",
+                                             "seed", "max_time"}));
 }
 
 TEST(SweepFile, RequiredKeysAreNamed) {

@@ -4,6 +4,7 @@
 // Every problem becomes a diagnostic at the node's place; nothing throws.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -30,7 +31,10 @@ struct MapEntry {
 
 class ValueReader {
  public:
-  ValueReader(std::string file, Diagnostics& d) : file_(std::move(file)), d_(d) {}
+  // lines = false: every message is at the whole of `file` (an override such as "--set x=1",
+  // whose nodes' places mean nothing).
+  ValueReader(std::string file, Diagnostics& d, bool lines = true)
+      : file_(std::move(file)), d_(d), lines_(lines) {}
 
   std::map<std::string, SkillParameter>& parameters() { return parameters_; }
   Location loc(const YAML::Node& n) const;
@@ -40,8 +44,11 @@ class ValueReader {
   // parameter 'x' ...)" for messages. Nothing (and an error) if the parameter is undefined.
   std::optional<YAML::Node> resolve(const YAML::Node& n, const std::string& what, std::string& via);
 
-  // `what` names the value in messages: "primitive 'edge' (guarded_move): 'speed'".
-  std::optional<ParamValue> param(const YAML::Node& n, const ParamInfo& p, const std::string& what);
+  // `what` names the value in messages: "primitive 'edge' (guarded_move): 'speed'". With a
+  // `base` (the field's current value), a 3-vector may also be a mapping of some of x, y, z and
+  // a wrench of some of force, torque: what it leaves out keeps base's value.
+  std::optional<ParamValue> param(const YAML::Node& n, const ParamInfo& p, const std::string& what,
+                                  const ParamValue* base = nullptr);
   std::optional<double> quantity(const YAML::Node& n, Quantity q, const std::string& what);
   std::optional<bool> boolean(const YAML::Node& n, const std::string& what);
   std::optional<std::string> text(const YAML::Node& n, const std::string& what);
@@ -54,13 +61,19 @@ class ValueReader {
                     const std::string& what);
 
  private:
-  std::optional<Vec3> vector3(const YAML::Node& n, Quantity q, const std::string& what);
+  std::optional<Vec3> vector3(const YAML::Node& n, Quantity q, const std::string& what,
+                              const Vec3* base = nullptr);
+  std::optional<Vec6> wrench6(const YAML::Node& n, const ParamInfo& p, const std::string& what,
+                              const Vec6& base);
+  std::optional<Array5> array5(const YAML::Node& n, const ParamInfo& p, const std::string& what);
+  std::optional<std::uint64_t> uint64(const YAML::Node& n, const std::string& what);
   std::optional<Mat6> matrix6(const YAML::Node& n, const std::string& what);
   bool in_range(const YAML::Node& n, const ParamInfo& p, double value, const std::string& shown,
                 const std::string& what, const std::string& via);
 
   std::string file_;
   Diagnostics& d_;
+  bool lines_ = true;
   std::map<std::string, SkillParameter> parameters_;
 };
 

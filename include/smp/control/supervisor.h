@@ -12,8 +12,11 @@
 // A fault latches (zero command on every later cycle) until reset(). The zero command of a stop
 // is written at once, not rate-limited: the robot's own servo limits its deceleration.
 // sense() and command() are noexcept and allocation-free, lock-free and string-free.
+#include <array>
 #include <cstdint>
+#include <vector>
 
+#include "smp/config/fields.h"
 #include "smp/robot/robot_io.h"
 
 namespace smp {
@@ -37,8 +40,15 @@ struct SupervisorLimits {
   double retreat_time = 0.02;    // s
 };
 
-// Throws std::invalid_argument naming the first bad field ("supervisor.max_force must be > 0 N,
-// is -1"), as the world file's fields do.
+// The limits' field table (name, unit, range, default, meaning): the world file's
+// `supervisor:` section reads it, validate() checks it.
+const std::array<ParamSpec<SupervisorLimits>, 11>& supervisor_limit_fields();
+// The rules between the limits (stale_time + stale_fault_time <= 0.5 s, retreat_speed <=
+// max_linear_velocity), each broken one named by the field it is reported at.
+std::vector<config::FieldProblem> limit_rule_problems(const SupervisorLimits& limits);
+
+// Throws std::invalid_argument naming the first bad field ("supervisor.max_force = -1 N is out
+// of range (0, inf) N"), as the world file reports it.
 void validate(const SupervisorLimits& limits);
 
 enum class FaultKind : std::uint8_t {

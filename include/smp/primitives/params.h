@@ -1,9 +1,12 @@
 #pragma once
-// Typed, unit-carrying parameter descriptions. A primitive's Params struct is described once by a
-// table of ParamSpec<Params>; the same table validates a Params at construction and tells a
-// loader (without building anything) each parameter's type, quantity, range and default.
+// Typed, unit-carrying field descriptions. A configuration struct (a primitive's Params, a world
+// file's section, the supervisor's limits, a sweep file) is described once by a table of
+// ParamSpec<Struct>; the same table validates the struct and tells a reader (without building
+// anything) each field's type, quantity, range, default and meaning. smp/config/fields.h checks a
+// whole struct against its table; smp/config/field_reader.h reads one from YAML.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -52,15 +55,37 @@ struct Range {
   std::string text(Quantity q) const;  // "(0, 1] m/s"
 };
 
-enum class ParamType { kReal, kVector3, kMatrix6, kBoolean, kInteger, kChoice };
+enum class ParamType {
+  kReal,
+  kVector3,
+  kMatrix6,
+  kBoolean,
+  kInteger,
+  kChoice,
+  kWrench6,  // a Vec6 [f; tau] written {force: [x, y, z], torque: [x, y, z]}
+  kArray5,   // 5 numbers, each with its own name, quantity and range (MuJoCo's solimp)
+  kUint64,   // a whole number >= 0 up to 2^64 - 1 (a seed)
+  kText,     // a string
+};
 std::string_view param_type_name(ParamType t) noexcept;
 
 // Names of an enum's values as written in a skill file; specialised next to each enum.
 template <class E>
 struct ChoiceNames;
 
-// A parameter value before it is put into a Params struct (what a loader produces).
-using ParamValue = std::variant<double, Vec3, Mat6, bool, int, std::string_view>;
+using Array5 = std::array<double, 5>;
+
+// A parameter value before it is put into a Params struct (what a loader produces). A choice is
+// the string_view of its name in the static table; text is a std::string.
+using ParamValue = std::variant<double, Vec3, Mat6, bool, int, std::string_view, Vec6, Array5,
+                                std::uint64_t, std::string>;
+
+// One of a kArray5 field's numbers: its name ("width"), quantity and range.
+struct ArrayElement {
+  std::string_view name;
+  Quantity quantity = Quantity::kDimensionless;
+  Range range;
+};
 
 // What a loader needs to know about one parameter; no reference to any Params type.
 struct ParamInfo {
@@ -72,6 +97,10 @@ struct ParamInfo {
   bool required = false;                        // no default: the file must give it
   std::string_view doc;                         // one line, for `smp describe` and errors
   ParamValue default_value;                     // the Params struct's default (SI)
+  // kWrench6: `quantity` is the force part's, this the torque part's; `range` bounds each
+  // component (not the norm).
+  Quantity torque_quantity = Quantity::kDimensionless;
+  std::span<const ArrayElement> elements;  // kArray5 only, one per number
 };
 
 template <class P>
@@ -82,7 +111,8 @@ struct ChoiceField {
 
 template <class P>
 using ParamField =
-    std::variant<double P::*, Vec3 P::*, Mat6 P::*, bool P::*, int P::*, ChoiceField<P>>;
+    std::variant<double P::*, Vec3 P::*, Mat6 P::*, bool P::*, int P::*, ChoiceField<P>, Vec6 P::*,
+                 Array5 P::*, std::uint64_t P::*, std::string P::*>;
 
 template <class P>
 struct ParamSpec {
@@ -117,6 +147,51 @@ template <class P>
 ParamSpec<P> integer(std::string_view name, int P::*field, Range r, std::string_view doc) {
   return {{name, ParamType::kInteger, Quantity::kDimensionless, r, {}, false, doc, P{}.*field},
           field};
+}
+
+// A wrench-shaped field: `force` is its first 3 components' quantity, `torque` the last 3's;
+// `each` bounds every component.
+template <class P>
+ParamSpec<P> wrench6(std::string_view name, Vec6 P::*field, Quantity force, Quantity torque,
+                     Range each, std::string_view doc) {
+  ParamInfo info{name, ParamType::kWrench6, force, each, {}, false, doc, P{}.*field};
+  info.torque_quantity = torque;
+  return {info, field};
+}
+// 5 numbers described one by one by `elements` (static storage).
+template <class P>
+ParamSpec<P> array5(std::string_view name, Array5 P::*field,
+                    const std::array<ArrayElement, 5>& elements, std::string_view doc) {
+  ParamInfo info{name, ParamType::kArray5, Quantity::kDimensionless, {}, {}, false,
+                 doc,  P{}.*field};
+  info.elements = elements;
+  return {info, field};
+}
+template <class P>
+ParamSpec<P> uint64(std::string_view name, std::uint64_t P::*field, std::string_view doc) {
+  return {{name,
+           ParamType::kUint64,
+           Quantity::kDimensionless,
+           Range::non_negative(),
+           {},
+           false,
+           doc,
+           P{}.*field},
+          field};
+}
+template <class P>
+ParamSpec<P> text(std::string_view name, std::string P::*field, std::string_view doc,
+                  bool required = false) {
+  return {{name, ParamType::kText, Quantity::kDimensionless, {}, {}, required, doc, P{}.*field},
+          field};
+}
+// integer() with a required flag (a file must give it).
+template <class P>
+ParamSpec<P> integer(std::string_view name, int P::*field, Range r, std::string_view doc,
+                     bool required) {
+  ParamSpec<P> s = integer(name, field, r, doc);
+  s.info.required = required;
+  return s;
 }
 
 template <class M>
@@ -194,7 +269,20 @@ void assign(std::string_view type, const ParamSpec<P>& s, const ParamValue& v, P
         } else if constexpr (std::is_same_v<F, int P::*>) {
           if (!std::holds_alternative<int>(v)) fail();
           p.*field = std::get<int>(v);
+        } else if constexpr (std::is_same_v<F, Vec6 P::*>) {
+          if (!std::holds_alternative<Vec6>(v)) fail();
+          p.*field = std::get<Vec6>(v);
+        } else if constexpr (std::is_same_v<F, Array5 P::*>) {
+          if (!std::holds_alternative<Array5>(v)) fail();
+          p.*field = std::get<Array5>(v);
+        } else if constexpr (std::is_same_v<F, std::uint64_t P::*>) {
+          if (!std::holds_alternative<std::uint64_t>(v)) fail();
+          p.*field = std::get<std::uint64_t>(v);
+        } else if constexpr (std::is_same_v<F, std::string P::*>) {
+          if (!std::holds_alternative<std::string>(v)) fail();
+          p.*field = std::get<std::string>(v);
         } else {
+          static_assert(std::is_same_v<F, ChoiceField<P>>);
           if (!std::holds_alternative<std::string_view>(v)) fail();
           const auto name = std::get<std::string_view>(v);
           for (std::size_t i = 0; i < s.info.choices.size(); ++i) {

@@ -11,7 +11,10 @@
 // the tool is upright and unturned (x along the connector's long axis, z up, away from the tip).
 #include <array>
 #include <cstdint>
+#include <string_view>
+#include <vector>
 
+#include "smp/config/fields.h"
 #include "smp/control/supervisor.h"
 #include "smp/spatial/types.h"
 
@@ -162,8 +165,28 @@ int substeps(const PhysicsConfig& p) noexcept;
 // Contact solref time constant actually used: contact_timeconst, or twice the step if 0.
 double contact_timeconst(const PhysicsConfig& p) noexcept;
 
-// Checks every field; throws std::invalid_argument naming the first bad one ("grasp.slip_force
-// must be > 0 N, is -1").
+// The world file's sections, in file order, each with its field table (name, unit, range,
+// default, meaning): what the world file reader reads and validate() checks.
+const std::vector<config::Section<WorldConfig>>& world_sections();
+
+// The rules between fields (connector.pin_engagement_length <= connector.engagement_depth,
+// physics.timestep a whole fraction of physics.control_period, the supervisor's), each broken
+// one named by the field it is reported at.
+std::vector<config::FieldProblem> world_rule_problems(const WorldConfig& c);
+
+// Checks every field against its table, then the rules; throws std::invalid_argument with the
+// first problem ("grasp.slip_force = -1 N is out of range (0, inf) N").
 void validate(const WorldConfig& c);
 
 }  // namespace smp::sim
+
+namespace smp {
+template <>
+struct ChoiceNames<sim::ConnectorType> {
+  static constexpr std::array<std::string_view, 2> names{"de9", "db25"};
+};
+template <>
+struct ChoiceNames<sim::GraspKind> {
+  static constexpr std::array<std::string_view, 2> names{"rigid", "compliant"};
+};
+}  // namespace smp

@@ -1,8 +1,9 @@
 #pragma once
 // World files (YAML, the same conventions and FILE:LINE:COLUMN errors as skill files; see
 // docs/world-files.md) to a validated WorldConfig. Every key is a WorldConfig field by its
-// dotted name (`connector.clearance: 0.2 mm`); quantities take units. Overrides name a field
-// the same way: `start.position_error=[0, 1 mm, 0]`.
+// dotted name (`connector.clearance: 0.2 mm`), read by its section's field table (world_config.h,
+// world_sections()); quantities take units. Overrides name a field the same way:
+// `start.position_error=[0, 1 mm, 0]`, and their errors are at the --set.
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct WorldLoad {
   std::string name;                  // the file's `world:` name
   Diagnostics diagnostics;
 };
+
+// The world file's top-level keys beside its sections (world_sections()): `world` and `seed`.
+std::vector<ParamInfo> world_header_fields();
 
 WorldLoad load_world_text(const std::string& text, const std::string& file,
                           const std::vector<Override>& overrides = {});

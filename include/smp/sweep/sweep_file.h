@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "smp/primitives/params.h"
 #include "smp/skill/diagnostics.h"
 
 namespace smp::sweep {
@@ -63,6 +64,9 @@ struct SweepLoad {
 // `file` names the text in messages and is the base of relative skill and world paths.
 SweepLoad load_sweep_text(const std::string& text, const std::string& file);
 SweepLoad load_sweep_file(const std::string& path);
+
+// The sweep file's top-level keys beside `parameters:` (name, unit, range, default, meaning).
+std::vector<ParamInfo> sweep_fields();
 
 std::string_view distribution_name(DistributionKind k) noexcept;  // "fixed", "uniform", ...
 

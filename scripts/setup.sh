@@ -9,7 +9,7 @@ packages=(
   # toolchain and build
   build-essential cmake ninja-build git pkg-config
   # libraries
-  libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libssl-dev
+  libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libssl-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # simulator: MuJoCo's exported CMake target also needs qhull and OpenGL development files

@@ -10,7 +10,10 @@ target_include_directories(smp PUBLIC
 find_package(yaml-cpp REQUIRED)
 # yaml-cpp is public: smp/config/ (the skill and world file readers) exposes its nodes.
 find_package(Threads REQUIRED)  # the trace's writer thread
-target_link_libraries(smp PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE fmt::fmt)
+# nlohmann-json is public: smp/trace/json.h (the reports' JSON) exposes its type.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(smp PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt)
 set_source_files_properties(version.cc PROPERTIES COMPILE_DEFINITIONS SMP_VERSION="${PROJECT_VERSION}")
 target_compile_options(smp PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 set_target_properties(smp PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME smp)

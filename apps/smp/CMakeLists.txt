@@ -1,7 +1,8 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc describe.cc plot.cc replay.cc run.cc sweep.cc validate.cc)
+add_executable(smp_cli main.cc cli_support.cc describe.cc plot.cc progress.cc replay.cc run.cc sweep.cc
+                       validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt Threads::Threads)
@@ -35,5 +36,5 @@ if(SMP_BUILD_TESTS)
   # SIGTERM, SIGINT and SIGKILL during a run: the trace reads back whole, seq without a gap.
   add_test(NAME smp_run_interrupted
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>
-                   ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted)
+                   ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted ${CMAKE_COMMAND})
 endif()

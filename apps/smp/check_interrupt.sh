@@ -3,9 +3,13 @@
 # the trace and writes summary.json "interrupted (SIG...)"; killed outright (SIGKILL) it leaves a
 # trace that reads back whole up to its last flush. Every trace: `#` lines, then the header
 # starting with `seq`, then rows with as many cells as the header, seq 0, 1, 2, ... with no gap,
-# the file ending in a newline. Usage: check_interrupt.sh SMP SKILL OUT
+# the file ending in a newline. summary.json is read as JSON (json_field.cmake, with CMAKE).
+# Usage: check_interrupt.sh SMP SKILL OUT CMAKE
 set -eu
-smp=$1 skill=$2 out=$3
+smp=$1 skill=$2 out=$3 cmake=$4
+json_field() {  # FILE FIELD...: the value, or exit 1
+  "$cmake" -DFILE="$1" -DFIELD="$(shift; echo "$*" | tr ' ' ';')" -P "$(dirname "$0")/json_field.cmake"
+}
 rm -rf "$out"
 
 check_trace() {
@@ -40,10 +44,14 @@ for sig in TERM INT KILL; do
     [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }
     continue
   fi
-  grep -q "\"reason\": \"interrupted (SIG$sig)\"" "$dir/summary.json" ||
-    { echo "summary.json does not say interrupted (SIG$sig):"; cat "$dir/summary.json"; exit 1; }
-  grep -q '"result": "failure"' "$dir/summary.json" || { echo "not a failure"; exit 1; }
+  summary=$dir/summary.json
+  reason=$(json_field "$summary" reason)
+  [ "$reason" = "interrupted (SIG$sig)" ] ||
+    { echo "summary.json does not say interrupted (SIG$sig) but '$reason':"; cat "$summary"; exit 1; }
+  [ "$(json_field "$summary" result)" = failure ] || { echo "not a failure"; exit 1; }
   rows=$(grep -cv '^#' "$dir/trace.csv")
-  grep -q "\"trace\": {\"records\": $((rows - 1)), \"dropped\": 0}" "$dir/summary.json" ||
-    { echo "summary.json's trace counts do not match the trace's $((rows - 1)) rows:"; grep trace "$dir/summary.json"; exit 1; }
+  records=$(json_field "$summary" trace records)
+  dropped=$(json_field "$summary" trace dropped)
+  [ "$records" = $((rows - 1)) ] && [ "$dropped" = 0 ] ||
+    { echo "summary.json's trace counts ($records, $dropped dropped) do not match the trace's $((rows - 1)) rows"; exit 1; }
 done

@@ -4,8 +4,7 @@
 // paper's figures from a trace), `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
-#include <fmt/format.h>
-
+#include "cli_support.h"
 #include "describe.h"
 #include "plot.h"
 #include "replay.h"
@@ -52,24 +51,13 @@ int main(int argc, char** argv) {
     try {
       return command();
     } catch (const std::exception& e) {
-      fmt::print(stderr, "smp {}: error: {}\n", name, e.what());
+      smp::cli::print_error(name, e.what());
       return 2;
     }
   };
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
   if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
-  if (validate->parsed()) {
-    std::vector<smp::Override> overrides;
-    for (const std::string& s : sets) {
-      const auto o = smp::parse_override(s);
-      if (!o) {
-        fmt::print(stderr, "smp validate: error: --set expects name=value, got '{}'\n", s);
-        return 2;
-      }
-      overrides.push_back(*o);
-    }
-    return smp::cli::validate(files, overrides);
-  }
+  if (validate->parsed()) return smp::cli::validate(files, sets);
   return 2;
 }

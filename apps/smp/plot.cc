@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "cli_support.h"
 #include "smp/report/figures.h"
 
 namespace smp::cli {
@@ -46,10 +47,10 @@ int plot(const PlotArgs& args) {
     }
     for (const std::string& f : write_figures(trace, out, options)) fmt::print("{}\n", f);
   } catch (const GnuplotError& e) {
-    fmt::print(stderr, "smp plot: error: {}\n", e.what());
+    print_error("plot", e.what());
     return 1;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "smp plot: error: {}\n", e.what());
+    print_error("plot", e.what());
     return 2;
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli_support.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
 #include "smp/trace/replay.h"
@@ -19,11 +20,6 @@ std::string joined(const std::vector<std::string>& lines) {
   std::string s;
   for (const std::string& l : lines) s += l + "\n";
   return s;
-}
-
-bool print_errors(const Diagnostics& d) {
-  for (const Diagnostic& m : d.all()) fmt::print(stderr, "{}\n", m.text());
-  return d.has_errors();
 }
 
 void print_transitions(const char* title, const std::vector<TraceTransition>& ts) {
@@ -62,42 +58,35 @@ int replay(const ReplayArgs& a) {
   try {
     recorded = read_trace(a.trace, TraceRows::kAll);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "smp replay: error: {}\n", e.what());
+    print_error("replay", e.what());
     return 2;
   }
-  std::vector<Override> skill_sets, world_sets;
   std::vector<std::string> sets = header_values(recorded.header, "set");
   sets.insert(sets.end(), a.sets.begin(), a.sets.end());
-  for (const std::string& s : sets) {
-    const auto o = parse_override(s);
-    if (!o) {
-      fmt::print(stderr, "smp replay: error: --set expects name=value, got '{}'\n", s);
-      return 2;
-    }
-    (o->name.find('.') != std::string::npos ? world_sets : skill_sets).push_back(*o);
-  }
+  const auto parsed = parse_sets("replay", sets);
+  if (!parsed) return 2;
+  const SplitOverrides split = split_overrides(*parsed);
 
   const std::vector<std::string> skill_lines = header_values(recorded.header, "skill-file");
   if (a.skill.empty() && skill_lines.empty()) {
-    fmt::print(stderr, "smp replay: error: {} stores no skill file: name the skill\n", a.trace);
+    print_error("replay", fmt::format("{} stores no skill file: name the skill", a.trace));
     return 2;
   }
   const std::string skill_name =
       a.skill.empty() ? fmt::format("{} (skill-file)", a.trace) : a.skill;
-  LoadResult skill = a.skill.empty()
-                         ? load_skill_text(joined(skill_lines), skill_name, skill_sets)
-                         : load_skill_file(a.skill, skill_sets);
-  if (print_errors(skill.diagnostics)) return 2;
+  LoadResult skill = a.skill.empty() ? load_skill_text(joined(skill_lines), skill_name, split.skill)
+                                     : load_skill_file(a.skill, split.skill);
+  if (print_diagnostics(skill.diagnostics)) return 2;
 
   const std::vector<std::string> world_lines = header_values(recorded.header, "world-file");
   if (world_lines.empty()) {
-    fmt::print(stderr, "smp replay: error: {} stores no world file (the supervisor's limits)\n",
-               a.trace);
+    print_error("replay",
+                fmt::format("{} stores no world file (the supervisor's limits)", a.trace));
     return 2;
   }
-  const sim::WorldLoad world =
-      sim::load_world_text(joined(world_lines), fmt::format("{} (world-file)", a.trace), world_sets);
-  if (print_errors(world.diagnostics)) return 2;
+  const sim::WorldLoad world = sim::load_world_text(
+      joined(world_lines), fmt::format("{} (world-file)", a.trace), split.world);
+  if (print_diagnostics(world.diagnostics)) return 2;
 
   const std::string out =
       a.out.empty() ? (fs::path(a.trace).parent_path() / "replay.csv").string() : a.out;
@@ -109,7 +98,7 @@ int replay(const ReplayArgs& a) {
   try {
     r = replay_trace(recorded, std::move(*skill.skill), world.world->supervisor, out, header);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "smp replay: error: {}\n", e.what());
+    print_error("replay", e.what());
     return 2;
   }
 

@@ -28,8 +28,6 @@ struct RunArgs {
 };
 
 CLI::App* add_run(CLI::App& app, RunArgs& args);
-// worlds/<skill name>.yaml beside the skill file's skills/ folder.
-std::string default_world(const std::string& skill_path, const std::string& skill_name);
 int run(const RunArgs& args);
 
 }  // namespace smp::cli

@@ -2,8 +2,10 @@
 // `smp sweep FILE [-j N] [--trials N] [--out DIR] [--traces failed|all]`: runs a sweep file's
 // trials (docs/sweeps.md) in the simulated cell on N threads (default: every core) with a
 // progress line, and writes results.csv, summary.json and success_vs_<parameter>.png into DIR
-// (default runs/<sweep>-<timestamp>/). Every trial's values are checked before the first one
-// runs. The results are the same whatever N is. --traces then runs the failed (or all) trials
+// (default runs/<sweep>-<timestamp>/). The trials run through sweep::run_trials
+// (sim/trial_runner.h), each loaded as a worker reaches it: the first trial's values are checked
+// before anything is written, a later trial's bad value stops the sweep when it is reached (exit
+// 2). The results are the same whatever N is. --traces then runs the failed (or all) trials
 // again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran (whatever
 // their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the trials
 // done are written) or a trial run again ended otherwise, 2 for bad input.

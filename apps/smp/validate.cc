@@ -2,13 +2,17 @@
 
 #include <fmt/format.h>
 
+#include "cli_support.h"
+
 namespace smp::cli {
 
-int validate(const std::vector<std::string>& files, const std::vector<Override>& overrides) {
+int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  const auto overrides = parse_sets("validate", sets);
+  if (!overrides) return 2;
   int invalid = 0;
   for (const std::string& file : files) {
-    const LoadResult r = load_skill_file(file, overrides);
-    for (const Diagnostic& d : r.diagnostics.all()) fmt::print(stderr, "{}\n", d.text());
+    const LoadResult r = load_skill_file(file, *overrides);
+    print_diagnostics(r.diagnostics);
     if (!r.skill) {
       ++invalid;
     } else {

@@ -1,6 +1,7 @@
 #pragma once
 // `smp validate FILE...`: loads each skill file and prints every error and warning as
-// FILE:LINE:COLUMN: severity: message. Exit 0 when all are valid, 2 when any is not.
+// FILE:LINE:COLUMN: severity: message. --set name=value overrides a skill parameter in each.
+// Exit 0 when all are valid, 2 when any is not or a --set is not name=value.
 #include <string>
 #include <vector>
 
@@ -8,6 +9,6 @@
 
 namespace smp::cli {
 
-int validate(const std::vector<std::string>& files, const std::vector<Override>& overrides);
+int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets);
 
 }  // namespace smp::cli

@@ -35,8 +35,9 @@ void add_truth(RunSummary& s, const Cell& cell, const SkillMachine& skill, doubl
   s.seed = cell.config().seed;
   s.sim_time_s = skill.bus().t;
   s.wall_time_s = wall_time;
-  s.seated = cell.seated();
-  s.insertion_depth_m = cell.insertion_depth();
+  const CellTruth truth = cell.truth();
+  s.seated = truth.seated;
+  s.insertion_depth_m = truth.depth;
   s.peak_force_n = peak_force;
 }
 

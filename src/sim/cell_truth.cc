@@ -30,25 +30,47 @@ Pose Cell::part_pose() const noexcept {
   return Pose(Vec3(d_->site_xpos + 3 * tip_site_), from_xmat(d_->site_xmat + 9 * tip_site_));
 }
 
-double Cell::insertion_depth() const noexcept {
+Vec3 Cell::tip_in_receptacle(const Pose& part) const noexcept {
   const Pose& r = layout_.task_T_receptacle;
-  const Vec3 tip = r.orientation.conjugate() * (part_pose().position - r.position);
+  return r.orientation.conjugate() * (part.position - r.position);
+}
+
+double Cell::depth_of(const Vec3& tip) const noexcept {
   const DOutline& cavity = layout_.geometry.cavity;
   for (int i = 0; i < 4; ++i)
     if (cavity.inside(i, Vec2(tip.x(), tip.y())) < 0.0) return 0.0;
   return std::max(0.0, -tip.z());
 }
 
-double Cell::tilt() const noexcept {
-  const Vec3 axis = part_pose().orientation * Vec3::UnitZ();
+double Cell::tilt_of(const Pose& part) const noexcept {
+  const Vec3 axis = part.orientation * Vec3::UnitZ();
   const Vec3 cavity_axis = layout_.task_T_receptacle.orientation * Vec3::UnitZ();
   return std::acos(std::clamp(axis.dot(cavity_axis), -1.0, 1.0));
 }
 
-bool Cell::seated() const noexcept {
+bool Cell::seated_at(double depth, double tilt) const noexcept {
   const TruthConfig& t = config_.truth;
-  return insertion_depth() >= config_.connector.engagement_depth - t.seated_depth_tolerance &&
-         tilt() <= t.seated_tilt_tolerance;
+  return depth >= config_.connector.engagement_depth - t.seated_depth_tolerance &&
+         tilt <= t.seated_tilt_tolerance;
+}
+
+double Cell::insertion_depth() const noexcept { return depth_of(tip_in_receptacle(part_pose())); }
+
+double Cell::tilt() const noexcept { return tilt_of(part_pose()); }
+
+bool Cell::seated() const noexcept { return seated_at(insertion_depth(), tilt()); }
+
+CellTruth Cell::truth() const noexcept {
+  const Pose part = part_pose();
+  CellTruth t;
+  t.tip = tip_in_receptacle(part);
+  t.depth = depth_of(t.tip);
+  const Vec3 x_axis =
+      layout_.task_T_receptacle.orientation.conjugate() * (part.orientation * Vec3::UnitX());
+  t.yaw = std::atan2(x_axis.y(), x_axis.x());
+  t.tilt = tilt_of(part);
+  t.seated = seated_at(t.depth, t.tilt);
+  return t;
 }
 
 Vec3 Cell::contact_force() const noexcept {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "smp/skill/overrides.h"
+
 namespace smp::sweep {
 
 std::uint64_t SplitMix64::next() noexcept {
@@ -69,12 +71,21 @@ TrialValues sample_trial(const SweepDefinition& sweep, std::size_t index) {
 
 void overrides_of(const SweepDefinition& sweep, const TrialValues& values,
                   std::vector<Override>& skill, std::vector<Override>& world) {
-  skill.clear();
-  world.clear();
-  for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
-    const SweptParameter& p = sweep.parameters[j];
-    (p.world ? world : skill).push_back({p.name, values.texts[j]});
-  }
+  std::vector<Override> all;
+  for (std::size_t j = 0; j < sweep.parameters.size(); ++j)
+    all.push_back({sweep.parameters[j].name, values.texts[j]});
+  SplitOverrides split = split_overrides(all);
+  skill = std::move(split.skill);
+  world = std::move(split.world);
+}
+
+std::vector<std::string> override_texts(const SweepDefinition& sweep, const TrialValues& values) {
+  std::vector<Override> skill, world;
+  overrides_of(sweep, values, skill, world);
+  std::vector<std::string> texts;
+  for (const auto* list : {&skill, &world})
+    for (const Override& o : *list) texts.push_back(o.name + "=" + o.value);
+  return texts;
 }
 
 }  // namespace smp::sweep

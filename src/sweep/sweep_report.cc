@@ -16,7 +16,7 @@ namespace smp::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-using json::number;
+using json::number;  // null when not finite
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -34,14 +34,19 @@ double shown(const SweepDefinition& s, const TrialResult& r, std::size_t j) {
   return r.values.numbers[j] / s.parameters[j].distribution.unit_scale;
 }
 
-std::string stats_json(const std::vector<double>& v) {
+json::Json stats_json(const std::vector<double>& v) {
   const double max = v.empty() ? NAN : *std::max_element(v.begin(), v.end());
-  return fmt::format("{{\"median\": {}, \"p95\": {}, \"max\": {}}}", number(quantile(v, 0.5)),
-                     number(quantile(v, 0.95)), number(max));
+  return {{"median", number(quantile(v, 0.5))},
+          {"p95", number(quantile(v, 0.95))},
+          {"max", number(max)}};
 }
 
-std::string interval_json(const Interval& i) {
-  return fmt::format("[{}, {}]", number(i.low), number(i.high));
+json::Json interval_json(const Interval& i) {
+  return json::Json::array({number(i.low), number(i.high)});
+}
+
+double ratio(std::size_t part, std::size_t whole) {  // NaN (null) of nothing
+  return whole ? static_cast<double>(part) / static_cast<double>(whole) : NAN;
 }
 
 }  // namespace
@@ -152,72 +157,66 @@ std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialRe
                          const SweepTiming& timing) {
   const SweepTally t = tally(results);
   std::map<std::string, std::size_t> final_states;
-  for (const TrialResult& r : results) ++final_states[r.error.empty() ? r.summary.final_state : "error"];
-  const std::size_t successes = t.successes, errors = t.errors;
-  const std::vector<double>& goal_times = t.goal_times;
-  const std::vector<double>& peaks = t.peak_forces;
+  for (const TrialResult& r : results)
+    ++final_states[r.error.empty() ? r.summary.final_state : "error"];
   const std::size_t n = results.size();
-  std::string j = "{\n";
-  j += fmt::format("  \"sweep\": {},\n  \"file\": {},\n  \"skill\": {},\n  \"world\": {},\n",
-                   json::string(sweep.name), json::string(sweep.file), json::string(sweep.skill),
-                   sweep.world.empty() ? "null" : json::string(sweep.world));
-  j += fmt::format("  \"seed\": {},\n  \"max_time_s\": {},\n  \"trials\": {},\n", sweep.seed,
-                   number(sweep.max_time), n);
-  j += fmt::format("  \"successes\": {},\n  \"success_rate\": {},\n  \"success_rate_wilson95\": {},\n",
-                   successes, number(n ? static_cast<double>(successes) / static_cast<double>(n) : NAN),
-                   interval_json(wilson_interval(successes, n)));
-  j += fmt::format(
-      "  \"goal_detection\": {{\"true_positives\": {}, \"false_positives\": {}, "
-      "\"true_negatives\": {}, \"false_negatives\": {}}},\n",
-      t.count(GoalOutcome::kTruePositive), t.count(GoalOutcome::kFalsePositive),
-      t.count(GoalOutcome::kTrueNegative), t.count(GoalOutcome::kFalseNegative));
-  j += "  \"final_states\": {";
-  bool first = true;
-  for (const auto& [state, count] : final_states) {
-    j += fmt::format("{}{}: {}", first ? "" : ", ", json::string(state), count);
-    first = false;
-  }
-  j += fmt::format("}},\n  \"errors\": {},\n", errors);
-  j += fmt::format("  \"insertion_time_s\": {},\n", stats_json(goal_times));
-  j += fmt::format("  \"peak_force_n\": {},\n", stats_json(peaks));
-  j += fmt::format("  \"jobs\": {},\n  \"wall_time_s\": {},\n  \"trials_per_minute\": {},\n",
-                   timing.jobs, number(timing.wall_time_s),
-                   number(timing.wall_time_s > 0 ? 60.0 * static_cast<double>(n) / timing.wall_time_s : NAN));
-  j += "  \"parameters\": [";
+  json::Json j;
+  j["sweep"] = sweep.name;
+  j["file"] = sweep.file;
+  j["skill"] = sweep.skill;
+  j["world"] = sweep.world.empty() ? json::Json() : json::Json(sweep.world);
+  j["seed"] = sweep.seed;
+  j["max_time_s"] = number(sweep.max_time);
+  j["trials"] = n;
+  j["successes"] = t.successes;
+  j["success_rate"] = number(ratio(t.successes, n));
+  j["success_rate_wilson95"] = interval_json(wilson_interval(t.successes, n));
+  j["goal_detection"] = {{"true_positives", t.count(GoalOutcome::kTruePositive)},
+                         {"false_positives", t.count(GoalOutcome::kFalsePositive)},
+                         {"true_negatives", t.count(GoalOutcome::kTrueNegative)},
+                         {"false_negatives", t.count(GoalOutcome::kFalseNegative)}};
+  json::Json& states = j["final_states"] = json::Json::object();
+  for (const auto& [state, count] : final_states) states[state] = count;
+  j["errors"] = t.errors;
+  j["insertion_time_s"] = stats_json(t.goal_times);
+  j["peak_force_n"] = stats_json(t.peak_forces);
+  j["jobs"] = timing.jobs;
+  j["wall_time_s"] = number(timing.wall_time_s);
+  j["trials_per_minute"] =
+      number(timing.wall_time_s > 0 ? 60.0 * static_cast<double>(n) / timing.wall_time_s : NAN);
+  json::Json& parameters = j["parameters"] = json::Json::array();
   for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
     const SweptParameter& p = sweep.parameters[k];
     const Distribution& d = p.distribution;
-    j += fmt::format("{}\n    {{\"name\": {}, \"distribution\": {}, \"unit\": {}", k ? "," : "",
-                     json::string(p.name), json::string(std::string(distribution_name(d.kind))),
-                     json::string(d.unit));
-    if (d.kind == DistributionKind::kUniform)
-      j += fmt::format(", \"low\": {}, \"high\": {}", number(d.low), number(d.high));
-    if (d.kind == DistributionKind::kNormal)
-      j += fmt::format(", \"mean\": {}, \"std\": {}", number(d.mean), number(d.std));
-    if (d.kind == DistributionKind::kFixed || d.kind == DistributionKind::kGrid) {
-      j += ", \"values\": [";
-      for (std::size_t v = 0; v < d.values.size(); ++v)
-        j += fmt::format("{}{}", v ? ", " : "", json::string(d.values[v]));
-      j += "]";
+    json::Json q;
+    q["name"] = p.name;
+    q["distribution"] = std::string(distribution_name(d.kind));
+    q["unit"] = d.unit;
+    if (d.kind == DistributionKind::kUniform) {
+      q["low"] = number(d.low);
+      q["high"] = number(d.high);
     }
+    if (d.kind == DistributionKind::kNormal) {
+      q["mean"] = number(d.mean);
+      q["std"] = number(d.std);
+    }
+    if (d.kind == DistributionKind::kFixed || d.kind == DistributionKind::kGrid)
+      q["values"] = d.values;
     if (d.kind != DistributionKind::kFixed) {
-      j += ",\n     \"success\": [";
-      const auto bins = success_by_parameter(sweep, results, k);
-      for (std::size_t b = 0; b < bins.size(); ++b) {
-        j += fmt::format(
-            "{}\n       {{\"label\": {}, \"low\": {}, \"high\": {}, \"trials\": {}, \"successes\": {}, "
-            "\"rate\": {}, \"wilson95\": {}}}",
-            b ? "," : "", json::string(bins[b].label), number(bins[b].low), number(bins[b].high),
-            bins[b].trials, bins[b].successes,
-            number(bins[b].trials ? static_cast<double>(bins[b].successes) / static_cast<double>(bins[b].trials) : NAN),
-            interval_json(bins[b].wilson));
+      json::Json& success = q["success"] = json::Json::array();
+      for (const SuccessBin& b : success_by_parameter(sweep, results, k)) {
+        success.push_back({{"label", b.label},
+                           {"low", number(b.low)},
+                           {"high", number(b.high)},
+                           {"trials", b.trials},
+                           {"successes", b.successes},
+                           {"rate", number(ratio(b.successes, b.trials))},
+                           {"wilson95", interval_json(b.wilson)}});
       }
-      j += "]";
     }
-    j += "}";
+    parameters.push_back(std::move(q));
   }
-  j += "\n  ]\n}\n";
-  return j;
+  return json::text(j);
 }
 
 std::vector<std::string> write_success_plots(const SweepDefinition& sweep,

@@ -1,27 +1,13 @@
 #include "smp/trace/json.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 
 namespace smp::json {
 
-std::string string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += c;
-    }
-  }
-  return out + "\"";
-}
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(); }
 
-std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "null"; }
+std::string text(const Json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace smp::json

@@ -11,15 +11,16 @@
 namespace smp {
 namespace {
 
+using json::Json;
 using json::number;
 
-std::string quoted(const std::string& s) { return json::string(s); }
-
-std::string vector6(const Vec6& v) {
-  std::string out = "[";
-  for (int i = 0; i < 6; ++i) out += (i ? ", " : "") + number(v[i]);
-  return out + "]";
+Json vector6(const Vec6& v) {
+  Json a = Json::array();
+  for (int i = 0; i < 6; ++i) a.push_back(number(v[i]));
+  return a;
 }
+
+Json optional_number(const std::optional<double>& v) { return v ? number(*v) : Json(); }
 
 }  // namespace
 
@@ -68,52 +69,49 @@ RunSummary summarize(const ControlCycle& cycle) {
 }
 
 std::string to_json(const RunSummary& s) {
-  std::string j = "{\n";
-  j += fmt::format("  \"skill\": {},\n  \"result\": {},\n  \"final_state\": {},\n  \"reason\": {},\n",
-                   quoted(s.skill), quoted(s.result), quoted(s.final_state), quoted(s.reason));
-  j += fmt::format("  \"seed\": {},\n  \"sim_time_s\": {},\n  \"wall_time_s\": {},\n", s.seed,
-                   number(s.sim_time_s), number(s.wall_time_s));
-  j += fmt::format("  \"goal_time_s\": {},\n", s.goal_time_s ? number(*s.goal_time_s) : "null");
-  j += fmt::format("  \"seated\": {},\n", s.seated ? (*s.seated ? "true" : "false") : "null");
-  j += fmt::format("  \"insertion_depth_m\": {},\n", s.insertion_depth_m ? number(*s.insertion_depth_m) : "null");
-  j += fmt::format("  \"peak_force_n\": {},\n  \"transitions\": [", number(s.peak_force_n));
-  for (std::size_t i = 0; i < s.transitions.size(); ++i) {
-    const auto& t = s.transitions[i];
-    j += fmt::format("{}\n    {{\"t\": {}, \"from\": {}, \"to\": {}, \"event\": {}}}", i ? "," : "",
-                     number(t.t), quoted(t.from), quoted(t.to), quoted(t.event));
-  }
-  j += s.transitions.empty() ? "]" : "\n  ]";
+  Json j;
+  j["skill"] = s.skill;
+  j["result"] = s.result;
+  j["final_state"] = s.final_state;
+  j["reason"] = s.reason;
+  j["seed"] = s.seed;
+  j["sim_time_s"] = number(s.sim_time_s);
+  j["wall_time_s"] = number(s.wall_time_s);
+  j["goal_time_s"] = optional_number(s.goal_time_s);
+  j["seated"] = s.seated ? Json(*s.seated) : Json();
+  j["insertion_depth_m"] = optional_number(s.insertion_depth_m);
+  j["peak_force_n"] = number(s.peak_force_n);
+  Json& transitions = j["transitions"] = Json::array();
+  for (const RunSummary::Transition& t : s.transitions)
+    transitions.push_back({{"t", number(t.t)}, {"from", t.from}, {"to", t.to}, {"event", t.event}});
   if (s.fault) {
     const RunSummary::Fault& f = *s.fault;
-    j += fmt::format(
-        ",\n  \"fault\": {{\"kind\": {}, \"channel\": {}, \"t\": {}, \"settling\": {}, \"cycle\": "
-        "{}, "
-        "\"value\": {}, \"limit\": {},\n    \"raw_wrench\": {}, \"wrench\": {}, \"v_ref\": {}}}",
-        quoted(f.kind), quoted(f.channel), number(f.t), f.settling ? "true" : "false", f.cycle,
-        number(f.value), number(f.limit), vector6(f.raw_wrench), vector6(f.wrench),
-        vector6(f.v_ref));
+    j["fault"] = {{"kind", f.kind},
+                  {"channel", f.channel},
+                  {"t", number(f.t)},
+                  {"settling", f.settling},
+                  {"cycle", f.cycle},
+                  {"value", number(f.value)},
+                  {"limit", number(f.limit)},
+                  {"raw_wrench", vector6(f.raw_wrench)},
+                  {"wrench", vector6(f.wrench)},
+                  {"v_ref", vector6(f.v_ref)}};
   }
-  if (s.trace)
-    j += fmt::format(",\n  \"trace\": {{\"records\": {}, \"dropped\": {}}}", s.trace->records,
-                     s.trace->dropped);
+  if (s.trace) j["trace"] = {{"records", s.trace->records}, {"dropped", s.trace->dropped}};
   if (s.realtime) {
     const RealtimeResult& r = *s.realtime;
-    std::string warnings = "[";
-    for (std::size_t i = 0; i < r.warnings.size(); ++i)
-      warnings += (i ? ", " : "") + quoted(r.warnings[i]);
-    warnings += "]";
-    j += fmt::format(
-        ",\n  \"realtime\": {{\"cycles\": {}, \"overruns\": {}, \"missed_periods\": {}, "
-        "\"max_cycle_time_s\": {}, \"max_lateness_s\": {},\n    \"watchdog_fired\": {}, "
-        "\"watchdog_cycle\": {}, \"realtime_scheduling\": {}, \"memory_locked\": {},\n    "
-        "\"warnings\": {}}}",
-        r.cycles, r.overruns, r.missed_periods, number(r.max_cycle_time),
-        number(r.max_lateness), r.watchdog_fired ? "true" : "false",
-        r.watchdog_cycle >= 0 ? std::to_string(r.watchdog_cycle) : "null",
-        r.realtime_scheduling ? "true" : "false", r.memory_locked ? "true" : "false", warnings);
+    j["realtime"] = {{"cycles", r.cycles},
+                     {"overruns", r.overruns},
+                     {"missed_periods", r.missed_periods},
+                     {"max_cycle_time_s", number(r.max_cycle_time)},
+                     {"max_lateness_s", number(r.max_lateness)},
+                     {"watchdog_fired", r.watchdog_fired},
+                     {"watchdog_cycle", r.watchdog_cycle >= 0 ? Json(r.watchdog_cycle) : Json()},
+                     {"realtime_scheduling", r.realtime_scheduling},
+                     {"memory_locked", r.memory_locked},
+                     {"warnings", r.warnings}};
   }
-  j += "\n}\n";
-  return j;
+  return json::text(j);
 }
 
 void write_summary(const std::string& path, const RunSummary& s) {

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "smp/control/lockstep.h"
 #include "smp/robot/fault_injector.h"
 #include "smp/trace/summary.h"
@@ -62,11 +64,16 @@ TEST(CycleFault, NaNWhileRunningStopsInThatCycle) {
   EXPECT_EQ(s.reason,
             fmt::format("supervisor fault non_finite_sensing on raw.fz (nan) at t = {:.3f} s",
                         0.5 - run.cycle.skill_start_time()));
-  const std::string j = to_json(s);
-  EXPECT_NE(j.find("\"fault\": {\"kind\": \"non_finite_sensing\", \"channel\": \"raw.fz\""),
-            std::string::npos)
-      << j;
-  EXPECT_NE(j.find("null, 0, 0, 0], \"wrench\""), std::string::npos) << j;  // fz, tx, ty, tz
+  const auto j = nlohmann::json::parse(to_json(s))["fault"];
+  EXPECT_EQ(j["kind"], "non_finite_sensing");
+  EXPECT_EQ(j["channel"], "raw.fz");
+  EXPECT_EQ(j["cycle"], 500);
+  EXPECT_EQ(j["settling"], false);
+  EXPECT_TRUE(j["value"].is_null());  // NaN
+  ASSERT_EQ(j["raw_wrench"].size(), 6u);
+  EXPECT_TRUE(j["raw_wrench"][2].is_null());                   // fz
+  for (int i : {3, 4, 5}) EXPECT_EQ(j["raw_wrench"][i], 0.0);  // tx, ty, tz
+  EXPECT_EQ(j["wrench"].size(), 6u);
 }
 
 TEST(CycleFault, NaNWhileTheTareSettlesFaultsBeforeTheSkillStarts) {

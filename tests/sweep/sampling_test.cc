@@ -79,5 +79,14 @@ TEST(Sampling, OverridesSplitIntoSkillParametersAndWorldFields) {
   EXPECT_EQ(world[0].value, "1 mm");
 }
 
+TEST(Sampling, OverrideTextsAreTheSkillsThenTheWorldsAsSmpRunTakesThem) {
+  const SweepDefinition s = sweep_of(
+      "  start.position_error.x: {grid: [1 mm]}\n  entry_depth: 5 mm\n  goal_detection: false\n",
+      1);
+  EXPECT_EQ(override_texts(s, sample_trial(s, 0)),
+            (std::vector<std::string>{"entry_depth=5 mm", "goal_detection=false",
+                                      "start.position_error.x=1 mm"}));
+}
+
 }  // namespace
 }  // namespace smp::sweep

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "smp/report/gnuplot.h"
 
@@ -97,14 +98,45 @@ TEST(SweepReport, SummaryCountsSuccessesOutcomesAndTimes) {
     successes += r.error.empty() && r.summary.result == "success";
     fp += goal_outcome(r) == GoalOutcome::kFalsePositive;
   }
-  const std::string j = summary_json(s, results, {120.0, 2});
-  EXPECT_NE(j.find("\"trials\": 80,"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"successes\": " + std::to_string(successes) + ","), std::string::npos) << j;
-  EXPECT_NE(j.find("\"false_positives\": " + std::to_string(fp)), std::string::npos) << j;
+  const auto j = nlohmann::json::parse(summary_json(s, results, {120.0, 2}));
+  EXPECT_EQ(j["sweep"], "s");
+  EXPECT_EQ(j["file"], "s.yaml");
+  EXPECT_TRUE(j["world"].is_null());  // the skill's default world
+  EXPECT_EQ(j["seed"], 10);
+  EXPECT_EQ(j["trials"], 80);
+  EXPECT_EQ(j["successes"], successes);
+  EXPECT_EQ(j["success_rate"].get<double>(), static_cast<double>(successes) / 80.0);
+  const Interval ci = wilson_interval(successes, 80);
+  EXPECT_EQ(j["success_rate_wilson95"], nlohmann::json::array({ci.low, ci.high}));
+  EXPECT_EQ(j["goal_detection"]["false_positives"], fp);
+  EXPECT_EQ(j["goal_detection"]["true_positives"], successes - fp);
+  EXPECT_EQ(j["goal_detection"]["false_negatives"], 1);  // trial 5
   EXPECT_EQ(fp, 1u);
-  EXPECT_NE(j.find("\"errors\": 1,"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"trials_per_minute\": 40,"), std::string::npos) << j;  // 80 in 120 s
-  EXPECT_NE(j.find("\"peak_force_n\": {\"median\": 6, \"p95\": 7, \"max\": 7}"), std::string::npos) << j;
+  EXPECT_EQ(j["errors"], 1);
+  EXPECT_EQ(j["final_states"]["error"], 1);
+  EXPECT_EQ(j["final_states"]["mated"].get<std::size_t>() +
+                j["final_states"]["timed_out"].get<std::size_t>(),
+            79u);
+  EXPECT_EQ(j["jobs"], 2);
+  EXPECT_EQ(j["wall_time_s"], 120.0);
+  EXPECT_EQ(j["trials_per_minute"], 40.0);  // 80 in 120 s
+  EXPECT_EQ(j["peak_force_n"], nlohmann::json::parse(R"({"median": 6, "p95": 7, "max": 7})"));
+  EXPECT_EQ(j["insertion_time_s"]["max"], 14.0);
+  ASSERT_EQ(j["parameters"].size(), 2u);
+  const auto& x = j["parameters"][0];
+  EXPECT_EQ(x["name"], "start.position_error.x");
+  EXPECT_EQ(x["distribution"], "uniform");
+  EXPECT_EQ(x["unit"], "mm");
+  EXPECT_EQ(x["low"].get<double>(), -2e-3);
+  ASSERT_EQ(x["success"].size(), 8u);  // the bins of success_by_parameter
+  const auto bins = success_by_parameter(s, results, 0);
+  EXPECT_EQ(x["success"][0]["label"], bins[0].label);
+  EXPECT_EQ(x["success"][0]["trials"], 10);
+  EXPECT_EQ(x["success"][0]["low"].get<double>(), bins[0].low);
+  const auto& mode = j["parameters"][1];
+  EXPECT_EQ(mode["values"], nlohmann::json::array({"a", "b"}));
+  EXPECT_FALSE(mode.contains("low"));
+  EXPECT_EQ(mode["success"][1]["label"], "b");
 }
 
 TEST(SweepReport, PlotsOneFigurePerSweptParameter) {

@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+
 #include "smp/control/lockstep.h"
 #include "smp/skill/loader.h"
 #include "support/scripted_run.h"
 
 namespace smp {
 namespace {
+
+using nlohmann::json;
 
 TEST(Summary, SaysWhatTheRunDidAsJson) {
   test::ScriptedRun run;
@@ -20,30 +25,59 @@ TEST(Summary, SaysWhatTheRunDidAsJson) {
   EXPECT_EQ(s.transitions[2].event, "mated.goal");
   ASSERT_TRUE(s.goal_time_s);
   EXPECT_EQ(*s.goal_time_s, s.transitions[2].t);
-  const std::string j = to_json(s);
-  EXPECT_NE(j.find("\"result\": \"success\""), std::string::npos);
-  EXPECT_NE(j.find("\"seated\": null"), std::string::npos);
-  EXPECT_NE(j.find("{\"t\": "), std::string::npos);
-  EXPECT_NE(j.find("\"from\": \"insert\", \"to\": \"mated\", \"event\": \"mated.goal\""), std::string::npos) << j;
+  const json j = json::parse(to_json(s));
+  EXPECT_EQ(j["result"], "success");
+  EXPECT_EQ(j["final_state"], "mated");
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_TRUE(j["seated"].is_null());
+  EXPECT_TRUE(j["insertion_depth_m"].is_null());
+  EXPECT_EQ(j["goal_time_s"].get<double>(), *s.goal_time_s);  // the same double
+  ASSERT_EQ(j["transitions"].size(), 3u);
+  const json& goal = j["transitions"][2];
+  EXPECT_EQ(goal["t"].get<double>(), s.transitions[2].t);
+  EXPECT_EQ(goal["from"], "insert");
+  EXPECT_EQ(goal["to"], "mated");
+  EXPECT_EQ(goal["event"], "mated.goal");
+  EXPECT_FALSE(j.contains("fault"));
+}
+
+TEST(Summary, WritesFieldsInTheirOrderAndDoublesThatReadBackTheSame) {
+  RunSummary s;
+  s.sim_time_s = 0.1 + 0.2;  // 0.30000000000000004
+  s.peak_force_n = 1.0 / 3.0;
+  s.wall_time_s = NAN;
+  s.seated = true;
+  const std::string text = to_json(s);
+  const json j = json::parse(text);
+  EXPECT_EQ(j["sim_time_s"].get<double>(), 0.1 + 0.2);
+  EXPECT_EQ(j["peak_force_n"].get<double>(), 1.0 / 3.0);
+  EXPECT_TRUE(j["wall_time_s"].is_null());  // not finite
+  EXPECT_EQ(j["seated"], true);
+  EXPECT_LT(text.find("\"skill\""), text.find("\"result\""));
+  EXPECT_LT(text.find("\"seated\""), text.find("\"transitions\""));
+  EXPECT_EQ(text.back(), '\n');
 }
 
 TEST(Summary, EscapesText) {
   RunSummary s;
   s.reason = "a \"quoted\"\nreason";
-  EXPECT_NE(to_json(s).find("\"reason\": \"a \\\"quoted\\\"\\nreason\""), std::string::npos);
+  EXPECT_EQ(json::parse(to_json(s))["reason"], "a \"quoted\"\nreason");
+  s.reason = std::string("bad \xff byte");  // not UTF-8: replaced, not thrown
+  EXPECT_EQ(json::parse(to_json(s))["reason"], "bad \xef\xbf\xbd byte");
 }
 
 TEST(Summary, SaysWhatTheTraceRecordedAndLostWhenItIsKnown) {
   RunSummary s;
-  EXPECT_EQ(to_json(s).find("\"trace\""), std::string::npos);
+  EXPECT_FALSE(json::parse(to_json(s)).contains("trace"));
   s.trace = RunSummary::TraceStats{12345, 6};
-  EXPECT_NE(to_json(s).find("\"trace\": {\"records\": 12345, \"dropped\": 6}"), std::string::npos)
-      << to_json(s);
+  const json j = json::parse(to_json(s));
+  EXPECT_EQ(j["trace"]["records"], 12345);
+  EXPECT_EQ(j["trace"]["dropped"], 6);
 }
 
 TEST(Summary, SaysWhatTheRealtimeRunnerMeasuredOnlyForARealtimeRun) {
   RunSummary s;
-  EXPECT_EQ(to_json(s).find("\"realtime\""), std::string::npos);
+  EXPECT_FALSE(json::parse(to_json(s)).contains("realtime"));
   RealtimeResult r;
   r.cycles = 1000;
   r.overruns = 3;
@@ -54,15 +88,21 @@ TEST(Summary, SaysWhatTheRealtimeRunnerMeasuredOnlyForARealtimeRun) {
   r.memory_locked = true;
   r.warnings = {"SCHED_FIFO priority 80 refused (Operation not permitted): ..."};
   s.realtime = r;
-  const std::string j = to_json(s);
-  EXPECT_NE(j.find("\"realtime\": {\"cycles\": 1000, \"overruns\": 3, \"missed_periods\": 2, "
-                   "\"max_cycle_time_s\": 0.0015, \"max_lateness_s\": 0.00025,\n    "
-                   "\"watchdog_fired\": false, \"watchdog_cycle\": null, "
-                   "\"realtime_scheduling\": false, \"memory_locked\": true,\n    "
-                   "\"warnings\": [\"SCHED_FIFO priority 80 refused (Operation not permitted): "
-                   "...\"]}"),
-            std::string::npos)
-      << j;
+  const json j = json::parse(to_json(s))["realtime"];
+  EXPECT_EQ(j["cycles"], 1000);
+  EXPECT_EQ(j["overruns"], 3);
+  EXPECT_EQ(j["missed_periods"], 2);
+  EXPECT_EQ(j["max_cycle_time_s"].get<double>(), 0.0015);
+  EXPECT_EQ(j["max_lateness_s"].get<double>(), 0.00025);
+  EXPECT_EQ(j["watchdog_fired"], false);
+  EXPECT_TRUE(j["watchdog_cycle"].is_null());
+  EXPECT_EQ(j["realtime_scheduling"], false);
+  EXPECT_EQ(j["memory_locked"], true);
+  EXPECT_EQ(j["warnings"],
+            json::array({"SCHED_FIFO priority 80 refused (Operation not permitted): ..."}));
+  s.realtime->watchdog_fired = true;
+  s.realtime->watchdog_cycle = 42;
+  EXPECT_EQ(json::parse(to_json(s))["realtime"]["watchdog_cycle"], 42);
 }
 
 }  // namespace

@@ -34,6 +34,16 @@ struct mjData_;
 
 namespace smp::sim {
 
+// The ground truth of the plug in the receptacle at one instant (Cell::truth()), all from the
+// same pose: the trace's truth columns and a summary's seated and depth.
+struct CellTruth {
+  double depth = 0.0;       // m, insertion_depth()
+  bool seated = false;      // seated()
+  Vec3 tip = Vec3::Zero();  // m, the plug's tip in the receptacle's frame
+  double yaw = 0.0;         // rad, the plug's x axis about the receptacle's z, from its x
+  double tilt = 0.0;        // rad, tilt()
+};
+
 class Cell final : public SimulatedRobot, public Haltable {
  public:
   // Builds and loads the model; throws std::invalid_argument for a bad config and
@@ -61,6 +71,7 @@ class Cell final : public SimulatedRobot, public Haltable {
   const Vec3& tool_center_of_mass() const noexcept { return tool_com_; }
 
   // ---- truth ----
+  CellTruth truth() const noexcept;  // the values below, at once; allocates nothing
   Pose part_pose() const noexcept;  // task_T_part: the true pose of the plug's tip frame
   // m, how far the plug's tip is below the mating face, while the tip's centre is inside the
   // cavity's outline (else 0).
@@ -97,6 +108,12 @@ class Cell final : public SimulatedRobot, public Haltable {
  private:
   Pose flange_pose() const noexcept;  // from the free joint's qpos (current)
   Pose tool_pose() const noexcept { return flange_pose() * layout_.flange_T_tool; }
+  // The truth of one part pose (task_T_part): its tip in the receptacle's frame (m), the depth
+  // of that tip (m), the tilt (rad) and whether a depth and tilt are seated.
+  Vec3 tip_in_receptacle(const Pose& part) const noexcept;
+  double depth_of(const Vec3& tip) const noexcept;
+  double tilt_of(const Pose& part) const noexcept;
+  bool seated_at(double depth, double tilt) const noexcept;
   void refresh_kinematics() const noexcept;  // positions of the state now, once per step
   Wrench contact_wrench_task_about(const Vec3& point) const noexcept;  // task frame
   void step_physics() noexcept;

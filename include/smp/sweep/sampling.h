@@ -22,9 +22,12 @@ struct TrialValues {
 
 TrialValues sample_trial(const SweepDefinition& sweep, std::size_t index);
 
-// The trial's --set overrides, split: skill parameters and world fields.
+// The trial's --set overrides, split as `smp run` splits them (skill/overrides.h): skill
+// parameters and world fields.
 void overrides_of(const SweepDefinition& sweep, const TrialValues& values,
                   std::vector<Override>& skill, std::vector<Override>& world);
+// The same as `smp run --set` values, "name=value": the skill's, then the world's.
+std::vector<std::string> override_texts(const SweepDefinition& sweep, const TrialValues& values);
 
 // A small, fast, portable generator (SplitMix64): the same numbers on every platform, unlike
 // the standard distributions.

@@ -1,0 +1,66 @@
+#include "cli_support.h"
+
+#include <fmt/format.h>
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace smp::cli {
+namespace {
+
+// The signal (SIGINT, SIGTERM) that asked to stop; 0: none.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+
+}  // namespace
+
+std::string default_out_folder(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return (std::filesystem::path("runs") / (name.empty() ? stamp : name + "-" + stamp)).string();
+}
+
+bool print_diagnostics(const Diagnostics& d) {
+  for (const Diagnostic& m : d.all()) fmt::print(stderr, "{}\n", m.text());
+  return d.has_errors();
+}
+
+void print_error(const char* command, const std::string& message) {
+  fmt::print(stderr, "smp {}: error: {}\n", command, message);
+}
+
+void print_warning(const char* command, const std::string& message) {
+  fmt::print(stderr, "smp {}: warning: {}\n", command, message);
+}
+
+std::optional<std::vector<Override>> parse_sets(const char* command,
+                                                const std::vector<std::string>& sets) {
+  std::string bad;
+  auto parsed = parse_overrides(sets, &bad);
+  if (!parsed) print_error(command, fmt::format("--set expects name=value, got '{}'", bad));
+  return parsed;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+StopSignals::StopSignals()
+    : old_int_(std::signal(SIGINT, on_stop_signal)),
+      old_term_(std::signal(SIGTERM, on_stop_signal)) {
+  stop_signal = 0;
+}
+
+StopSignals::~StopSignals() {
+  std::signal(SIGINT, old_int_);
+  std::signal(SIGTERM, old_term_);
+}
+
+const volatile std::sig_atomic_t* StopSignals::flag() noexcept { return &stop_signal; }
+
+}  // namespace smp::cli

@@ -1,0 +1,20 @@
+#include "smp/sim/truth_columns.h"
+
+namespace smp::sim {
+
+void TruthColumns::update(const Cell& cell) noexcept {
+  const CellTruth t = cell.truth();
+  depth_ = t.depth;
+  seated_ = t.seated ? 1.0 : 0.0;
+  tip_ = t.tip;
+  yaw_ = t.yaw;
+  tilt_ = t.tilt;
+}
+
+std::vector<std::pair<std::string, const double*>> TruthColumns::columns() const {
+  return {{"truth.depth", &depth_}, {"truth.seated", &seated_}, {"truth.x", &tip_.x()},
+          {"truth.y", &tip_.y()},   {"truth.z", &tip_.z()},     {"truth.yaw", &yaw_},
+          {"truth.tilt", &tilt_}};
+}
+
+}  // namespace smp::sim

@@ -45,7 +45,7 @@ json::Json interval_json(const Interval& i) {
   return json::Json::array({number(i.low), number(i.high)});
 }
 
-double ratio(std::size_t part, std::size_t whole) {  // NaN (null) of nothing
+double ratio(std::size_t part, std::size_t whole) {  // NaN (written null) when whole is 0
   return whole ? static_cast<double>(part) / static_cast<double>(whole) : NAN;
 }
 

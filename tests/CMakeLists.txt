@@ -6,7 +6,8 @@ include(GoogleTest)
 file(GLOB_RECURSE SMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER SMP_TEST_SOURCES EXCLUDE REGEX "/tests/sim/")  # smp_sim_tests, in sim/
 add_executable(smp_tests ${SMP_TEST_SOURCES} support/alloc_counter.cc)
-target_include_directories(smp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ too: the skill loader's passes (src/skill/passes.h) are tested one by one.
+target_include_directories(smp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(smp_tests PRIVATE smp::smp GTest::gtest GTest::gtest_main fmt::fmt)
 target_compile_options(smp_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(smp_tests PRIVATE SMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,12 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <map>
-#include <set>
-#include <sstream>
-
-#include "sections.h"
+#include "passes.h"
 #include "smp/config/value_reader.h"
 #include "smp/config/yaml_text.h"
 
@@ -19,14 +14,54 @@ std::optional<Override> parse_override(std::string_view text) {
   return Override{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
 }
 
+namespace {
+
+constexpr std::size_t kMaxInstances = 64;
+
+// The passes (see passes.h), each on what the one before left; nothing when an error stops them.
+std::optional<SkillDefinition> read_skill(const YAML::Node& root, config::SkillFileContext& c,
+                                          const std::vector<Override>& overrides) {
+  auto schema = config::parse_skill_file(root, c);
+  if (!schema) return std::nullopt;
+  config::desugar(*schema);
+  SkillDefinition def;
+  def.file = c.file;
+  def.name = schema->name;
+  def.description = schema->description;
+  if (schema->settings) config::read_settings(*schema->settings, c, def);
+  config::read_skill_parameters(schema->parameters, overrides, c);
+  config::ParamPlaces places;
+  config::read_instances(*schema, c, def, places);
+  config::resolve_states(*schema, c, def);
+  config::resolve_bindings(*schema, c, def);
+  for (const auto& [name, p] : c.values.parameters()) {
+    if (!p.used)
+      c.diagnostics.warning(p.origin, fmt::format("skill parameter '{}' is never used", name));
+  }
+  if (def.instances.size() > kMaxInstances) {
+    c.diagnostics.error({c.file, 0, 0},
+                        fmt::format("{} primitive instances (with timeouts and distances); "
+                                    "a skill may have at most {}",
+                                    def.instances.size(), kMaxInstances));
+  }
+  if (c.diagnostics.has_errors()) return std::nullopt;
+  config::check_graph(def, c.diagnostics);
+  if (c.diagnostics.has_errors()) return std::nullopt;
+  config::trial_build(def, places, c.diagnostics);
+  if (c.diagnostics.has_errors()) return std::nullopt;
+  return def;
+}
+
+}  // namespace
+
 LoadResult load_skill_text(std::string_view text, const std::string& file,
                            const std::vector<Override>& overrides) {
   LoadResult result;
   try {
     const auto root = config::parse_yaml(text, file, result.diagnostics);
     if (!root) return result;
-    config::SkillReader reader(file, result.diagnostics);
-    result.skill = reader.read(*root, overrides);
+    config::SkillFileContext context(file, result.diagnostics);
+    result.skill = read_skill(*root, context, overrides);
     if (result.diagnostics.has_errors()) result.skill.reset();
   } catch (const std::exception& e) {
     // A loader bug, not a file problem: still a message, never a crash.

@@ -11,6 +11,10 @@
 
 namespace smp {
 
+// What an instance is in the file: one of its `primitives:`, a stage of its `sensing:` chain,
+// or the hidden instance behind a state's `timeout:` or `distance:`.
+enum class InstanceRole { kPrimitive, kSensing, kHidden };
+
 // A named primitive instance: its type, the parameters the file gave (SI), and the instances
 // its ports read (same order as the type's ports that have an instance_type).
 struct InstanceDef {
@@ -19,6 +23,7 @@ struct InstanceDef {
   Location where;
   std::vector<std::pair<std::size_t, ParamValue>> values;  // (index into info->params, value)
   std::vector<std::size_t> bindings;   // instance indices
+  InstanceRole role = InstanceRole::kPrimitive;
 };
 
 struct TransitionDef {

@@ -6,34 +6,24 @@
 
 namespace smp {
 
-const std::array<ParamSpec<Accommodation::Params>, 5>& Accommodation::param_specs() {
+TypeDescription<AccommodationParams> Accommodation::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 5> specs{
-      matrix6("matrix", &P::matrix, "admittance A, wrench [f; tau] to twist [v; w]"),
-      choice<&P::frame>("frame", "frame A and the desired wrench are given in"),
-      vector3("point", &P::point, Quantity::kLength, Range::closed(0, 1),
-              "point A acts about, tool frame (a remote centre of compliance)"),
-      vector3("desired_force", &P::desired_force, Quantity::kForce, Range::closed(0, 1000),
-              "force the accommodation settles to"),
-      vector3("desired_torque", &P::desired_torque, Quantity::kTorque, Range::closed(0, 100),
-              "torque the accommodation settles to"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& Accommodation::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "accommodation",
       .summary = "damping controller: v_ref = v_cmd + A (w - w_d)",
       .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
                  {"command", SignalKind::kAction, "commanded velocity v_cmd, passed through"}},
       .output = OutputKind::kAction,
       .sink = ActionSink::kReference,
-      .sensing_outputs = {},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {matrix6("matrix", &P::matrix, "admittance A, wrench [f; tau] to twist [v; w]"),
+                 choice<&P::frame>("frame", "frame A and the desired wrench are given in"),
+                 vector3("point", &P::point, Quantity::kLength, Range::closed(0, 1),
+                         "point A acts about, tool frame (a remote centre of compliance)"),
+                 vector3("desired_force", &P::desired_force, Quantity::kForce,
+                         Range::closed(0, 1000), "force the accommodation settles to"),
+                 vector3("desired_torque", &P::desired_torque, Quantity::kTorque,
+                         Range::closed(0, 100), "torque the accommodation settles to")},
   };
-  return info;
 }
 
 Mat6 Accommodation::diagonal(const Vec3& linear, const Vec3& angular) {
@@ -59,9 +49,9 @@ std::optional<std::string> Accommodation::matrix_problem(const Mat6& a) {
   return std::nullopt;
 }
 
-Accommodation::Accommodation(const Params& p) : p_(p), desired_(p.desired_force, p.desired_torque) {
-  validate("accommodation", param_specs(), p_);
-  if (auto problem = matrix_problem(p_.matrix)) throw ParamError("accommodation", "matrix", *problem);
+Accommodation::Accommodation(const Params& p)
+    : PrimitiveBase(p), desired_(p.desired_force, p.desired_torque) {
+  if (auto problem = matrix_problem(p_.matrix)) reject("matrix", *problem);
 }
 
 void Accommodation::reset(const Signals&) noexcept { out_ = Output{}; }

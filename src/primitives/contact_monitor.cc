@@ -4,22 +4,13 @@
 
 namespace smp {
 
-PrimitiveInfo contact_primitive_info(std::string_view type, std::string_view summary,
-                                     std::vector<ParamInfo> params) {
-  return PrimitiveInfo{
-      .type = type,
-      .summary = summary,
-      .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
-                 {"pose", SignalKind::kSensor, "tool position, task frame"}},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kCommand,
-      .sensing_outputs = {{"phase", Quantity::kDimensionless},
-                          {"force", Quantity::kForce},
-                          {"travel", Quantity::kLength}},
-      .events = {Event::kContact, Event::kContactLost, Event::kOverForce, Event::kNoContact},
-      .params = std::move(params),
-  };
-}
+namespace {
+
+constexpr std::size_t kPhase = slot(kContactSensing, "phase");
+constexpr std::size_t kForce = slot(kContactSensing, "force");    // N, opposing
+constexpr std::size_t kTravel = slot(kContactSensing, "travel");  // m, along the direction
+
+}  // namespace
 
 void check_contact_params(std::string_view type, const ContactParams& p) {
   if (!(p.max_force > p.force_threshold)) {
@@ -36,6 +27,13 @@ void ContactMonitor::reset(const Vec3& start_task) noexcept {
   above_ = false;
   above_since_ = 0.0;
   travel_ = 0.0;
+}
+
+void ContactMonitor::sense(double opposing,
+                           std::array<double, kMaxSensingOutputs>& sensing) const noexcept {
+  sensing[kPhase] = static_cast<double>(phase_);
+  sensing[kForce] = opposing;
+  sensing[kTravel] = travel_;
 }
 
 void ContactMonitor::update(double t, double opposing, const Vec3& position, const Vec3& d_task,

@@ -9,13 +9,13 @@ namespace {
 
 constexpr std::size_t kMinWindow = 8;  // samples per period below which eq. (2) means little
 
-std::size_t window_samples(const Dither& d, const Signals& bus) {
+std::size_t window_samples(std::string_view type, const Dither& d, const Signals& bus) {
   if (!(bus.dt > 0.0) || !std::isfinite(bus.dt)) {
-    throw ParamError("correlation", "command", fmt::format("needs a positive control period, got dt = {:g} s", bus.dt));
+    throw ParamError(std::string(type), "command", fmt::format("needs a positive control period, got dt = {:g} s", bus.dt));
   }
   const double n = std::round(d.period() / bus.dt);
   if (n < static_cast<double>(kMinWindow)) {
-    throw ParamError("correlation", "command",
+    throw ParamError(std::string(type), "command",
                      fmt::format("reads a dither whose period {:g} s is only {:g} samples at dt = "
                                  "{:g} s; the window needs at least {} (lower the dither frequency)",
                                  d.period(), n, bus.dt, kMinWindow));
@@ -35,43 +35,31 @@ const Vec6* other_signal(Correlation::Against a, const Signals& bus) {
 
 }  // namespace
 
-const std::array<ParamSpec<Correlation::Params>, 4>& Correlation::param_specs() {
+TypeDescription<CorrelationParams> Correlation::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 4> specs{
-      real("threshold", &P::threshold, Quantity::kDimensionless, Range::closed(-2, 2),
-           "value of C that recognises the goal (pi^2/8 = 1.234 in free motion)"),
-      choice<&P::crossing>("crossing", "goal when C goes below or above the threshold"),
-      choice<&P::against>("against", "signal correlated with the dither's command"),
-      real("hold", &P::hold, Quantity::kTime, Range::closed(0, 10),
-           "time C must stay past the threshold"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& Correlation::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "correlation",
       .summary = "normalised correlation of a dither's command with the motion it caused",
       .inputs = {{"command", SignalKind::kAction, "the dither's commanded velocity", "dither"},
                  {"signal", SignalKind::kAction, "reference velocity (or another bus signal)"}},
       .output = OutputKind::kSensing,
-      .sink = ActionSink::kNone,
-      .sensing_outputs = {{"value", Quantity::kDimensionless}},
       .events = {Event::kGoal},
-      .params = param_infos(param_specs()),
+      .params = {real("threshold", &P::threshold, Quantity::kDimensionless, Range::closed(-2, 2),
+                      "value of C that recognises the goal (pi^2/8 = 1.234 in free motion)"),
+                 choice<&P::crossing>("crossing", "goal when C goes below or above the threshold"),
+                 choice<&P::against>("against", "signal correlated with the dither's command"),
+                 real("hold", &P::hold, Quantity::kTime, Range::closed(0, 10),
+                      "time C must stay past the threshold")},
   };
-  return info;
 }
 
 Correlation::Correlation(const Params& p, const Dither& command, const Signals& bus)
-    : p_(p),
+    : PrimitiveBase(p),
       command_(&command),
       other_(other_signal(p.against, bus)),
       other_is_previous_(p.against == Against::kReferenceVelocity ||
                          p.against == Against::kCommandedVelocity),
-      window_(window_samples(command, bus)) {
-  validate("correlation", param_specs(), p_);
-}
+      window_(window_samples(type_name(), command, bus)) {}
 
 void Correlation::reset(const Signals&) noexcept {
   out_ = Output{};
@@ -83,7 +71,7 @@ void Correlation::reset(const Signals&) noexcept {
 
 void Correlation::step(const Signals& s) noexcept {
   out_.events.clear();
-  const double command_now = command_->output().sensing[0];
+  const double command_now = command_->output().sensing[Dither::kVelocity];
   const double other = command_->axis_tool().dot(*other_);
   if (other_is_previous_) {
     if (have_previous_) window_.push(previous_command_, other);
@@ -94,7 +82,7 @@ void Correlation::step(const Signals& s) noexcept {
   }
 
   const double c = window_.value();
-  out_.sensing[0] = c;
+  out_.sensing[kValue] = c;
   const bool past = window_.valid() &&
                     (p_.crossing == Crossing::kBelow ? c < p_.threshold : c > p_.threshold);
   if (past && !past_) past_since_ = s.t;

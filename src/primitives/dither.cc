@@ -5,42 +5,29 @@
 
 namespace smp {
 
-const std::array<ParamSpec<Dither::Params>, 5>& Dither::param_specs() {
+TypeDescription<DitherParams> Dither::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 5> specs{
-      vector3("linear_amplitude", &P::linear_amplitude, Quantity::kVelocity, Range::closed(0, 1),
-              "peak linear velocity"),
-      vector3("angular_amplitude", &P::angular_amplitude, Quantity::kAngularVelocity,
-              Range::closed(0, 6.3), "peak angular velocity"),
-      real("frequency", &P::frequency, Quantity::kFrequency, Range::open_closed(0, 100),
-           "dither frequency", true),
-      real("phase", &P::phase, Quantity::kAngle, Range::closed(-2 * std::numbers::pi, 2 * std::numbers::pi),
-           "phase at activation"),
-      choice<&P::frame>("frame", "frame the amplitudes are given in"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& Dither::describe() {
-  static const PrimitiveInfo info{
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  return {
       .type = "dither",
       .summary = "sinusoidal velocity along and/or about an axis",
-      .inputs = {},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kCommand,
-      .sensing_outputs = {{"velocity", Quantity::kVelocity}},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {vector3("linear_amplitude", &P::linear_amplitude, Quantity::kVelocity,
+                         Range::closed(0, 1), "peak linear velocity"),
+                 vector3("angular_amplitude", &P::angular_amplitude, Quantity::kAngularVelocity,
+                         Range::closed(0, 6.3), "peak angular velocity"),
+                 real("frequency", &P::frequency, Quantity::kFrequency, Range::open_closed(0, 100),
+                      "dither frequency", true),
+                 real("phase", &P::phase, Quantity::kAngle, Range::closed(-kTwoPi, kTwoPi),
+                      "phase at activation"),
+                 choice<&P::frame>("frame", "frame the amplitudes are given in")},
   };
-  return info;
 }
 
-Dither::Dither(const Params& p) : p_(p) {
-  validate("dither", param_specs(), p_);
+Dither::Dither(const Params& p) : PrimitiveBase(p) {
   amplitude_ << p_.linear_amplitude, p_.angular_amplitude;
   if (amplitude_.norm() == 0.0) {
-    throw ParamError("dither", "linear_amplitude",
-                     "and angular_amplitude are both zero: a dither needs a non-zero amplitude");
+    reject("linear_amplitude",
+           "and angular_amplitude are both zero: a dither needs a non-zero amplitude");
   }
   axis_tool_ = amplitude_.normalized();
 }
@@ -57,7 +44,7 @@ void Dither::step(const Signals& s) noexcept {
   const Twist unit_axis = Twist(amplitude_.normalized()).rotated(R);
   axis_tool_ = unit_axis.vector;
   out_.twist = (amplitude_.norm() * wave) * unit_axis;
-  out_.sensing[0] = amplitude_.norm() * wave;
+  out_.sensing[kVelocity] = amplitude_.norm() * wave;
 }
 
 }  // namespace smp

@@ -2,39 +2,26 @@
 
 namespace smp {
 
-const std::array<ParamSpec<GravityCompensation::Params>, 3>& GravityCompensation::param_specs() {
+TypeDescription<GravityCompensationParams> GravityCompensation::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 3> specs{
-      real("mass", &P::mass, Quantity::kMass, Range::closed(0, 50),
-           "mass of the tool (gripper + part) beyond the sensor", true),
-      vector3("center_of_mass", &P::center_of_mass, Quantity::kLength, Range::closed(0, 1),
-              "centre of mass, tool frame, from the tool point"),
-      // No acceleration quantity exists: the range bounds |g| in m/s^2.
-      vector3("gravity", &P::gravity, Quantity::kAcceleration, Range::closed(0, 20),
-              "gravitational acceleration in the task frame, m/s^2"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& GravityCompensation::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "gravity_compensation",
       .summary = "removes the tool's weight from the wrench",
       .inputs = {{"wrench", SignalKind::kSensor, "wrench on the tool, tool frame"},
                  {"pose", SignalKind::kSensor, "tool pose in the task frame"}},
       .output = OutputKind::kSensing,
-      .sink = ActionSink::kNone,
-      .sensing_outputs = {},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {real("mass", &P::mass, Quantity::kMass, Range::closed(0, 50),
+           "mass of the tool (gripper + part) beyond the sensor", true),
+      vector3("center_of_mass", &P::center_of_mass, Quantity::kLength, Range::closed(0, 1),
+              "centre of mass, tool frame, from the tool point"),
+      // No acceleration quantity exists: the range bounds |g| in m/s^2.
+      vector3("gravity", &P::gravity, Quantity::kAcceleration, Range::closed(0, 20),
+              "gravitational acceleration in the task frame, m/s^2")},
   };
-  return info;
 }
 
 GravityCompensation::GravityCompensation(const Params& p, const Wrench& raw)
-    : p_(p), raw_(&raw), weight_task_(p.mass * p.gravity) {
-  validate("gravity_compensation", param_specs(), p_);
-}
+    : PrimitiveBase(p), raw_(&raw), weight_task_(p.mass * p.gravity) {}
 
 void GravityCompensation::reset(const Signals&) noexcept {
   out_ = Output{};

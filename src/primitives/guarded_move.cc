@@ -2,29 +2,18 @@
 
 namespace smp {
 
-const std::array<ParamSpec<GuardedMove::Params>, 9>& GuardedMove::param_specs() {
+TypeDescription<GuardedMoveParams> GuardedMove::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 9> specs = [] {
-    const auto shared = contact_param_specs<P>();
-    return std::array<ParamSpec<P>, 9>{
-        vector3("direction", &P::direction, Quantity::kDimensionless, Range::positive(),
-                "direction of motion (any length but zero)", true),
-        real("speed", &P::speed, Quantity::kVelocity, Range::open_closed(0, 0.5), "approach speed"),
-        choice<&P::frame>("frame", "frame the direction is given in"),
-        shared[0], shared[1], shared[2], shared[3], shared[4], shared[5]};
-  }();
-  return specs;
+  return contact_description<P>(
+      "guarded_move", "move until contact, keep contact, detect its loss",
+      {vector3("direction", &P::direction, Quantity::kDimensionless, Range::positive(),
+               "direction of motion (any length but zero)", true),
+       real("speed", &P::speed, Quantity::kVelocity, Range::open_closed(0, 0.5), "approach speed"),
+       choice<&P::frame>("frame", "frame the direction is given in")});
 }
 
-const PrimitiveInfo& GuardedMove::describe() {
-  static const PrimitiveInfo info =
-      contact_primitive_info("guarded_move", "move until contact, keep contact, detect its loss", param_infos(param_specs()));
-  return info;
-}
-
-GuardedMove::GuardedMove(const Params& p) : p_(p), monitor_(p) {
-  validate("guarded_move", param_specs(), p_);
-  check_contact_params("guarded_move", p_);
+GuardedMove::GuardedMove(const Params& p) : PrimitiveBase(p), monitor_(p) {
+  check_contact_params(type_name(), p_);
   p_.direction.normalize();
 }
 
@@ -44,9 +33,7 @@ void GuardedMove::step(const Signals& s) noexcept {
   if (monitor_.phase() == ContactPhase::kSeeking) speed = p_.speed;
   if (monitor_.phase() == ContactPhase::kMaintaining) speed = p_.stick_speed;
   out_.twist = Twist(Vec3(speed * d_tool), Vec3::Zero());
-  out_.sensing[0] = static_cast<double>(monitor_.phase());
-  out_.sensing[1] = opposing;
-  out_.sensing[2] = monitor_.travel();
+  monitor_.sense(opposing, out_.sensing);
 }
 
 }  // namespace smp

@@ -6,48 +6,32 @@
 
 namespace smp {
 
-const std::array<ParamSpec<HoleCentering::Params>, 4>& HoleCentering::param_specs() {
+TypeDescription<HoleCenteringParams> HoleCentering::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 4> specs{
-      real("gain", &P::gain, Quantity::kLinearAdmittance, Range::closed(0, 0.1),
+  return {
+      .type = "hole_centering",
+      .summary = "moves a dither's centre toward free space and shrinks it as it centres",
+      .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
+                 {"dither", SignalKind::kAction, "the linear dither it adapts", "dither"}},
+      .params = {real("gain", &P::gain, Quantity::kLinearAdmittance, Range::closed(0, 0.1),
            "zero-point velocity per newton of mean force"),
       real("shrink", &P::shrink, Quantity::kDimensionless, Range::closed(0, 0.9),
            "fraction of amplitude lost after a period with contact"),
       real("min_scale", &P::min_scale, Quantity::kDimensionless, Range::closed(0, 1),
            "smallest amplitude scale"),
       real("contact_force", &P::contact_force, Quantity::kForce, Range::open_closed(0, 100),
-           "peak force in a period that counts as contact"),
+           "peak force in a period that counts as contact")},
   };
-  return specs;
-}
-
-const PrimitiveInfo& HoleCentering::describe() {
-  static const PrimitiveInfo info{
-      .type = "hole_centering",
-      .summary = "moves a dither's centre toward free space and shrinks it as it centres",
-      .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
-                 {"dither", SignalKind::kAction, "the linear dither it adapts", "dither"}},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kCommand,
-      .sensing_outputs = {{"scale", Quantity::kDimensionless},
-                          {"centre_velocity", Quantity::kVelocity},
-                          {"mean_force", Quantity::kForce}},
-      .events = {},
-      .params = param_infos(param_specs()),
-  };
-  return info;
 }
 
 HoleCentering::HoleCentering(const Params& p, const Dither& dither, const Signals& bus)
-    : p_(p), dither_(&dither), period_samples_(0) {
-  validate("hole_centering", param_specs(), p_);
+    : PrimitiveBase(p), dither_(&dither), period_samples_(0) {
   if (dither.params().linear_amplitude.norm() == 0.0) {
-    throw ParamError("hole_centering", "dither", "needs a dither with a linear amplitude");
+    reject("dither", "needs a dither with a linear amplitude");
   }
   const double n = bus.dt > 0.0 ? std::round(dither.period() / bus.dt) : 0.0;
   if (!(n >= 8)) {
-    throw ParamError("hole_centering", "dither",
-                     fmt::format("reads a dither whose period {:g} s is only {:g} samples at dt = "
+    reject("dither", fmt::format("reads a dither whose period {:g} s is only {:g} samples at dt = "
                                  "{:g} s; it needs at least 8",
                                  dither.period(), n, bus.dt));
   }
@@ -89,9 +73,9 @@ void HoleCentering::step(const Signals& s) noexcept {
   displacement_ += axis.dot(dither_->output().twist.linear()) * s.dt;
   out_.twist = (scale_ - 1.0) * dither_->output().twist;
   out_.twist.linear() += centre_velocity_ * axis;
-  out_.sensing[0] = scale_;
-  out_.sensing[1] = centre_velocity_;
-  out_.sensing[2] = mean_force_;
+  out_.sensing[kScale] = scale_;
+  out_.sensing[kCentreVelocity] = centre_velocity_;
+  out_.sensing[kMeanForce] = mean_force_;
 }
 
 }  // namespace smp

@@ -5,32 +5,19 @@
 
 namespace smp {
 
-const std::array<ParamSpec<LowPass::Params>, 1>& LowPass::param_specs() {
+TypeDescription<LowPassParams> LowPass::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 1> specs{
-      real("cutoff", &P::cutoff, Quantity::kFrequency, Range::open_closed(0, 10000),
-           "-3 dB cutoff frequency", true),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& LowPass::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "low_pass",
       .summary = "first-order low-pass of the wrench",
       .inputs = {{"wrench", SignalKind::kSensor, "wrench to filter, tool frame"}},
       .output = OutputKind::kSensing,
-      .sink = ActionSink::kNone,
-      .sensing_outputs = {},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {real("cutoff", &P::cutoff, Quantity::kFrequency, Range::open_closed(0, 10000),
+           "-3 dB cutoff frequency", true)},
   };
-  return info;
 }
 
-LowPass::LowPass(const Params& p, const Wrench& in) : p_(p), in_(&in) {
-  validate("low_pass", param_specs(), p_);
-}
+LowPass::LowPass(const Params& p, const Wrench& in) : PrimitiveBase(p), in_(&in) {}
 
 void LowPass::reset(const Signals&) noexcept {
   out_ = Output{};

@@ -4,39 +4,27 @@
 
 namespace smp {
 
-const std::array<ParamSpec<OrientationHold::Params>, 4>& OrientationHold::param_specs() {
+TypeDescription<OrientationHoldParams> OrientationHold::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 4> specs{
-      vector3("axes", &P::axes, Quantity::kDimensionless, Range::closed(0, 1.8),
+  return {
+      .type = "orientation_hold",
+      .summary = "rotational spring toward the orientation at activation (beside an accommodation)",
+      .inputs = {{"pose", SignalKind::kSensor, "tool orientation, task frame"}},
+      .sink = ActionSink::kReference,
+      .params = {vector3("axes", &P::axes, Quantity::kDimensionless, Range::closed(0, 1.8),
               "rotations held (1) or free (0), per axis"),
       real("time_constant", &P::time_constant, Quantity::kTime, Range::open_closed(0, 100),
            "time to return to within free_angle (1/e)"),
       real("free_angle", &P::free_angle, Quantity::kAngle, Range::closed(0, 1.6),
            "slack about the held orientation"),
-      choice<&P::frame>("frame", "frame of the axes"),
+      choice<&P::frame>("frame", "frame of the axes")},
   };
-  return specs;
 }
 
-const PrimitiveInfo& OrientationHold::describe() {
-  static const PrimitiveInfo info{
-      .type = "orientation_hold",
-      .summary = "rotational spring toward the orientation at activation (beside an accommodation)",
-      .inputs = {{"pose", SignalKind::kSensor, "tool orientation, task frame"}},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kReference,
-      .sensing_outputs = {{"angle", Quantity::kAngle}},
-      .events = {},
-      .params = param_infos(param_specs()),
-  };
-  return info;
-}
-
-OrientationHold::OrientationHold(const Params& p) : p_(p) {
-  validate("orientation_hold", param_specs(), p_);
+OrientationHold::OrientationHold(const Params& p) : PrimitiveBase(p) {
   for (int i = 0; i < 3; ++i) {
     if (p_.axes[i] != 0.0 && p_.axes[i] != 1.0)
-      throw ParamError("orientation_hold", "axes", "each component must be 0 (free) or 1 (held)");
+      reject("axes", "each component must be 0 (free) or 1 (held)");
   }
 }
 
@@ -57,7 +45,7 @@ void OrientationHold::step(const Signals& s) noexcept {
   const Vec3 omega_task =
       excess > 0.0 ? Vec3(-held * (excess / (angle * p_.time_constant))) : Vec3::Zero();  // rad/s
   out_.twist = Twist(Vec3::Zero(), s.task_T_tool.rotation().transpose() * omega_task);
-  out_.sensing[0] = angle;
+  out_.sensing[kAngle] = angle;
 }
 
 }  // namespace smp

@@ -7,10 +7,13 @@
 
 namespace smp {
 
-const std::array<ParamSpec<SpiralSearch::Params>, 6>& SpiralSearch::param_specs() {
+TypeDescription<SpiralSearchParams> SpiralSearch::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 6> specs{
-      real("pitch", &P::pitch, Quantity::kLength, Range::open_closed(0, 0.05),
+  return {
+      .type = "spiral_search",
+      .summary = "Archimedean spiral at constant path speed in a plane, about the start point",
+      .events = {Event::kLimit},
+      .params = {real("pitch", &P::pitch, Quantity::kLength, Range::open_closed(0, 0.05),
            "radial growth per turn", true),
       real("speed", &P::speed, Quantity::kVelocity, Range::open_closed(0, 0.5), "path speed"),
       real("max_radius", &P::max_radius, Quantity::kLength, Range::open_closed(0, 0.5),
@@ -19,33 +22,16 @@ const std::array<ParamSpec<SpiralSearch::Params>, 6>& SpiralSearch::param_specs(
               "in-plane direction the spiral starts along"),
       vector3("axis_v", &P::axis_v, Quantity::kDimensionless, Range::positive(),
               "in-plane direction the spiral turns towards, orthogonal to axis_u"),
-      choice<&P::frame>("frame", "frame the axes are given in"),
+      choice<&P::frame>("frame", "frame the axes are given in")},
   };
-  return specs;
 }
 
-const PrimitiveInfo& SpiralSearch::describe() {
-  static const PrimitiveInfo info{
-      .type = "spiral_search",
-      .summary = "Archimedean spiral at constant path speed in a plane, about the start point",
-      .inputs = {},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kCommand,
-      .sensing_outputs = {{"radius", Quantity::kLength}, {"turns", Quantity::kDimensionless}},
-      .events = {Event::kLimit},
-      .params = param_infos(param_specs()),
-  };
-  return info;
-}
-
-SpiralSearch::SpiralSearch(const Params& p) : p_(p) {
-  validate("spiral_search", param_specs(), p_);
+SpiralSearch::SpiralSearch(const Params& p) : PrimitiveBase(p) {
   u_ = p_.axis_u.normalized();
   v_ = p_.axis_v.normalized();
   const double uv = u_.dot(v_);
   if (std::abs(uv) > 1e-6) {
-    throw ParamError("spiral_search", "axis_v",
-                     fmt::format("= {} is not orthogonal to axis_u = {} (|u.v| = {:g} once "
+    reject("axis_v", fmt::format("= {} is not orthogonal to axis_u = {} (|u.v| = {:g} once "
                                  "normalised, at most 1e-06)",
                                  format_value(p_.axis_v, Quantity::kDimensionless),
                                  format_value(p_.axis_u, Quantity::kDimensionless), std::abs(uv)));
@@ -88,8 +74,8 @@ void SpiralSearch::step(const Signals& s) noexcept {
   out_.twist =
       Twist(v, Vec3::Zero()).rotated(rotation_between(Frame::kTool, p_.frame, s.task_T_tool));
   theta_ = next;
-  out_.sensing[0] = done_ ? p_.max_radius : b_ * theta_;  // exact at the limit, not b (r / b)
-  out_.sensing[1] = theta_ / (2.0 * std::numbers::pi);
+  out_.sensing[kRadius] = done_ ? p_.max_radius : b_ * theta_;  // exact at the limit, not b (r / b)
+  out_.sensing[kTurns] = theta_ / (2.0 * std::numbers::pi);
 }
 
 }  // namespace smp

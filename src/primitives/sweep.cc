@@ -5,44 +5,33 @@
 
 namespace smp {
 
-const std::array<ParamSpec<Sweep::Params>, 13>& Sweep::param_specs() {
+TypeDescription<SweepParams> Sweep::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 13> specs = [] {
-    const auto shared = contact_param_specs<P>();
-    constexpr double kTwoPi = 2 * std::numbers::pi;
-    return std::array<ParamSpec<P>, 13>{
-        vector3("direction", &P::direction, Quantity::kDimensionless, Range::positive(),
-                "approach and maintenance direction (any length but zero)", true),
-        real("approach_speed", &P::approach_speed, Quantity::kVelocity, Range::closed(0, 0.5),
-             "speed along the direction while sweeping"),
-        vector3("linear_amplitude", &P::linear_amplitude, Quantity::kVelocity, Range::closed(0, 1),
-                "peak linear velocity of the sinusoid"),
-        vector3("angular_amplitude", &P::angular_amplitude, Quantity::kAngularVelocity,
-                Range::closed(0, 6.3), "peak angular velocity of the sinusoid"),
-        real("frequency", &P::frequency, Quantity::kFrequency, Range::open_closed(0, 100),
-             "sinusoid frequency"),
-        real("phase", &P::phase, Quantity::kAngle, Range::closed(-kTwoPi, kTwoPi),
-             "sinusoid phase at activation"),
-        choice<&P::frame>("frame", "frame of the direction and amplitudes"),
-        shared[0], shared[1], shared[2], shared[3], shared[4], shared[5]};
-  }();
-  return specs;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  return contact_description<P>(
+      "sweep", "sinusoidal linear + angular sweep that seeks an edge, then keeps contact",
+      {vector3("direction", &P::direction, Quantity::kDimensionless, Range::positive(),
+               "approach and maintenance direction (any length but zero)", true),
+       real("approach_speed", &P::approach_speed, Quantity::kVelocity, Range::closed(0, 0.5),
+            "speed along the direction while sweeping"),
+       vector3("linear_amplitude", &P::linear_amplitude, Quantity::kVelocity, Range::closed(0, 1),
+               "peak linear velocity of the sinusoid"),
+       vector3("angular_amplitude", &P::angular_amplitude, Quantity::kAngularVelocity,
+               Range::closed(0, 6.3), "peak angular velocity of the sinusoid"),
+       real("frequency", &P::frequency, Quantity::kFrequency, Range::open_closed(0, 100),
+            "sinusoid frequency"),
+       real("phase", &P::phase, Quantity::kAngle, Range::closed(-kTwoPi, kTwoPi),
+            "sinusoid phase at activation"),
+       choice<&P::frame>("frame", "frame of the direction and amplitudes")});
 }
 
-const PrimitiveInfo& Sweep::describe() {
-  static const PrimitiveInfo info =
-      contact_primitive_info("sweep", "sinusoidal linear + angular sweep that seeks an edge, then keeps contact", param_infos(param_specs()));
-  return info;
-}
-
-Sweep::Sweep(const Params& p) : p_(p), monitor_(p) {
-  validate("sweep", param_specs(), p_);
-  check_contact_params("sweep", p_);
+Sweep::Sweep(const Params& p) : PrimitiveBase(p), monitor_(p) {
+  check_contact_params(type_name(), p_);
   p_.direction.normalize();
   amplitude_ << p_.linear_amplitude, p_.angular_amplitude;
   if (amplitude_.norm() == 0.0) {
-    throw ParamError("sweep", "linear_amplitude",
-                     "and angular_amplitude are both zero: use a guarded_move for a straight approach");
+    reject("linear_amplitude",
+           "and angular_amplitude are both zero: use a guarded_move for a straight approach");
   }
 }
 
@@ -75,9 +64,7 @@ void Sweep::step(const Signals& s) noexcept {
       out_.twist = Twist::Zero();
       break;
   }
-  out_.sensing[0] = static_cast<double>(monitor_.phase());
-  out_.sensing[1] = opposing;
-  out_.sensing[2] = monitor_.travel();
+  monitor_.sense(opposing, out_.sensing);
 }
 
 }  // namespace smp

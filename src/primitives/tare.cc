@@ -2,37 +2,24 @@
 
 namespace smp {
 
-const std::array<ParamSpec<Tare::Params>, 3>& Tare::param_specs() {
+TypeDescription<TareParams> Tare::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 3> specs{
-      real("window", &P::window, Quantity::kTime, Range::open_closed(0, 60),
-           "still time averaged into the bias"),
-      real("still_linear", &P::still_linear, Quantity::kVelocity, Range::open_closed(0, 1),
-           "the tool is still while its linear speed is below this"),
-      real("still_angular", &P::still_angular, Quantity::kAngularVelocity,
-           Range::open_closed(0, 6.3), "the tool is still while its angular speed is below this"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& Tare::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "tare",
       .summary = "removes the force sensor's bias, averaged while the tool is still",
       .inputs = {{"wrench", SignalKind::kSensor, "raw wrench, tool frame"},
                  {"twist", SignalKind::kSensor, "measured tool twist, tool frame"}},
       .output = OutputKind::kSensing,
-      .sink = ActionSink::kNone,
-      .sensing_outputs = {{"tared", Quantity::kDimensionless}},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {real("window", &P::window, Quantity::kTime, Range::open_closed(0, 60),
+           "still time averaged into the bias"),
+      real("still_linear", &P::still_linear, Quantity::kVelocity, Range::open_closed(0, 1),
+           "the tool is still while its linear speed is below this"),
+      real("still_angular", &P::still_angular, Quantity::kAngularVelocity,
+           Range::open_closed(0, 6.3), "the tool is still while its angular speed is below this")},
   };
-  return info;
 }
 
-Tare::Tare(const Params& p, const Wrench& raw) : p_(p), raw_(&raw) {
-  validate("tare", param_specs(), p_);
-}
+Tare::Tare(const Params& p, const Wrench& raw) : PrimitiveBase(p), raw_(&raw) {}
 
 void Tare::reset(const Signals&) noexcept {
   out_ = Output{};
@@ -61,7 +48,7 @@ void Tare::step(const Signals& s) noexcept {
     }
   }
   out_.wrench = tared_ ? raw - bias_ : raw;
-  out_.sensing[0] = tared_ ? 1.0 : 0.0;
+  out_.sensing[kTared] = tared_ ? 1.0 : 0.0;
 }
 
 }  // namespace smp

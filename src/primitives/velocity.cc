@@ -2,32 +2,18 @@
 
 namespace smp {
 
-const std::array<ParamSpec<Velocity::Params>, 3>& Velocity::param_specs() {
+TypeDescription<VelocityParams> Velocity::description() {
   using P = Params;
-  static const std::array<ParamSpec<P>, 3> specs{
-      vector3("linear", &P::linear, Quantity::kVelocity, Range::closed(0, 2), "linear velocity"),
-      vector3("angular", &P::angular, Quantity::kAngularVelocity, Range::closed(0, 6.3),
-              "angular velocity"),
-      choice<&P::frame>("frame", "frame the velocity is given in"),
-  };
-  return specs;
-}
-
-const PrimitiveInfo& Velocity::describe() {
-  static const PrimitiveInfo info{
+  return {
       .type = "velocity",
       .summary = "constant twist",
-      .inputs = {},
-      .output = OutputKind::kAction,
-      .sink = ActionSink::kCommand,
-      .sensing_outputs = {},
-      .events = {},
-      .params = param_infos(param_specs()),
+      .params = {vector3("linear", &P::linear, Quantity::kVelocity, Range::closed(0, 2),
+                         "linear velocity"),
+                 vector3("angular", &P::angular, Quantity::kAngularVelocity, Range::closed(0, 6.3),
+                         "angular velocity"),
+                 choice<&P::frame>("frame", "frame the velocity is given in")},
   };
-  return info;
 }
-
-Velocity::Velocity(const Params& p) : p_(p) { validate("velocity", param_specs(), p_); }
 
 void Velocity::reset(const Signals&) noexcept { out_ = Output{}; }
 

@@ -1,21 +1,13 @@
 #include "smp/skill/factory.h"
 
-#include <functional>
-#include <string>
+#include <fmt/format.h>
 
-#include "smp/primitives/accommodation.h"
-#include "smp/primitives/correlation.h"
-#include "smp/primitives/dither.h"
-#include "smp/primitives/gravity_compensation.h"
-#include "smp/primitives/guarded_move.h"
-#include "smp/primitives/hole_centering.h"
-#include "smp/primitives/orientation_hold.h"
-#include "smp/primitives/low_pass.h"
-#include "smp/primitives/spiral_search.h"
-#include "smp/primitives/sweep.h"
-#include "smp/primitives/tare.h"
-#include "smp/primitives/threshold.h"
-#include "smp/primitives/velocity.h"
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "smp/primitives/registry.h"
 
 namespace smp {
 namespace {
@@ -24,72 +16,83 @@ namespace {
 template <class T>
 typename T::Params fill(const InstanceDef& def) {
   typename T::Params p;
-  const auto& specs = T::param_specs();
-  for (const auto& [index, value] : def.values) assign(def.info->type, specs.at(index), value, p);
+  const auto specs = T::param_specs();
+  for (const auto& [index, value] : def.values) {
+    if (index >= specs.size()) throw std::out_of_range("parameter index past the type's table");
+    assign(def.info->type, specs[index], value, p);
+  }
   return p;
 }
 
-const Dither& bound_dither(const InstanceDef& def, std::span<Primitive* const> bound) {
-  const auto* d = bound.empty() ? nullptr : dynamic_cast<const Dither*>(bound[0]);
-  if (d == nullptr) throw ParamError(std::string(def.info->type), "command", "needs a dither instance");
-  return *d;
-}
-
-struct Entry {
-  std::string_view type;
-  std::function<std::unique_ptr<Primitive>(const InstanceDef&, std::span<Primitive* const>,
-                                           const Signals&, const Wrench&)>
-      build;
+// The registered type U whose instance T binds, by T's constructor T(Params, const U&, const
+// Signals&); void when T has no such constructor.
+template <class T, class List>
+struct BoundType {
+  using type = void;
+};
+template <class T, class U, class... Rest>
+struct BoundType<T, TypeList<U, Rest...>> {
+  using type = std::conditional_t<
+      std::is_constructible_v<T, const typename T::Params&, const U&, const Signals&>, U,
+      typename BoundType<T, TypeList<Rest...>>::type>;
 };
 
-template <class T>
-Entry plain(std::string_view type) {
-  return {type, [](const InstanceDef& d, auto, const Signals&, const Wrench&) {
-            return std::make_unique<T>(fill<T>(d));
-          }};
+// The port that reads another instance: the first with an instance_type.
+std::string bound_port(const PrimitiveInfo& info) {
+  for (const PortInfo& port : info.inputs) {
+    if (!port.instance_type.empty()) return std::string(port.name);
+  }
+  return "command";
 }
 
-template <class T>
-Entry conditioning(std::string_view type) {
-  return {type, [](const InstanceDef& d, auto, const Signals&, const Wrench& in) {
-            return std::make_unique<T>(fill<T>(d), in);
-          }};
+template <class U>
+const U& bound_instance(const InstanceDef& def, std::span<Primitive* const> bound) {
+  const auto* b = bound.empty() ? nullptr : dynamic_cast<const U*>(bound[0]);
+  if (b == nullptr) {
+    throw ParamError(std::string(def.info->type), bound_port(*def.info),
+                     fmt::format("needs a {} instance", U::describe().type));
+  }
+  return *b;
 }
 
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries{
-      plain<Velocity>("velocity"),
-      plain<Dither>("dither"),
-      plain<GuardedMove>("guarded_move"),
-      plain<Sweep>("sweep"),
-      plain<Accommodation>("accommodation"),
-      plain<OrientationHold>("orientation_hold"),
-      plain<SpiralSearch>("spiral_search"),
-      plain<ForceLimit>("force_limit"),
-      plain<TorqueLimit>("torque_limit"),
-      plain<DistanceLimit>("distance_limit"),
-      plain<Timeout>("timeout"),
-      conditioning<Tare>("tare"),
-      conditioning<GravityCompensation>("gravity_compensation"),
-      conditioning<LowPass>("low_pass"),
-      {"correlation",
-       [](const InstanceDef& d, std::span<Primitive* const> b, const Signals& bus, const Wrench&) {
-         return std::make_unique<Correlation>(fill<Correlation>(d), bound_dither(d, b), bus);
-       }},
-      {"hole_centering",
-       [](const InstanceDef& d, std::span<Primitive* const> b, const Signals& bus, const Wrench&) {
-         return std::make_unique<HoleCentering>(fill<HoleCentering>(d), bound_dither(d, b), bus);
-       }},
-  };
-  return entries;
+// How T is built follows from its constructor: from its Params alone; from its Params and the
+// wrench it conditions (a sensing-chain stage); or from its Params, the instance it binds and
+// the bus.
+template <class T>
+std::unique_ptr<Primitive> build(const InstanceDef& def, std::span<Primitive* const> bound,
+                                 const Signals& bus, const Wrench& wrench_in) {
+  using P = typename T::Params;
+  using Bound = typename BoundType<T, AllPrimitives>::type;
+  if constexpr (std::is_constructible_v<T, const P&>) {
+    return std::make_unique<T>(fill<T>(def));
+  } else if constexpr (std::is_constructible_v<T, const P&, const Wrench&>) {
+    return std::make_unique<T>(fill<T>(def), wrench_in);
+  } else {
+    static_assert(!std::is_void_v<Bound>,
+                  "a primitive is built from (Params), (Params, const Wrench&) or (Params, const "
+                  "Bound&, const Signals&) with Bound a registered type");
+    return std::make_unique<T>(fill<T>(def), bound_instance<Bound>(def, bound), bus);
+  }
+}
+
+struct Builder {
+  std::string_view type;
+  std::unique_ptr<Primitive> (*build)(const InstanceDef&, std::span<Primitive* const>,
+                                      const Signals&, const Wrench&);
+};
+
+template <class... T>
+std::array<Builder, sizeof...(T)> builders(TypeList<T...>) {
+  return {Builder{T::describe().type, &build<T>}...};
 }
 
 }  // namespace
 
 std::unique_ptr<Primitive> build_primitive(const InstanceDef& def, std::span<Primitive* const> bound,
                                            const Signals& bus, const Wrench& wrench_in) {
-  for (const Entry& e : registry()) {
-    if (e.type == def.info->type) return e.build(def, bound, bus, wrench_in);
+  static const auto all = builders(AllPrimitives{});
+  for (const Builder& b : all) {
+    if (b.type == def.info->type) return b.build(def, bound, bus, wrench_in);
   }
   throw ParamError(std::string(def.info->type), "type", "has no builder");
 }

@@ -10,21 +10,21 @@
 #include <optional>
 #include <string>
 
-#include "smp/primitives/primitive.h"
+#include "smp/primitives/primitive_base.h"
 
 namespace smp {
 
-class Accommodation final : public Primitive {
+struct AccommodationParams {
+  Mat6 matrix = Mat6::Zero();          // [(m/s)/N (m/s)/(N m); (rad/s)/N (rad/s)/(N m)]
+  Frame frame = Frame::kTool;          // frame of matrix, point offset and desired wrench
+  Vec3 point = Vec3::Zero();           // m, tool frame: the point A acts about
+  Vec3 desired_force = Vec3::Zero();   // N, f_d in `frame`
+  Vec3 desired_torque = Vec3::Zero();  // N m, tau_d in `frame` about `point`
+};
+
+class Accommodation final : public PrimitiveBase<Accommodation, AccommodationParams> {
  public:
-  struct Params {
-    Mat6 matrix = Mat6::Zero();            // [(m/s)/N (m/s)/(N m); (rad/s)/N (rad/s)/(N m)]
-    Frame frame = Frame::kTool;            // frame of matrix, point offset and desired wrench
-    Vec3 point = Vec3::Zero();             // m, tool frame: the point A acts about
-    Vec3 desired_force = Vec3::Zero();     // N, f_d in `frame`
-    Vec3 desired_torque = Vec3::Zero();    // N m, tau_d in `frame` about `point`
-  };
-  static const std::array<ParamSpec<Params>, 5>& param_specs();
-  static const PrimitiveInfo& describe();
+  static TypeDescription<Params> description();
 
   // A diagonal admittance: linear (m/s)/N per axis, angular (rad/s)/(N m) per axis.
   static Mat6 diagonal(const Vec3& linear, const Vec3& angular);
@@ -33,16 +33,13 @@ class Accommodation final : public Primitive {
 
   explicit Accommodation(const Params& p);  // @throw ParamError (bad entry, not PSD)
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;
   void step(const Signals& s) noexcept override;
 
-  const Params& params() const noexcept { return p_; }
   // The perturbation for a wrench (tool frame, tool point) at a pose: tool-frame twist.
   Twist perturbation(const Wrench& w_tool, const Pose& task_T_tool) const noexcept;
 
  private:
-  Params p_;
   Wrench desired_;  // in p_.frame about p_.point
 };
 

@@ -6,8 +6,11 @@
 //   seeking --(travelled > max_distance along the direction)--> fault   no_contact
 // The opposing force is -(F . d): the part pushing against what it moves into reads positive.
 #include <array>
+#include <string_view>
+#include <utility>
+#include <vector>
 
-#include "smp/primitives/primitive.h"
+#include "smp/primitives/primitive_base.h"
 
 namespace smp {
 
@@ -23,28 +26,46 @@ struct ContactParams {
   double max_distance = 0.05;    // m, travel along the direction without contact is a fault
 };
 
-// The shared parameters' table entries for a Params type derived from ContactParams.
+// The sensing outputs every contact-seeking type has, in slot order.
+inline constexpr auto kContactSensing = std::to_array<SensingInfo>(
+    {{"phase", Quantity::kDimensionless}, {"force", Quantity::kForce}, {"travel", Quantity::kLength}});
+
+// A contact-seeking type's own parameter table followed by the shared parameters' entries.
 template <class P>
-std::array<ParamSpec<P>, 6> contact_param_specs() {
-  return {
-      real<P>("force_threshold", &P::force_threshold, Quantity::kForce, Range::open_closed(0, 500),
-              "opposing force that counts as contact"),
-      real<P>("debounce", &P::debounce, Quantity::kTime, Range::closed(0, 1),
-              "time the force must stay over the threshold"),
-      real<P>("stick_speed", &P::stick_speed, Quantity::kVelocity, Range::closed(0, 0.5),
-              "speed along the direction that keeps contact"),
-      real<P>("lost_distance", &P::lost_distance, Quantity::kLength, Range::open_closed(0, 0.5),
-              "travel along the direction after contact that means contact lost"),
-      real<P>("max_force", &P::max_force, Quantity::kForce, Range::open_closed(0, 2000),
-              "opposing force that is a fault"),
-      real<P>("max_distance", &P::max_distance, Quantity::kLength, Range::open_closed(0, 2),
-              "travel along the direction without contact that is a fault"),
-  };
+std::vector<ParamSpec<P>> with_contact_params(std::vector<ParamSpec<P>> own) {
+  own.insert(
+      own.end(),
+      {real<P>("force_threshold", &P::force_threshold, Quantity::kForce, Range::open_closed(0, 500),
+               "opposing force that counts as contact"),
+       real<P>("debounce", &P::debounce, Quantity::kTime, Range::closed(0, 1),
+               "time the force must stay over the threshold"),
+       real<P>("stick_speed", &P::stick_speed, Quantity::kVelocity, Range::closed(0, 0.5),
+               "speed along the direction that keeps contact"),
+       real<P>("lost_distance", &P::lost_distance, Quantity::kLength, Range::open_closed(0, 0.5),
+               "travel along the direction after contact that means contact lost"),
+       real<P>("max_force", &P::max_force, Quantity::kForce, Range::open_closed(0, 2000),
+               "opposing force that is a fault"),
+       real<P>("max_distance", &P::max_distance, Quantity::kLength, Range::open_closed(0, 2),
+               "travel along the direction without contact that is a fault")});
+  return own;
 }
 
-// The description every contact-seeking type shares (ports, sensing outputs, events).
-PrimitiveInfo contact_primitive_info(std::string_view type, std::string_view summary,
-                                     std::vector<ParamInfo> params);
+// The description every contact-seeking type shares (ports, events), with its own parameters
+// ahead of the shared ones.
+template <class P>
+TypeDescription<P> contact_description(std::string_view type, std::string_view summary,
+                                       std::vector<ParamSpec<P>> own) {
+  return {
+      .type = type,
+      .summary = summary,
+      .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
+                 {"pose", SignalKind::kSensor, "tool position, task frame"}},
+      .output = OutputKind::kAction,
+      .sink = ActionSink::kCommand,
+      .events = {Event::kContact, Event::kContactLost, Event::kOverForce, Event::kNoContact},
+      .params = with_contact_params<P>(std::move(own)),
+  };
+}
 
 // @throw ParamError when max_force <= force_threshold.
 void check_contact_params(std::string_view type, const ContactParams& p);
@@ -64,6 +85,8 @@ class ContactMonitor {
   // m, travel along the direction since activation (seeking) or since contact (maintaining).
   double travel() const noexcept { return travel_; }
   const Vec3& contact_position() const noexcept { return contact_position_; }  // m, task frame
+  // This step's kContactSensing outputs; opposing: -(F . d) in N, as given to update().
+  void sense(double opposing, std::array<double, kMaxSensingOutputs>& sensing) const noexcept;
 
  private:
   ContactParams p_;

@@ -14,57 +14,58 @@
 
 namespace smp {
 
-class Correlation final : public Primitive {
+enum class CorrelationCrossing { kBelow, kAbove };  // goal when C goes below / above the threshold
+enum class CorrelationAgainst {
+  kReferenceVelocity,  // v_ref (previous cycle), the paper's choice
+  kCommandedVelocity,  // v_cmd (previous cycle)
+  kMeasuredVelocity,   // measured tool twist (this cycle)
+  kWrench,             // conditioned wrench (this cycle), the paper's section 2.3 variant
+};
+template <>
+struct ChoiceNames<CorrelationCrossing> {
+  static constexpr std::array<std::string_view, 2> names{"below", "above"};
+};
+template <>
+struct ChoiceNames<CorrelationAgainst> {
+  static constexpr std::array<std::string_view, 4> names{
+      "reference_velocity", "commanded_velocity", "measured_velocity", "wrench"};
+};
+
+struct CorrelationParams {
+  double threshold = 0.95;  // 1, value of C that recognises the goal
+  CorrelationCrossing crossing = CorrelationCrossing::kBelow;
+  CorrelationAgainst against = CorrelationAgainst::kReferenceVelocity;
+  double hold = 0.0;  // s, C must stay past the threshold this long
+};
+
+class Correlation final : public PrimitiveBase<Correlation, CorrelationParams> {
  public:
-  enum class Crossing { kBelow, kAbove };  // goal when C goes below / above the threshold
-  enum class Against {
-    kReferenceVelocity,  // v_ref (previous cycle), the paper's choice
-    kCommandedVelocity,  // v_cmd (previous cycle)
-    kMeasuredVelocity,   // measured tool twist (this cycle)
-    kWrench,             // conditioned wrench (this cycle), the paper's section 2.3 variant
-  };
-  struct Params {
-    double threshold = 0.95;                      // 1, value of C that recognises the goal
-    Crossing crossing = Crossing::kBelow;
-    Against against = Against::kReferenceVelocity;
-    double hold = 0.0;                            // s, C must stay past the threshold this long
-  };
-  static const std::array<ParamSpec<Params>, 4>& param_specs();
-  static const PrimitiveInfo& describe();
+  using Crossing = CorrelationCrossing;
+  using Against = CorrelationAgainst;
+  static constexpr auto kSensing = std::to_array<SensingInfo>({{"value", Quantity::kDimensionless}});
+  static constexpr std::size_t kValue = slot(kSensing, "value");
+  static TypeDescription<Params> description();
 
   // Binds to the dither it reads and to the cycle's bus (outliving this), sizes the window from
   // the dither's period and bus.dt. @throw ParamError on a bad parameter or a window < 8 samples.
   Correlation(const Params& p, const Dither& command, const Signals& bus);
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;
   void step(const Signals& s) noexcept override;
 
-  const Params& params() const noexcept { return p_; }
   std::size_t window() const noexcept { return window_.window(); }  // samples
   double value() const noexcept { return window_.value(); }
 
  private:
-  Params p_;
   const Dither* command_;
-  const Vec6* other_;            // the bus field correlated with the command
-  bool other_is_previous_;       // true for v_ref and v_cmd: pair with the previous command
+  const Vec6* other_;       // the bus field correlated with the command
+  bool other_is_previous_;  // true for v_ref and v_cmd: pair with the previous command
   SlidingCorrelation window_;
   double previous_command_ = 0.0;
   bool have_previous_ = false;
-  bool past_ = false;            // C is past the threshold (crossing direction)
-  double past_since_ = 0.0;      // s
-  bool raised_ = false;          // goal raised in this activation
-};
-
-template <>
-struct ChoiceNames<Correlation::Crossing> {
-  static constexpr std::array<std::string_view, 2> names{"below", "above"};
-};
-template <>
-struct ChoiceNames<Correlation::Against> {
-  static constexpr std::array<std::string_view, 4> names{
-      "reference_velocity", "commanded_velocity", "measured_velocity", "wrench"};
+  bool past_ = false;        // C is past the threshold (crossing direction)
+  double past_since_ = 0.0;  // s
+  bool raised_ = false;      // goal raised in this activation
 };
 
 }  // namespace smp

@@ -10,27 +10,25 @@
 
 namespace smp {
 
-class GuardedMove final : public Primitive {
+struct GuardedMoveParams : ContactParams {
+  Vec3 direction = -Vec3::UnitZ();  // motion direction (normalised at construction)
+  double speed = 0.005;             // m/s, approach speed
+  Frame frame = Frame::kTool;       // frame of `direction`
+};
+
+class GuardedMove final : public PrimitiveBase<GuardedMove, GuardedMoveParams> {
  public:
-  struct Params : ContactParams {
-    Vec3 direction = -Vec3::UnitZ();  // motion direction (normalised at construction)
-    double speed = 0.005;             // m/s, approach speed
-    Frame frame = Frame::kTool;       // frame of `direction`
-  };
-  static const std::array<ParamSpec<Params>, 9>& param_specs();
-  static const PrimitiveInfo& describe();
+  static constexpr auto kSensing = kContactSensing;
+  static TypeDescription<Params> description();
 
   explicit GuardedMove(const Params& p);  // @throw ParamError
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;
   void step(const Signals& s) noexcept override;
 
-  const Params& params() const noexcept { return p_; }
   ContactPhase phase() const noexcept { return monitor_.phase(); }
 
  private:
-  Params p_;
   ContactMonitor monitor_;
 };
 

@@ -13,31 +13,32 @@
 
 namespace smp {
 
-class HoleCentering final : public Primitive {
+struct HoleCenteringParams {
+  double gain = 1e-3;          // (m/s)/N, zero-point velocity per newton of mean force
+  double shrink = 0.1;         // 1, fraction the amplitude loses after a period with contact
+  double min_scale = 0.1;      // 1, smallest amplitude scale
+  double contact_force = 0.5;  // N, peak |force| in a period that counts as contact
+};
+
+class HoleCentering final : public PrimitiveBase<HoleCentering, HoleCenteringParams> {
  public:
-  struct Params {
-    double gain = 1e-3;          // (m/s)/N, zero-point velocity per newton of mean force
-    double shrink = 0.1;         // 1, fraction the amplitude loses after a period with contact
-    double min_scale = 0.1;      // 1, smallest amplitude scale
-    double contact_force = 0.5;  // N, peak |force| in a period that counts as contact
-  };
-  static const std::array<ParamSpec<Params>, 4>& param_specs();
-  static const PrimitiveInfo& describe();
+  static constexpr auto kSensing = std::to_array<SensingInfo>({{"scale", Quantity::kDimensionless}, {"centre_velocity", Quantity::kVelocity}, {"mean_force", Quantity::kForce}});
+  static constexpr std::size_t kScale = slot(kSensing, "scale");
+  static constexpr std::size_t kCentreVelocity = slot(kSensing, "centre_velocity");
+  static constexpr std::size_t kMeanForce = slot(kSensing, "mean_force");
+  static TypeDescription<Params> description();
 
   // Binds to a dither with a linear amplitude (outliving this); the period in samples comes
   // from bus.dt. @throw ParamError on a bad parameter, an angular-only dither or < 8 samples.
   HoleCentering(const Params& p, const Dither& dither, const Signals& bus);
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;
   void step(const Signals& s) noexcept override;
 
-  const Params& params() const noexcept { return p_; }
   double scale() const noexcept { return scale_; }
   double centre_velocity() const noexcept { return centre_velocity_; }  // m/s along the axis
 
  private:
-  Params p_;
   const Dither* dither_;
   int period_samples_;
   int samples_ = 0;             // in the current period

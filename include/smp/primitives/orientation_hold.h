@@ -11,30 +11,29 @@
 //   omega = -theta (|theta| - free_angle) / (|theta| time_constant)  when |theta| > free_angle,
 //           else 0
 // Output in the tool frame. Sensing output: "angle" (rad), |theta|.
-#include "smp/primitives/primitive.h"
+#include "smp/primitives/primitive_base.h"
 
 namespace smp {
 
-class OrientationHold final : public Primitive {
+struct OrientationHoldParams {
+  Vec3 axes = Vec3(1, 1, 0);    // 1, which rotations are held (1) or left free (0)
+  double time_constant = 0.5;   // s, how fast the tool returns to within free_angle
+  double free_angle = 0.0;      // rad, the slack about the held orientation
+  Frame frame = Frame::kTask;   // frame of `axes`
+};
+
+class OrientationHold final : public PrimitiveBase<OrientationHold, OrientationHoldParams> {
  public:
-  struct Params {
-    Vec3 axes = Vec3(1, 1, 0);    // 1, which rotations are held (1) or left free (0)
-    double time_constant = 0.5;   // s, how fast the tool returns to within free_angle
-    double free_angle = 0.0;      // rad, the slack about the held orientation
-    Frame frame = Frame::kTask;   // frame of `axes`
-  };
-  static const std::array<ParamSpec<Params>, 4>& param_specs();
-  static const PrimitiveInfo& describe();
+  static constexpr auto kSensing = std::to_array<SensingInfo>({{"angle", Quantity::kAngle}});
+  static constexpr std::size_t kAngle = slot(kSensing, "angle");
+  static TypeDescription<Params> description();
 
   explicit OrientationHold(const Params& p);  // @throw ParamError on an invalid parameter
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;  // holds the orientation it has now
   void step(const Signals& s) noexcept override;
-  const Params& params() const noexcept { return p_; }
 
  private:
-  Params p_;
   Quat held_ = Quat::Identity();  // task_R_tool at activation
 };
 

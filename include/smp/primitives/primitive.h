@@ -118,13 +118,4 @@ class Primitive {
   Output out_;
 };
 
-// Builds a type's PrimitiveInfo from its parameter table (setup only).
-template <class P, std::size_t N>
-std::vector<ParamInfo> param_infos(const std::array<ParamSpec<P>, N>& specs) {
-  std::vector<ParamInfo> v;
-  v.reserve(N);
-  for (const auto& s : specs) v.push_back(s.info);
-  return v;
-}
-
 }  // namespace smp

@@ -11,31 +11,29 @@
 
 namespace smp {
 
-class Sweep final : public Primitive {
+struct SweepParams : ContactParams {
+  Vec3 direction = -Vec3::UnitZ();        // approach and maintenance direction (normalised)
+  double approach_speed = 0.002;          // m/s along direction while sweeping
+  Vec3 linear_amplitude = Vec3::Zero();   // m/s, peak of the sinusoid's linear part
+  Vec3 angular_amplitude = Vec3::Zero();  // rad/s, peak of its angular part
+  double frequency = 1.0;                 // Hz
+  double phase = 0.0;                     // rad, at activation
+  Frame frame = Frame::kTool;             // frame of direction and amplitudes
+};
+
+class Sweep final : public PrimitiveBase<Sweep, SweepParams> {
  public:
-  struct Params : ContactParams {
-    Vec3 direction = -Vec3::UnitZ();         // approach and maintenance direction (normalised)
-    double approach_speed = 0.002;           // m/s along direction while sweeping
-    Vec3 linear_amplitude = Vec3::Zero();    // m/s, peak of the sinusoid's linear part
-    Vec3 angular_amplitude = Vec3::Zero();   // rad/s, peak of its angular part
-    double frequency = 1.0;                  // Hz
-    double phase = 0.0;                      // rad, at activation
-    Frame frame = Frame::kTool;              // frame of direction and amplitudes
-  };
-  static const std::array<ParamSpec<Params>, 13>& param_specs();
-  static const PrimitiveInfo& describe();
+  static constexpr auto kSensing = kContactSensing;
+  static TypeDescription<Params> description();
 
   explicit Sweep(const Params& p);  // @throw ParamError
 
-  const PrimitiveInfo& info() const noexcept override { return describe(); }
   void reset(const Signals& s) noexcept override;
   void step(const Signals& s) noexcept override;
 
-  const Params& params() const noexcept { return p_; }
   ContactPhase phase() const noexcept { return monitor_.phase(); }
 
  private:
-  Params p_;
   Vec6 amplitude_;  // [linear; angular] in p_.frame
   ContactMonitor monitor_;
   double t0_ = 0.0;  // s, activation time

@@ -11,14 +11,16 @@ constexpr std::size_t kMinWindow = 8;  // samples per period below which eq. (2)
 
 std::size_t window_samples(std::string_view type, const Dither& d, const Signals& bus) {
   if (!(bus.dt > 0.0) || !std::isfinite(bus.dt)) {
-    throw ParamError(std::string(type), "command", fmt::format("needs a positive control period, got dt = {:g} s", bus.dt));
+    throw ParamError(std::string(type), "command",
+                     fmt::format("needs a positive control period, got dt = {:g} s", bus.dt));
   }
   const double n = std::round(d.period() / bus.dt);
   if (n < static_cast<double>(kMinWindow)) {
-    throw ParamError(std::string(type), "command",
-                     fmt::format("reads a dither whose period {:g} s is only {:g} samples at dt = "
-                                 "{:g} s; the window needs at least {} (lower the dither frequency)",
-                                 d.period(), n, bus.dt, kMinWindow));
+    throw ParamError(
+        std::string(type), "command",
+        fmt::format("reads a dither whose period {:g} s is only {:g} samples at dt = "
+                    "{:g} s; the window needs at least {} (lower the dither frequency)",
+                    d.period(), n, bus.dt, kMinWindow));
   }
   return static_cast<std::size_t>(n);
 }

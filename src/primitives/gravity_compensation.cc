@@ -11,12 +11,12 @@ TypeDescription<GravityCompensationParams> GravityCompensation::description() {
                  {"pose", SignalKind::kSensor, "tool pose in the task frame"}},
       .output = OutputKind::kSensing,
       .params = {real("mass", &P::mass, Quantity::kMass, Range::closed(0, 50),
-           "mass of the tool (gripper + part) beyond the sensor", true),
-      vector3("center_of_mass", &P::center_of_mass, Quantity::kLength, Range::closed(0, 1),
-              "centre of mass, tool frame, from the tool point"),
-      // No acceleration quantity exists: the range bounds |g| in m/s^2.
-      vector3("gravity", &P::gravity, Quantity::kAcceleration, Range::closed(0, 20),
-              "gravitational acceleration in the task frame, m/s^2")},
+                      "mass of the tool (gripper + part) beyond the sensor", true),
+                 vector3("center_of_mass", &P::center_of_mass, Quantity::kLength,
+                         Range::closed(0, 1), "centre of mass, tool frame, from the tool point"),
+                 // No acceleration quantity exists: the range bounds |g| in m/s^2.
+                 vector3("gravity", &P::gravity, Quantity::kAcceleration, Range::closed(0, 20),
+                         "gravitational acceleration in the task frame, m/s^2")},
   };
 }
 

@@ -14,13 +14,13 @@ TypeDescription<HoleCenteringParams> HoleCentering::description() {
       .inputs = {{"wrench", SignalKind::kSensor, "conditioned wrench, tool frame"},
                  {"dither", SignalKind::kAction, "the linear dither it adapts", "dither"}},
       .params = {real("gain", &P::gain, Quantity::kLinearAdmittance, Range::closed(0, 0.1),
-           "zero-point velocity per newton of mean force"),
-      real("shrink", &P::shrink, Quantity::kDimensionless, Range::closed(0, 0.9),
-           "fraction of amplitude lost after a period with contact"),
-      real("min_scale", &P::min_scale, Quantity::kDimensionless, Range::closed(0, 1),
-           "smallest amplitude scale"),
-      real("contact_force", &P::contact_force, Quantity::kForce, Range::open_closed(0, 100),
-           "peak force in a period that counts as contact")},
+                      "zero-point velocity per newton of mean force"),
+                 real("shrink", &P::shrink, Quantity::kDimensionless, Range::closed(0, 0.9),
+                      "fraction of amplitude lost after a period with contact"),
+                 real("min_scale", &P::min_scale, Quantity::kDimensionless, Range::closed(0, 1),
+                      "smallest amplitude scale"),
+                 real("contact_force", &P::contact_force, Quantity::kForce,
+                      Range::open_closed(0, 100), "peak force in a period that counts as contact")},
   };
 }
 

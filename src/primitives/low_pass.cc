@@ -13,7 +13,7 @@ TypeDescription<LowPassParams> LowPass::description() {
       .inputs = {{"wrench", SignalKind::kSensor, "wrench to filter, tool frame"}},
       .output = OutputKind::kSensing,
       .params = {real("cutoff", &P::cutoff, Quantity::kFrequency, Range::open_closed(0, 10000),
-           "-3 dB cutoff frequency", true)},
+                      "-3 dB cutoff frequency", true)},
   };
 }
 

@@ -12,12 +12,12 @@ TypeDescription<OrientationHoldParams> OrientationHold::description() {
       .inputs = {{"pose", SignalKind::kSensor, "tool orientation, task frame"}},
       .sink = ActionSink::kReference,
       .params = {vector3("axes", &P::axes, Quantity::kDimensionless, Range::closed(0, 1.8),
-              "rotations held (1) or free (0), per axis"),
-      real("time_constant", &P::time_constant, Quantity::kTime, Range::open_closed(0, 100),
-           "time to return to within free_angle (1/e)"),
-      real("free_angle", &P::free_angle, Quantity::kAngle, Range::closed(0, 1.6),
-           "slack about the held orientation"),
-      choice<&P::frame>("frame", "frame of the axes")},
+                         "rotations held (1) or free (0), per axis"),
+                 real("time_constant", &P::time_constant, Quantity::kTime,
+                      Range::open_closed(0, 100), "time to return to within free_angle (1/e)"),
+                 real("free_angle", &P::free_angle, Quantity::kAngle, Range::closed(0, 1.6),
+                      "slack about the held orientation"),
+                 choice<&P::frame>("frame", "frame of the axes")},
   };
 }
 

@@ -11,11 +11,13 @@ TypeDescription<TareParams> Tare::description() {
                  {"twist", SignalKind::kSensor, "measured tool twist, tool frame"}},
       .output = OutputKind::kSensing,
       .params = {real("window", &P::window, Quantity::kTime, Range::open_closed(0, 60),
-           "still time averaged into the bias"),
-      real("still_linear", &P::still_linear, Quantity::kVelocity, Range::open_closed(0, 1),
-           "the tool is still while its linear speed is below this"),
-      real("still_angular", &P::still_angular, Quantity::kAngularVelocity,
-           Range::open_closed(0, 6.3), "the tool is still while its angular speed is below this")},
+                      "still time averaged into the bias"),
+                 real("still_linear", &P::still_linear, Quantity::kVelocity,
+                      Range::open_closed(0, 1),
+                      "the tool is still while its linear speed is below this"),
+                 real("still_angular", &P::still_angular, Quantity::kAngularVelocity,
+                      Range::open_closed(0, 6.3),
+                      "the tool is still while its angular speed is below this")},
   };
 }
 

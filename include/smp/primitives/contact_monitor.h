@@ -27,8 +27,10 @@ struct ContactParams {
 };
 
 // The sensing outputs every contact-seeking type has, in slot order.
-inline constexpr auto kContactSensing = std::to_array<SensingInfo>(
-    {{"phase", Quantity::kDimensionless}, {"force", Quantity::kForce}, {"travel", Quantity::kLength}});
+inline constexpr auto kContactSensing =
+    std::to_array<SensingInfo>({{"phase", Quantity::kDimensionless},
+                                {"force", Quantity::kForce},
+                                {"travel", Quantity::kLength}});
 
 // A contact-seeking type's own parameter table followed by the shared parameters' entries.
 template <class P>

@@ -27,8 +27,8 @@ struct ChoiceNames<CorrelationCrossing> {
 };
 template <>
 struct ChoiceNames<CorrelationAgainst> {
-  static constexpr std::array<std::string_view, 4> names{
-      "reference_velocity", "commanded_velocity", "measured_velocity", "wrench"};
+  static constexpr std::array<std::string_view, 4> names{"reference_velocity", "commanded_velocity",
+                                                         "measured_velocity", "wrench"};
 };
 
 struct CorrelationParams {
@@ -42,7 +42,8 @@ class Correlation final : public PrimitiveBase<Correlation, CorrelationParams> {
  public:
   using Crossing = CorrelationCrossing;
   using Against = CorrelationAgainst;
-  static constexpr auto kSensing = std::to_array<SensingInfo>({{"value", Quantity::kDimensionless}});
+  static constexpr auto kSensing =
+      std::to_array<SensingInfo>({{"value", Quantity::kDimensionless}});
   static constexpr std::size_t kValue = slot(kSensing, "value");
   static TypeDescription<Params> description();
 

@@ -12,7 +12,8 @@ struct GravityCompensationParams {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2, task frame
 };
 
-class GravityCompensation final : public PrimitiveBase<GravityCompensation, GravityCompensationParams> {
+class GravityCompensation final
+    : public PrimitiveBase<GravityCompensation, GravityCompensationParams> {
  public:
   static TypeDescription<Params> description();
 

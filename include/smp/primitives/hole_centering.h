@@ -22,7 +22,10 @@ struct HoleCenteringParams {
 
 class HoleCentering final : public PrimitiveBase<HoleCentering, HoleCenteringParams> {
  public:
-  static constexpr auto kSensing = std::to_array<SensingInfo>({{"scale", Quantity::kDimensionless}, {"centre_velocity", Quantity::kVelocity}, {"mean_force", Quantity::kForce}});
+  static constexpr auto kSensing =
+      std::to_array<SensingInfo>({{"scale", Quantity::kDimensionless},
+                                  {"centre_velocity", Quantity::kVelocity},
+                                  {"mean_force", Quantity::kForce}});
   static constexpr std::size_t kScale = slot(kSensing, "scale");
   static constexpr std::size_t kCentreVelocity = slot(kSensing, "centre_velocity");
   static constexpr std::size_t kMeanForce = slot(kSensing, "mean_force");

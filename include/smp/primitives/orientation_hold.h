@@ -16,10 +16,10 @@
 namespace smp {
 
 struct OrientationHoldParams {
-  Vec3 axes = Vec3(1, 1, 0);    // 1, which rotations are held (1) or left free (0)
-  double time_constant = 0.5;   // s, how fast the tool returns to within free_angle
-  double free_angle = 0.0;      // rad, the slack about the held orientation
-  Frame frame = Frame::kTask;   // frame of `axes`
+  Vec3 axes = Vec3(1, 1, 0);   // 1, which rotations are held (1) or left free (0)
+  double time_constant = 0.5;  // s, how fast the tool returns to within free_angle
+  double free_angle = 0.0;     // rad, the slack about the held orientation
+  Frame frame = Frame::kTask;  // frame of `axes`
 };
 
 class OrientationHold final : public PrimitiveBase<OrientationHold, OrientationHoldParams> {

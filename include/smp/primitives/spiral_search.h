@@ -27,7 +27,8 @@ struct SpiralSearchParams {
 
 class SpiralSearch final : public PrimitiveBase<SpiralSearch, SpiralSearchParams> {
  public:
-  static constexpr auto kSensing = std::to_array<SensingInfo>({{"radius", Quantity::kLength}, {"turns", Quantity::kDimensionless}});
+  static constexpr auto kSensing = std::to_array<SensingInfo>(
+      {{"radius", Quantity::kLength}, {"turns", Quantity::kDimensionless}});
   static constexpr std::size_t kRadius = slot(kSensing, "radius");
   static constexpr std::size_t kTurns = slot(kSensing, "turns");
   static TypeDescription<Params> description();

@@ -17,7 +17,8 @@ struct TareParams {
 
 class Tare final : public PrimitiveBase<Tare, TareParams> {
  public:
-  static constexpr auto kSensing = std::to_array<SensingInfo>({{"tared", Quantity::kDimensionless}});
+  static constexpr auto kSensing =
+      std::to_array<SensingInfo>({{"tared", Quantity::kDimensionless}});
   static constexpr std::size_t kTared = slot(kSensing, "tared");
   static TypeDescription<Params> description();
 

@@ -40,14 +40,16 @@ TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {
   expect_truth_of(cell);
   std::size_t allocations = 0;
   bool was_seated = false;
+  // Made before the scope: the std::function holding it allocates.
+  const std::function<Twist(const RobotState&, bool&)> control = [&](const RobotState& s, bool&) {
+    columns.update(cell);
+    was_seated = was_seated || cell.truth().seated;
+    const bool going = cell.servo().pose().position.z() > stop_z;
+    return going ? test::task_velocity(s, Vec3(0, 0, -0.005)) : Twist::Zero();
+  };
   {
     smp::test::AllocationScope scope;
-    test::run(cell, 3.0, [&](const RobotState& s, bool&) {
-      columns.update(cell);
-      was_seated = was_seated || cell.truth().seated;
-      const bool going = cell.servo().pose().position.z() > stop_z;
-      return going ? test::task_velocity(s, Vec3(0, 0, -0.005)) : Twist::Zero();
-    });
+    test::run(cell, 3.0, control);
     allocations = scope.allocations();
   }
   EXPECT_EQ(allocations, 0u);

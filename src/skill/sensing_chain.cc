@@ -1,5 +1,6 @@
 #include "smp/skill/sensing_chain.h"
 
+#include "smp/primitives/tare.h"
 #include "smp/skill/factory.h"
 
 namespace smp {
@@ -36,6 +37,6 @@ const Wrench& SensingChain::step(const Wrench& raw, const Signals& bus) noexcept
   return *out_;
 }
 
-bool SensingChain::ready() const noexcept { return tare_ == nullptr || tare_->output().sensing[0] == 1.0; }
+bool SensingChain::ready() const noexcept { return tare_ == nullptr || tare_->output().sensing[Tare::kTared] == 1.0; }
 
 }  // namespace smp

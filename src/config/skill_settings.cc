@@ -18,8 +18,10 @@ const std::array<ParamSpec<SkillDefinition>, 3>& skill_settings_fields() {
 }
 
 void read_skill_settings(ValueReader& r, const YAML::Node& n, SkillDefinition& def) {
-  read_fields(r, n, skill_settings_fields(), def,
-              {.prefix = "settings", .naming = FieldNaming::kQuoted});
+  FieldReadOptions o;
+  o.prefix = "settings";
+  o.naming = FieldNaming::kQuoted;
+  read_fields(r, n, skill_settings_fields(), def, o);
 }
 
 }  // namespace smp::config

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,9 @@ constexpr Range kPositive = Range::positive();
 constexpr Range kNonNegative = Range::non_negative();
 constexpr Range kAny = Range::any();
 constexpr Range kUnit = {0.0, 1.0, true, true};  // (0, 1)
+constexpr Range at_least(double lo) {
+  return Range::closed(lo, std::numeric_limits<double>::infinity());
+}
 
 const std::array<ParamSpec<ConnectorConfig>, 10>& connector_fields() {
   using P = ConnectorConfig;
@@ -120,7 +124,7 @@ constexpr std::array<ArrayElement, 5> kSolimp{{
     {"dmax", Q::kDimensionless, kUnit},
     {"width", Q::kLength, kPositive},
     {"midpoint", Q::kDimensionless, kUnit},
-    {"power", Q::kDimensionless, {1.0, std::numeric_limits<double>::infinity(), false, false}},
+    {"power", Q::kDimensionless, at_least(1)},
 }};
 
 const std::array<ParamSpec<ServoConfig>, 9>& servo_fields() {
@@ -160,13 +164,12 @@ const std::array<ParamSpec<PhysicsConfig>, 10>& physics_fields() {
            "solref time constant of every contact (0: twice the step)"),
       real("contact_dampratio", &P::contact_dampratio, Q::kDimensionless, kPositive,
            "solref damping ratio of every contact"),
-      integer("solver_iterations", &P::solver_iterations, Range{1.0, Range{}.max},
-              "Newton iterations at most"),
+      integer("solver_iterations", &P::solver_iterations, at_least(1), "Newton iterations at most"),
       real("solver_tolerance", &P::solver_tolerance, Q::kDimensionless, kPositive,
            "relative cost improvement that stops the solver"),
-      integer("max_constraints", &P::max_constraints, Range{100.0, Range{}.max},
+      integer("max_constraints", &P::max_constraints, at_least(100),
               "MuJoCo's njmax: constraint rows allocated once"),
-      integer("max_contacts", &P::max_contacts, Range{20.0, Range{}.max},
+      integer("max_contacts", &P::max_contacts, at_least(20),
               "MuJoCo's nconmax: contacts allocated once"),
   };
   return t;

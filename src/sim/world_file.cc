@@ -95,12 +95,16 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
 
   WorldHeader header;
   const auto& sections = world_sections();
-  config::FieldReadOptions top{.what = "world file", .sources = &sources};
+  config::FieldReadOptions top;
+  top.what = "world file";
+  top.sources = &sources;
   for (const auto& s : sections) top.other_keys.emplace_back(s.name);
   top.other = [&](const MapEntry& e) {
     const auto s = std::find_if(sections.begin(), sections.end(),
                                 [&](const auto& x) { return x.name == e.key; });
-    config::FieldReadOptions o{.prefix = e.key, .sources = &sources};
+    config::FieldReadOptions o;
+    o.prefix = e.key;
+    o.sources = &sources;
     if (e.key == "sensor") {  // a preset first, that the section's other keys adjust
       o.other_keys = {"model"};
       if (e.value.IsMap() && e.value["model"]) {

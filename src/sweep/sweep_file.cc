@@ -193,7 +193,7 @@ const std::array<ParamSpec<SweepDefinition>, 7>& top_fields() {
       text("description", &P::description, "one line for reports"),
       text("skill", &P::skill, "the skill file, relative to this file", true),
       text("world", &P::world, "the world file, relative to this file (default: the skill's)"),
-      integer("trials", &P::trials, Range{1.0, Range{}.max},
+      integer("trials", &P::trials, Range::closed(1, std::numeric_limits<double>::infinity()),
               "per grid point (without a grid: in all)", true),
       uint64("seed", &P::seed, "base seed: trial i runs with seed + i"),
       real("max_time", &P::max_time, Quantity::kTime, Range::positive(),
@@ -241,7 +241,9 @@ SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
   SweepDefinition s;
   s.file = file;
   ParameterReader parameters(r);
-  config::FieldReadOptions top{.what = "sweep file", .other_keys = {"parameters"}};
+  config::FieldReadOptions top;
+  top.what = "sweep file";
+  top.other_keys = {"parameters"};
   top.other = [&](const MapEntry& e) {
     const auto entries = r.mapping(e.value, "parameters");
     if (!entries) return;

@@ -38,7 +38,7 @@ constexpr std::array<ArrayElement, 5> kImp{
      {"dmax", Quantity::kDimensionless, {0, 1, true, true}},
      {"width", Quantity::kLength, Range::positive()},
      {"midpoint", Quantity::kDimensionless, {0, 1, true, true}},
-     {"power", Quantity::kDimensionless, {1, 1e9}}}};
+     {"power", Quantity::kDimensionless, Range::closed(1, 1e9)}}};
 
 const std::array<ParamSpec<Example>, 9>& example_fields() {
   using P = Example;
@@ -68,7 +68,13 @@ struct Read {
   }
 };
 
-Read read(const std::string& text, FieldReadOptions o = {.prefix = "ex"}) {
+FieldReadOptions in_section(const std::string& prefix) {
+  FieldReadOptions o;
+  o.prefix = prefix;
+  return o;
+}
+
+Read read(const std::string& text, const FieldReadOptions& o = in_section("ex")) {
   Read out;
   const auto root = parse_yaml(text, "f.yaml", out.d);
   EXPECT_TRUE(root);
@@ -148,7 +154,9 @@ TEST(FieldReader, EveryProblemIsAtItsNode) {
 
 TEST(FieldReader, QuotedNamingAndOtherKeys) {
   std::vector<std::string> others;
-  FieldReadOptions o{.prefix = "settings", .naming = FieldNaming::kQuoted, .other_keys = {"extra"}};
+  FieldReadOptions o = in_section("settings");
+  o.naming = FieldNaming::kQuoted;
+  o.other_keys = {"extra"};
   o.other = [&](const MapEntry& e) { others.push_back(e.key); };
   const Read r = read("extra: 1\nlength: 0.5\n", o);
   EXPECT_EQ(others, std::vector<std::string>{"extra"});
@@ -165,7 +173,9 @@ TEST(FieldReader, AnOverridesReaderPutsItsMessagesAtTheSet) {
   FieldSources sources;
   sources.override_with("ex.length", set);
   Example e;
-  read_fields(file, *root, example_fields(), e, {.prefix = "ex", .sources = &sources});
+  FieldReadOptions o = in_section("ex");
+  o.sources = &sources;
+  read_fields(file, *root, example_fields(), e, o);
   ASSERT_EQ(d.all().size(), 1u);
   EXPECT_EQ(d.all()[0].text(),
             "--set ex.length=0.5: error: ex.length = 0.5 m is out of range (0, 0.1] m");

@@ -48,6 +48,10 @@ TEST(Catalog, EveryDefaultIsValid) {
           EXPECT_NE(std::find(p.choices.begin(), p.choices.end(), std::get<std::string_view>(d)),
                     p.choices.end());
           break;
+        case ParamType::kWrench6:  // the world and sweep files' kinds: no primitive takes one
+        case ParamType::kArray5:
+        case ParamType::kUint64:
+        case ParamType::kText: ADD_FAILURE() << "a primitive parameter of a file-only kind"; break;
       }
     }
   }

@@ -124,29 +124,32 @@ struct ParamSpec {
 template <class P>
 ParamSpec<P> real(std::string_view name, double P::*field, Quantity q, Range r, std::string_view doc,
                   bool required = false) {
-  return {{name, ParamType::kReal, q, r, {}, required, doc, P{}.*field}, field};
+  return {{name, ParamType::kReal, q, r, {}, required, doc, P{}.*field, {}, {}}, field};
 }
 template <class P>
 ParamSpec<P> vector3(std::string_view name, Vec3 P::*field, Quantity q, Range norm,
                      std::string_view doc, bool required = false) {
-  return {{name, ParamType::kVector3, q, norm, {}, required, doc, P{}.*field}, field};
+  return {{name, ParamType::kVector3, q, norm, {}, required, doc, P{}.*field, {}, {}}, field};
 }
 // A 6x6 matrix mapping a wrench [f; tau] to a twist [v; w]; its entries carry the block units
 // (m/s)/N, (m/s)/(N m), (rad/s)/N, (rad/s)/(N m). Checked finite here; the owner checks more.
 template <class P>
 ParamSpec<P> matrix6(std::string_view name, Mat6 P::*field, std::string_view doc) {
-  return {{name, ParamType::kMatrix6, Quantity::kDimensionless, {}, {}, false, doc, P{}.*field},
-          field};
+  return {
+      {name, ParamType::kMatrix6, Quantity::kDimensionless, {}, {}, false, doc, P{}.*field, {}, {}},
+      field};
 }
 template <class P>
 ParamSpec<P> boolean(std::string_view name, bool P::*field, std::string_view doc) {
-  return {{name, ParamType::kBoolean, Quantity::kDimensionless, {}, {}, false, doc, P{}.*field},
-          field};
+  return {
+      {name, ParamType::kBoolean, Quantity::kDimensionless, {}, {}, false, doc, P{}.*field, {}, {}},
+      field};
 }
 template <class P>
 ParamSpec<P> integer(std::string_view name, int P::*field, Range r, std::string_view doc) {
-  return {{name, ParamType::kInteger, Quantity::kDimensionless, r, {}, false, doc, P{}.*field},
-          field};
+  return {
+      {name, ParamType::kInteger, Quantity::kDimensionless, r, {}, false, doc, P{}.*field, {}, {}},
+      field};
 }
 
 // A wrench-shaped field: `force` is its first 3 components' quantity, `torque` the last 3's;
@@ -154,7 +157,7 @@ ParamSpec<P> integer(std::string_view name, int P::*field, Range r, std::string_
 template <class P>
 ParamSpec<P> wrench6(std::string_view name, Vec6 P::*field, Quantity force, Quantity torque,
                      Range each, std::string_view doc) {
-  ParamInfo info{name, ParamType::kWrench6, force, each, {}, false, doc, P{}.*field};
+  ParamInfo info{name, ParamType::kWrench6, force, each, {}, false, doc, P{}.*field, {}, {}};
   info.torque_quantity = torque;
   return {info, field};
 }
@@ -162,8 +165,8 @@ ParamSpec<P> wrench6(std::string_view name, Vec6 P::*field, Quantity force, Quan
 template <class P>
 ParamSpec<P> array5(std::string_view name, Array5 P::*field,
                     const std::array<ArrayElement, 5>& elements, std::string_view doc) {
-  ParamInfo info{name, ParamType::kArray5, Quantity::kDimensionless, {}, {}, false,
-                 doc,  P{}.*field};
+  ParamInfo info{
+      name, ParamType::kArray5, Quantity::kDimensionless, {}, {}, false, doc, P{}.*field, {}, {}};
   info.elements = elements;
   return {info, field};
 }
@@ -176,14 +179,17 @@ ParamSpec<P> uint64(std::string_view name, std::uint64_t P::*field, std::string_
            {},
            false,
            doc,
-           P{}.*field},
+           P{}.*field,
+           {},
+           {}},
           field};
 }
 template <class P>
 ParamSpec<P> text(std::string_view name, std::string P::*field, std::string_view doc,
                   bool required = false) {
-  return {{name, ParamType::kText, Quantity::kDimensionless, {}, {}, required, doc, P{}.*field},
-          field};
+  return {
+      {name, ParamType::kText, Quantity::kDimensionless, {}, {}, required, doc, P{}.*field, {}, {}},
+      field};
 }
 // integer() with a required flag (a file must give it).
 template <class P>
@@ -210,10 +216,16 @@ auto choice(std::string_view name, std::string_view doc) {
   const auto& names = ChoiceNames<E>::names;
   ChoiceField<P> f{[](const P& p) { return static_cast<int>(p.*Member); },
                    [](P& p, int v) { p.*Member = static_cast<E>(v); }};
-  return ParamSpec<P>{{name, ParamType::kChoice, Quantity::kDimensionless,
+  return ParamSpec<P>{{name,
+                       ParamType::kChoice,
+                       Quantity::kDimensionless,
                        Range::closed(0, static_cast<double>(names.size() - 1)),
-                       std::span<const std::string_view>(names), false, doc,
-                       names[static_cast<std::size_t>(P{}.*Member)]},
+                       std::span<const std::string_view>(names),
+                       false,
+                       doc,
+                       names[static_cast<std::size_t>(P{}.*Member)],
+                       {},
+                       {}},
                       f};
 }
 

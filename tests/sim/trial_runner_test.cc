@@ -82,8 +82,8 @@ TEST(TrialRunner, ABadValueStopsTheSweepAtItsTrialAndIsReportedAtTheParameter) {
   EXPECT_EQ(r.refused->where.line, s.parameters[1].where.line);  // the parameter's key
   EXPECT_EQ(r.refused->where.column, s.parameters[1].where.column);
   EXPECT_EQ(r.refused->message,
-            "trial 1 (seed 41): --set connector.clearance=-0.1 mm: connector.clearance must be > 0 "
-            "m, is -0.0001");
+            "trial 1 (seed 41): --set connector.clearance=-0.1 mm: connector.clearance = -0.0001 m "
+            "is out of range (0, 0.002] m");
   ASSERT_EQ(r.results.size(), 1u);
   EXPECT_EQ(r.results[0].values.index, 0u);
 }

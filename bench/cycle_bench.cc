@@ -46,7 +46,7 @@ const Setup& setup() {
   static const Setup s = [] {
     Setup out;
     const std::string root = SMP_SOURCE_DIR;
-    LoadResult skill = load_skill_file(root + "/skills/dconnector_9pin.yaml", {{"goal_detection", "false"}});
+    SkillLoad skill = load_skill_file(root + "/skills/dconnector_9pin.yaml", {{"goal_detection", "false"}});
     WorldLoad world = load_world_file(root + "/worlds/dconnector_9pin.yaml");
     if (!skill.skill || !world.world) throw std::runtime_error(skill.diagnostics.text() + world.diagnostics.text());
     out.skill = *skill.skill;

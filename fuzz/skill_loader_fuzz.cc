@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  smp::LoadResult r = smp::load_skill_text(text, "fuzz.yaml");
+  smp::SkillLoad r = smp::load_skill_text(text, "fuzz.yaml");
   if (!r.skill) {
     if (!r.diagnostics.has_errors()) __builtin_trap();  // refused without saying why
     for (const smp::Diagnostic& d : r.diagnostics.all()) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "smp/sim/world_file.h"
-#include "smp/sweep/sweep_file.h"
+#include "smp/montecarlo/sweep_file.h"
 
 namespace {
 
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   const auto world = smp::sim::load_world_text(text, "fuzz.yaml", {});
   check(world, world.world.has_value());
-  const auto sweep = smp::sweep::load_sweep_text(text, "fuzz.yaml");
+  const auto sweep = smp::montecarlo::load_sweep_text(text, "fuzz.yaml");
   check(sweep, sweep.sweep.has_value());
   return 0;
 }

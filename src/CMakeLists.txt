@@ -1,7 +1,15 @@
-# The core library, smp::smp (no simulator in it: a hardware user needs only Eigen and fmt).
-# Sources mirror include/smp/ folder by folder; src/sim/ builds smp::sim on top of MuJoCo.
+# Four libraries (docs/architecture.md; cmake/check_layers.cmake checks their layering):
+#   smp::smp         the real-time core: every module but the three below (Eigen, fmt,
+#                    yaml-cpp, nlohmann-json; no simulator, gnuplot or shell)
+#   smp::report      report/: the figures through gnuplot, the live printing of a run's states
+#   smp::sim         sim/: the MuJoCo cell (src/sim/CMakeLists.txt)
+#   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
+#                    statistics and reports
+# Sources mirror include/smp/ folder by folder.
+set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
 file(GLOB_RECURSE SMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/sim/")
+list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo)/")
 add_library(smp ${SMP_SOURCES})
 add_library(smp::smp ALIAS smp)
 target_include_directories(smp PUBLIC
@@ -15,9 +23,21 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(smp PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt)
 set_source_files_properties(version.cc PROPERTIES COMPILE_DEFINITIONS SMP_VERSION="${PROJECT_VERSION}")
-target_compile_options(smp PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_options(smp PRIVATE ${SMP_WARNINGS})
 set_target_properties(smp PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME smp)
 
+# smp_library(NAME FOLDER DEPENDENCIES...): smp::NAME from src/FOLDER/*.cc.
+function(smp_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
+  add_library(smp_${name} ${sources})
+  add_library(smp::${name} ALIAS smp_${name})
+  target_link_libraries(smp_${name} ${ARGN})
+  target_compile_options(smp_${name} PRIVATE ${SMP_WARNINGS})
+  set_target_properties(smp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+endfunction()
+
+smp_library(report report PUBLIC smp::smp PRIVATE fmt::fmt)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
+smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt)

@@ -4,11 +4,15 @@ include(GoogleTest)
 # One test binary for the unit tests. tests/support/ replaces the global operator new so that
 # any test can assert that a block of code makes no heap allocation.
 file(GLOB_RECURSE SMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-list(FILTER SMP_TEST_SOURCES EXCLUDE REGEX "/tests/sim/")  # smp_sim_tests, in sim/
-add_executable(smp_tests ${SMP_TEST_SOURCES} support/alloc_counter.cc)
+# The simulated cell's and the Monte Carlo trials' tests are smp_sim_tests (sim/CMakeLists.txt).
+list(FILTER SMP_TEST_SOURCES EXCLUDE REGEX "/tests/(sim|montecarlo)/")
+add_executable(smp_tests ${SMP_TEST_SOURCES} support/alloc_counter.cc support/fault_injector.cc)
+add_test(NAME layers_respected
+         COMMAND ${CMAKE_COMMAND} -DSMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 # src/ too: the skill loader's passes (src/skill/passes.h) are tested one by one.
 target_include_directories(smp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(smp_tests PRIVATE smp::smp GTest::gtest GTest::gtest_main fmt::fmt)
+target_link_libraries(smp_tests PRIVATE smp::smp smp::report GTest::gtest GTest::gtest_main fmt::fmt)
 target_compile_options(smp_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(smp_tests PRIVATE SMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(smp_tests DISCOVERY_TIMEOUT 60)

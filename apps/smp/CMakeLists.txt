@@ -5,7 +5,7 @@ add_executable(smp_cli main.cc cli_support.cc describe.cc plot.cc progress.cc re
                        validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
-target_link_libraries(smp_cli PRIVATE smp::smp smp::sim CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(smp_cli PRIVATE -Wall -Wextra)
 install(TARGETS smp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(SMP_BUILD_TESTS)
@@ -38,6 +38,11 @@ if(SMP_BUILD_TESTS)
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke)
   smp_cli_check(smp_replay_matches_its_run check_replay.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/replay_dconnector_9pin)
+  # A full disk (a 1 MB tmpfs): exit 3, the file and the reason named, the trace in whole rows.
+  add_test(NAME smp_run_full_disk
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_full_disk.sh $<TARGET_FILE:smp_cli>
+                   ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_full_disk)
+  set_tests_properties(smp_run_full_disk PROPERTIES SKIP_RETURN_CODE 77)
   # SIGTERM, SIGINT and SIGKILL during a run: the trace reads back whole, seq without a gap.
   add_test(NAME smp_run_interrupted
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>

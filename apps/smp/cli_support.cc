@@ -1,5 +1,10 @@
 #include "cli_support.h"
 
+#include <charconv>
+#include <cmath>
+
+#include "smp/files/write_file.h"
+
 #include <fmt/format.h>
 
 #include <ctime>
@@ -45,9 +50,30 @@ std::optional<std::vector<Override>> parse_sets(const char* command,
 }
 
 void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
+  files::write_file_atomically(path, text);
+}
+
+CLI::Validator whole_number(const std::string& option, long long low, long long high) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        long long v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec == std::errc() && end == text.data() + text.size() && v >= low && v <= high) return "";
+        return fmt::format("{}: '{}' is not a whole number from {} to {}", option, text, low, high);
+      },
+      fmt::format("INT in [{}, {}]", low, high));
+}
+
+CLI::Validator positive_seconds(const std::string& option) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(v) && v > 0)
+          return "";
+        return fmt::format("{}: '{}' is not a time in seconds above 0", option, text);
+      },
+      "SECONDS > 0");
 }
 
 StopSignals::StopSignals()

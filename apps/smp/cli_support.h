@@ -1,12 +1,14 @@
 #pragma once
 // What the smp commands share: their default output folders, how they print a file's
 // diagnostics and their own errors, how they read --set and how they write an output file.
+#include <CLI/CLI.hpp>
+
 #include <csignal>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "smp/skill/diagnostics.h"
+#include "smp/diagnostics/diagnostics.h"
 #include "smp/skill/overrides.h"
 
 namespace smp::cli {
@@ -21,11 +23,24 @@ bool print_diagnostics(const Diagnostics& d);
 void print_error(const char* command, const std::string& message);
 void print_warning(const char* command, const std::string& message);
 
+// Option checks whose messages say what is wanted (CLI11's own print the type's limits):
+// a whole number in [low, high] ("-j 0": "-j: 0 is not a whole number from 1 to 1024"), and a
+// time in seconds, finite and > 0 ("--max-time nan").
+CLI::Validator whole_number(const std::string& option, long long low, long long high);
+CLI::Validator positive_seconds(const std::string& option);
+
 // The --set values, parsed; nothing (after printing the error) when one is not name=value.
 std::optional<std::vector<Override>> parse_sets(const char* command,
                                                 const std::vector<std::string>& sets);
 
-// Writes the whole text into the file. @throw std::runtime_error when it cannot.
+// Exit codes of every command (README, docs/cli.md).
+inline constexpr int kExitSuccess = 0;       // the skill succeeded, every trial ran, identical
+inline constexpr int kExitFailure = 1;       // the skill failed, a trial failed to run, differs
+inline constexpr int kExitBadInput = 2;      // refused before running: a bad file or option
+inline constexpr int kExitWriteFailed = 3;   // an output could not be written (a full disk)
+
+// Writes the whole text into the file, or nothing (files::write_file_atomically).
+// @throw files::WriteError naming the file and the reason.
 void write_file(const std::string& path, const std::string& text);
 
 // Catches SIGINT and SIGTERM while it lives, into signal() (0 until one comes); the previous

@@ -10,6 +10,7 @@
 #include "replay.h"
 #include "run.h"
 #include "sweep.h"
+#include "smp/files/write_file.h"
 #include "validate.h"
 
 int main(int argc, char** argv) {
@@ -57,9 +58,15 @@ int main(int argc, char** argv) {
   const auto guarded = [](const char* name, auto&& command) {
     try {
       return command();
+    } catch (const smp::files::WriteError& e) {  // an output not written: its own exit code
+      smp::cli::print_error(name, e.what());
+      return smp::cli::kExitWriteFailed;
+    } catch (const std::filesystem::filesystem_error& e) {  // the output folder
+      smp::cli::print_error(name, e.what());
+      return smp::cli::kExitWriteFailed;
     } catch (const std::exception& e) {
       smp::cli::print_error(name, e.what());
-      return 2;
+      return smp::cli::kExitBadInput;
     }
   };
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });

@@ -74,7 +74,7 @@ int replay(const ReplayArgs& a) {
   }
   const std::string skill_name =
       a.skill.empty() ? fmt::format("{} (skill-file)", a.trace) : a.skill;
-  LoadResult skill = a.skill.empty() ? load_skill_text(joined(skill_lines), skill_name, split.skill)
+  SkillLoad skill = a.skill.empty() ? load_skill_text(joined(skill_lines), skill_name, split.skill)
                                      : load_skill_file(a.skill, split.skill);
   if (print_diagnostics(skill.diagnostics)) return 2;
 

@@ -4,11 +4,13 @@
 
 #include <csignal>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include "cli_support.h"
 #include "smp/control/realtime_runner.h"
+#include "smp/files/write_file.h"
 #include "smp/report/figures.h"
 #include "smp/report/live_transitions.h"
 #include "smp/sim/cell_run.h"
@@ -27,9 +29,11 @@ CLI::App* add_run(CLI::App& app, RunArgs& a) {
   run->add_option("skill", a.skill, "skill file")->required();
   run->add_option("--world", a.world, "world file (default: worlds/<skill>.yaml)");
   run->add_option("--out", a.out, "output folder (default: runs/<timestamp>)");
-  run->add_option("--seed", a.seed, "seed of the world's random streams (sensor noise)");
+  run->add_option("--seed", a.seed, "seed of the world's random streams (sensor noise)")
+      ->check(whole_number("--seed", 0, std::numeric_limits<std::int64_t>::max()));
   run->add_option("--set", a.sets, "skill parameter or world field: name=value");
-  run->add_option("--max-time", a.max_time, "simulated time limit, s");
+  run->add_option("--max-time", a.max_time, "simulated time limit, s")
+      ->check(positive_seconds("--max-time"));
   run->add_flag("!--no-figures", a.figures, "skip the PNG figures");
   run->add_flag("--quiet", a.quiet, "print only the result line");
   run->add_flag("--realtime", a.realtime,
@@ -104,13 +108,22 @@ int run(const RunArgs& a) {
     print_warning("run", fmt::format("the trace lost {} of {} records (its ring was full)",
                                      trace->dropped(), trace->records()));
   }
-  if (trace->write_failed()) print_warning("run", "writing the trace failed");
+  const std::string trace_path = (fs::path(out) / "trace.csv").string();
+  if (trace->write_failed()) {
+    // The trace holds whole rows only: say how many, and stop before anything else is written.
+    print_error("run", fmt::format("{}; the trace holds the first {} of {} rows, all whole",
+                                   files::write_error_text(trace_path, trace->write_error()),
+                                   trace->written(), trace->records()));
+    return kExitWriteFailed;
+  }
   write_summary((fs::path(out) / "summary.json").string(), summary);
   signals.reset();
   if (a.figures) {
     try {
       FigureOptions options;
-      write_figures(read_trace((fs::path(out) / "trace.csv").string()), out, options);
+      write_figures(read_trace(trace_path), out, options);
+    } catch (const FiguresIncomplete& e) {
+      print_warning("run", fmt::format("figures: {}", e.what()));
     } catch (const std::exception& e) {
       print_warning("run", fmt::format("no figures: {}", e.what()));
     }

@@ -9,19 +9,19 @@
 #include "cli_support.h"
 #include "progress.h"
 #include "run.h"
-#include "smp/sim/trial_runner.h"
-#include "smp/sweep/sweep_report.h"
+#include "smp/montecarlo/trial_runner.h"
+#include "smp/montecarlo/sweep_report.h"
 
 namespace smp::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using sweep::TrialResult;
+using montecarlo::TrialResult;
 
 // Runs the chosen trials again, one after the other, as `smp run` would with their seed and
 // values, into OUT/trials/<trial>/ (trace.csv, summary.json, figures). The runs are
 // deterministic, so each must end as it did in the sweep; false if one did not.
-bool write_traces(const sweep::SweepDefinition& s, const std::string& world_path,
+bool write_traces(const montecarlo::SweepDefinition& s, const std::string& world_path,
                   const std::vector<TrialResult>& done, const SweepArgs& a, const fs::path& out) {
   std::vector<std::size_t> chosen;
   for (std::size_t i = 0; i < done.size(); ++i)
@@ -40,7 +40,7 @@ bool write_traces(const sweep::SweepDefinition& s, const std::string& world_path
     r.world = world_path;
     r.out = (out / "trials" / fmt::format("{:03}", index)).string();
     r.seed = static_cast<std::int64_t>(trial.values.seed);
-    r.sets = sweep::override_texts(s, trial.values);
+    r.sets = montecarlo::override_texts(s, trial.values);
     r.max_time = s.max_time;
     r.figures = a.figures;
     r.quiet = true;
@@ -63,8 +63,10 @@ bool write_traces(const sweep::SweepDefinition& s, const std::string& world_path
 CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
   CLI::App* s = app.add_subcommand("sweep", "run a sweep file's trials in the simulated cell");
   s->add_option("file", a.file, "sweep file (sweeps/*.yaml, experiments/*.yaml)")->required();
-  s->add_option("-j,--jobs", a.jobs, "trials run at once (default: every core)")->check(CLI::NonNegativeNumber);
-  s->add_option("--trials", a.trials, "trials (per grid point), instead of the file's")->check(CLI::PositiveNumber);
+  s->add_option("-j,--jobs", a.jobs, "trials run at once (default: every core; at most the trials)")
+      ->check(whole_number("-j", 1, kMaxJobs));
+  s->add_option("--trials", a.trials, "trials (per grid point), instead of the file's")
+      ->check(whole_number("--trials", 1, static_cast<long long>(montecarlo::kMaxTrials)));
   s->add_option("--out", a.out, "output folder (default: runs/<sweep>-<timestamp>)");
   s->add_flag("!--no-figures", a.figures, "skip the PNG plots");
   s->add_flag("--quiet", a.quiet, "no progress line");
@@ -76,21 +78,34 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
 }
 
 int sweep(const SweepArgs& a) {
-  sweep::SweepLoad loaded = sweep::load_sweep_file(a.file);
+  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(a.file);
   if (print_diagnostics(loaded.diagnostics)) return 2;
-  sweep::SweepDefinition& s = *loaded.sweep;
+  montecarlo::SweepDefinition& s = *loaded.sweep;
   if (a.trials > 0) s.trials = a.trials;
   const std::size_t total = s.total_trials();
+  if (total > montecarlo::kMaxTrials) {  // --trials times the grid points
+    print_error("sweep", fmt::format("--trials {} makes {} trials with the {} grid points, more "
+                                     "than {}", a.trials, total, s.grid_points(),
+                                     montecarlo::kMaxTrials));
+    return kExitBadInput;
+  }
   // The first trial's values are checked before anything is written; every later trial's
   // as a worker reaches it.
-  const sweep::TrialLoad first = sweep::load_trial(s, 0);
+  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
   if (first.error) {
     fmt::print(stderr, "{}\n", first.error->text());
     return 2;
   }
   const std::string& world_path = first.trial->world_path;
 
-  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Jobs: as asked (or every core), but no more than there are trials to run at once.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int asked = a.jobs > 0 ? a.jobs : cores;
+  const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), total));
+  if (!a.quiet && jobs < asked)
+    fmt::print("sweep: -j {}: {} job{}, one per trial\n", asked, jobs, jobs == 1 ? "" : "s");
+  if (!a.quiet && jobs > cores)
+    print_warning("sweep", fmt::format("{} jobs on {} cores: the trials take turns", jobs, cores));
   const std::string out = a.out.empty() ? default_out_folder(s.name) : a.out;
   fs::create_directories(out);
   if (!a.quiet) {
@@ -102,13 +117,13 @@ int sweep(const SweepArgs& a) {
 
   Progress progress(total, a.quiet);
   std::optional<StopSignals> signals(std::in_place);  // Ctrl-C: no further trial starts
-  sweep::TrialRunOptions options;
+  montecarlo::TrialRunOptions options;
   options.jobs = jobs;
   options.stop = StopSignals::flag();
   options.on_done = [&](const TrialResult& r) {
     progress.done(r.error.empty() && r.summary.result == "success");
   };
-  sweep::TrialRun ran = sweep::run_trials(s, options);
+  montecarlo::TrialRun ran = montecarlo::run_trials(s, options);
   signals.reset();
   const double wall = progress.seconds();
   if (ran.refused) {
@@ -118,25 +133,25 @@ int sweep(const SweepArgs& a) {
 
   const std::vector<TrialResult>& done = ran.results;
   const bool interrupted = done.size() < total;
-  write_file((fs::path(out) / "results.csv").string(), sweep::results_csv(s, done));
-  write_file((fs::path(out) / "summary.json").string(), sweep::summary_json(s, done, {wall, jobs}));
+  write_file((fs::path(out) / "results.csv").string(), montecarlo::results_csv(s, done));
+  write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
   if (a.figures && !done.empty()) {
     try {
-      sweep::write_success_plots(s, done, out);
+      montecarlo::write_success_plots(s, done, out);
     } catch (const std::exception& e) {
       print_warning("sweep", fmt::format("no plots: {}", e.what()));
     }
   }
 
-  const sweep::SweepTally t = sweep::tally(done);
+  const montecarlo::SweepTally t = montecarlo::tally(done);
   const std::size_t successes = t.successes, errors = t.errors;
-  const std::size_t false_goals = t.count(sweep::GoalOutcome::kFalsePositive);
+  const std::size_t false_goals = t.count(montecarlo::GoalOutcome::kFalsePositive);
   const std::vector<double>& times = t.goal_times;
-  const sweep::Interval ci = sweep::wilson_interval(successes, done.size());
+  const montecarlo::Interval ci = montecarlo::wilson_interval(successes, done.size());
   const std::string time_text =
       times.empty() ? "no insertion"
-                    : fmt::format("insertion time median {:.2f} s, p95 {:.2f} s", sweep::quantile(times, 0.5),
-                                  sweep::quantile(times, 0.95));
+                    : fmt::format("insertion time median {:.2f} s, p95 {:.2f} s", montecarlo::quantile(times, 0.5),
+                                  montecarlo::quantile(times, 0.95));
   fmt::print(
       "sweep {}: {}/{} succeeded ({:.1f} %, 95 % interval {:.1f}-{:.1f} %), {} false goals, "
       "{}; {:.1f} trials/min with {} job{}{}{}\n",

@@ -2,7 +2,7 @@
 // `smp sweep FILE [-j N] [--trials N] [--out DIR] [--traces failed|all]`: runs a sweep file's
 // trials (docs/sweeps.md) in the simulated cell on N threads (default: every core) with a
 // progress line, and writes results.csv, summary.json and success_vs_<parameter>.png into DIR
-// (default runs/<sweep>-<timestamp>/). The trials run through sweep::run_trials
+// (default runs/<sweep>-<timestamp>/). The trials run through montecarlo::run_trials
 // (sim/trial_runner.h), each loaded as a worker reaches it: the first trial's values are checked
 // before anything is written, a later trial's bad value stops the sweep when it is reached (exit
 // 2). The results are the same whatever N is. --traces then runs the failed (or all) trials
@@ -13,6 +13,8 @@
 #include <string>
 
 namespace smp::cli {
+
+inline constexpr int kMaxJobs = 1024;  // -j at most
 
 struct SweepArgs {
   std::string file;

@@ -11,7 +11,7 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
   if (!overrides) return 2;
   int invalid = 0;
   for (const std::string& file : files) {
-    const LoadResult r = load_skill_file(file, *overrides);
+    const SkillLoad r = load_skill_file(file, *overrides);
     print_diagnostics(r.diagnostics);
     if (!r.skill) {
       ++invalid;

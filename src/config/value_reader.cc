@@ -8,7 +8,7 @@
 
 #include "smp/config/fields.h"
 #include "smp/config/yaml_text.h"
-#include "smp/skill/units.h"
+#include "smp/config/units.h"
 
 namespace smp::config {
 namespace {

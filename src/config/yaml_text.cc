@@ -1,8 +1,9 @@
 #include "smp/config/yaml_text.h"
 
+#include "smp/files/read_file.h"
+
 #include <fmt/format.h>
 
-#include <fstream>
 #include <vector>
 
 namespace smp::config {
@@ -102,18 +103,19 @@ Location at(const std::string& file, const YAML::Node& node) {
   return {file, m.line + 1, m.column + 1};
 }
 
-std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& file, Diagnostics& d) {
+std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& file, Diagnostics& d,
+                                     std::string_view what) {
   if (text.size() > kMaxFileBytes) {
-    d.error({file, 0, 0}, fmt::format("file is {} bytes; a skill file may be at most {} bytes (1 MiB)",
-                                      text.size(), kMaxFileBytes));
+    d.error({file, 0, 0}, fmt::format("file is {} bytes; {} may be at most {} bytes (1 MiB)",
+                                      text.size(), what, kMaxFileBytes));
     return std::nullopt;
   }
   if (auto p = invalid_utf8(text)) {
-    d.error({file, p->line, p->column}, "invalid UTF-8: a skill file must be UTF-8 text");
+    d.error({file, p->line, p->column}, fmt::format("invalid UTF-8: {} must be UTF-8 text", what));
     return std::nullopt;
   }
   if (text.find('\0') != std::string_view::npos) {
-    d.error({file, 0, 0}, "file contains a NUL byte: a skill file must be text");
+    d.error({file, 0, 0}, fmt::format("file contains a NUL byte: {} must be text", what));
     return std::nullopt;
   }
   if (auto p = too_deep(text, kMaxNesting)) {
@@ -131,19 +133,16 @@ std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& f
   return std::nullopt;
 }
 
-std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    d.error({path, 0, 0}, "cannot open the file");
+std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d,
+                                            std::string_view what) {
+  try {
+    return files::read_regular_file(path, kMaxFileBytes, what);
+  } catch (const files::ReadError& e) {
+    std::string_view message(e.what());  // "PATH: reason": the path goes in the location
+    if (message.starts_with(path + ": ")) message.remove_prefix(path.size() + 2);
+    d.error({path, 0, 0}, std::string(message));
     return std::nullopt;
   }
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) break;
-  }
-  return text;
 }
 
 }  // namespace smp::config

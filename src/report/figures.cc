@@ -406,7 +406,7 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
     draw("fig5b_correlation", s);
   }
 
-  if (options.no_goal_figures) {
+  if (options.dither_figures) {
     // Fig. 6 shows the dithering: from the start of the state in which the correlation first
     // has a value (its first period, when it has none yet, included) to the end.
     double x0 = c.t0;

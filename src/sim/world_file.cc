@@ -38,7 +38,7 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
                           const std::vector<Override>& overrides) {
   WorldLoad out;
   Diagnostics& d = out.diagnostics;
-  auto root = config::parse_yaml(text, file, d);
+  auto root = config::parse_yaml(text, file, d, "a world file");
   if (!root) return out;
   ValueReader r(file, d);
   WorldConfig w;
@@ -133,7 +133,7 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
 
 WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides) {
   WorldLoad r;
-  const auto text = config::read_config_file(path, r.diagnostics);
+  const auto text = config::read_config_file(path, r.diagnostics, "a world file");
   return text ? load_world_text(*text, path, overrides) : r;
 }
 

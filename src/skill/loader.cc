@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "passes.h"
+#include "smp/skill/skill_settings.h"
 #include "smp/config/value_reader.h"
 #include "smp/config/yaml_text.h"
 
@@ -28,7 +29,7 @@ std::optional<SkillDefinition> read_skill(const YAML::Node& root, config::SkillF
   def.file = c.file;
   def.name = schema->name;
   def.description = schema->description;
-  if (schema->settings) config::read_settings(*schema->settings, c, def);
+  if (schema->settings) config::read_skill_settings(c.values, *schema->settings, def);
   config::read_skill_parameters(schema->parameters, overrides, c);
   config::ParamPlaces places;
   config::read_instances(*schema, c, def, places);
@@ -54,9 +55,9 @@ std::optional<SkillDefinition> read_skill(const YAML::Node& root, config::SkillF
 
 }  // namespace
 
-LoadResult load_skill_text(std::string_view text, const std::string& file,
+SkillLoad load_skill_text(std::string_view text, const std::string& file,
                            const std::vector<Override>& overrides) {
-  LoadResult result;
+  SkillLoad result;
   try {
     const auto root = config::parse_yaml(text, file, result.diagnostics);
     if (!root) return result;
@@ -71,8 +72,8 @@ LoadResult load_skill_text(std::string_view text, const std::string& file,
   return result;
 }
 
-LoadResult load_skill_file(const std::string& path, const std::vector<Override>& overrides) {
-  LoadResult r;
+SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides) {
+  SkillLoad r;
   const auto text = config::read_config_file(path, r.diagnostics);
   return text ? load_skill_text(*text, path, overrides) : r;
 }

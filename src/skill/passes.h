@@ -42,9 +42,6 @@ std::optional<SkillFileSchema> parse_skill_file(const YAML::Node& root, SkillFil
 
 // Pass 2 (reports nothing: pass 1 checked the sugar's structure).
 void desugar(SkillFileSchema& schema);
-
-// Pass 3a, the `settings:` section into def (control period, transitions per cycle, bumpless).
-void read_settings(const YAML::Node& n, SkillFileContext& c, SkillDefinition& def);
 // The file's skill parameters, then the command line's overrides of them, into c.values.
 void read_skill_parameters(const std::vector<SkillParameterSchema>& parameters,
                            const std::vector<Override>& overrides, SkillFileContext& c);

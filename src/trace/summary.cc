@@ -1,5 +1,7 @@
 #include "smp/trace/summary.h"
 
+#include "smp/files/write_file.h"
+
 #include "smp/trace/json.h"
 
 #include <fmt/format.h>
@@ -115,11 +117,7 @@ std::string to_json(const RunSummary& s) {
 }
 
 void write_summary(const std::string& path, const RunSummary& s) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error("cannot write " + path);
-  const std::string j = to_json(s);
-  std::fwrite(j.data(), 1, j.size(), f);
-  std::fclose(f);
+  files::write_file_atomically(path, to_json(s));
 }
 
 }  // namespace smp

@@ -56,7 +56,7 @@ TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
   for (const StateDef& s : skill.definition().states) state_names_.push_back(s.name);
   for (const InstanceDef& i : skill.definition().instances) instance_names_.push_back(i.name);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw std::runtime_error(files::write_error_text(path, errno));
+  if (fd_ < 0) throw files::WriteError(files::write_error_text(path, errno));
   std::string head;
   for (const std::string& line : options_.header) head += "# " + line + "\n";
   head += header_line(columns);

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "smp/control/lockstep.h"
-#include "smp/robot/fault_injector.h"
+#include "support/fault_injector.h"
 #include "smp/trace/summary.h"
 #include "support/alloc_counter.h"
 #include "support/scripted_run.h"

@@ -11,7 +11,7 @@ namespace smp {
 namespace {
 
 SkillDefinition load_dconnector() {
-  LoadResult r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml");
+  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);
 }

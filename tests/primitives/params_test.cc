@@ -1,4 +1,4 @@
-#include "smp/primitives/params.h"
+#include "smp/config/params.h"
 
 #include <gtest/gtest.h>
 

@@ -35,7 +35,7 @@ struct TempDir {
 fs::path scripted_trace(const fs::path& dir, bool goal_detection) {
   std::vector<Override> overrides;
   if (!goal_detection) overrides.push_back({"goal_detection", "false"});
-  LoadResult r =
+  SkillLoad r =
       load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml", overrides);
   EXPECT_TRUE(r.skill);
   if (!r.skill) return {};
@@ -103,7 +103,7 @@ TEST(Figures, KeepsTheScriptsAndDataWhenAskedAndPlotsARunWithoutGoalDetection) {
   EXPECT_NE(trace.states.back(), "mated");  // the motion went on after mating
   FigureOptions options;
   options.keep_scripts = true;
-  options.no_goal_figures = true;
+  options.dither_figures = true;
   const auto files = write_figures(trace, dir.path.string(), options);
   ASSERT_EQ(files.size(), 5u + 1u + 5u);  // PNGs, the data, one script per figure
   for (std::size_t i = 0; i < 5; ++i) expect_png(files[i]);

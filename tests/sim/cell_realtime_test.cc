@@ -37,7 +37,7 @@ struct Inputs {
 
 Inputs dconnector() {
   const std::string root = SMP_SOURCE_DIR;
-  LoadResult s = load_skill_file(root + "/skills/dconnector_9pin.yaml");
+  SkillLoad s = load_skill_file(root + "/skills/dconnector_9pin.yaml");
   if (!s.skill) throw std::runtime_error(s.diagnostics.text());
   WorldLoad w = load_world_file(root + "/worlds/dconnector_9pin.yaml");
   if (!w.world) throw std::runtime_error(w.diagnostics.text());

@@ -24,7 +24,7 @@
 
 #include "recorded_sensing.h"
 #include "smp/control/lockstep.h"
-#include "smp/robot/fault_injector.h"
+#include "support/fault_injector.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/loader.h"
 
@@ -47,7 +47,7 @@ std::int64_t scaled(std::int64_t n) {
 
 const SkillDefinition& skill_definition() {
   static const SkillDefinition def = [] {
-    LoadResult r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
+    SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
     if (!r.skill) throw std::runtime_error(r.diagnostics.text());
     return std::move(*r.skill);
   }();

@@ -20,7 +20,7 @@ const InstanceDef& instance(const SkillDefinition& s, const std::string& name) {
 }
 
 TEST(Loader, LoadsTheDConnectorSkill) {
-  const LoadResult r = load_skill_file(source_path("skills/dconnector_9pin.yaml"));
+  const SkillLoad r = load_skill_file(source_path("skills/dconnector_9pin.yaml"));
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
   EXPECT_TRUE(r.diagnostics.all().empty()) << r.diagnostics.text();
   const SkillDefinition& s = *r.skill;
@@ -41,7 +41,7 @@ TEST(Loader, LoadsTheDConnectorSkill) {
 }
 
 TEST(Loader, OverridesReplaceParametersAndAreChecked) {
-  const LoadResult off = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detection", "false"}});
+  const SkillLoad off = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detection", "false"}});
   ASSERT_TRUE(off.skill) << off.diagnostics.text();
   // The goal transition is gone; the 'mated' state is now unreachable (a warning, not an error).
   for (const StateDef& st : off.skill->states) {
@@ -50,12 +50,12 @@ TEST(Loader, OverridesReplaceParametersAndAreChecked) {
   EXPECT_NE(off.diagnostics.text().find("warning: state 'mated' is unreachable"), std::string::npos)
       << off.diagnostics.text();
 
-  const LoadResult bad = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detction", "false"}});
+  const SkillLoad bad = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detction", "false"}});
   EXPECT_FALSE(bad.skill);
   EXPECT_EQ(bad.diagnostics.all().at(0).text(),
             "--set goal_detction=false: error: unknown skill parameter 'goal_detction'; did you mean 'goal_detection'?");
 
-  const LoadResult wrong = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"approach_speed", "5 N"}});
+  const SkillLoad wrong = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"approach_speed", "5 N"}});
   ASSERT_FALSE(wrong.skill);
   EXPECT_NE(wrong.diagnostics.text().find("got a force ('5 N') (from --set approach_speed=5 N)"), std::string::npos)
       << wrong.diagnostics.text();
@@ -71,7 +71,7 @@ states:
   end: {final: success, reason: done}
 initial: go
 )";
-  const LoadResult r = load_skill_text(text, "multi.yaml");
+  const SkillLoad r = load_skill_text(text, "multi.yaml");
   EXPECT_FALSE(r.skill);
   ASSERT_EQ(r.diagnostics.error_count(), 3) << r.diagnostics.text();
   EXPECT_EQ(r.diagnostics.all()[0].text(),
@@ -84,7 +84,7 @@ initial: go
 }
 
 TEST(Loader, ADuplicateKeyInAPrimitiveIsReportedOnce) {
-  const LoadResult r = load_skill_text(R"(skill: s
+  const SkillLoad r = load_skill_text(R"(skill: s
 primitives:
   v: {type: velocity, frame: tool, frame: task}
 states:

@@ -10,7 +10,7 @@ namespace smp {
 namespace {
 
 SkillDefinition load(const std::string& relative, const std::vector<Override>& o = {}) {
-  LoadResult r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/" + relative, o);
+  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/" + relative, o);
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);
 }
@@ -102,7 +102,7 @@ states:
   end: {final: success, reason: done}
 initial: a
 )";
-  LoadResult r = load_skill_text(text, "switch.yaml");
+  SkillLoad r = load_skill_text(text, "switch.yaml");
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
   SkillMachine m(std::move(*r.skill));
   m.bus().wrench = Wrench(Vec3(0, 0, 4), Vec3::Zero());  // a steady 4 N push
@@ -146,7 +146,7 @@ states:
   end: {final: success, reason: done}
 initial: a
 )";
-  LoadResult r = load_skill_text(text, "chain.yaml");
+  SkillLoad r = load_skill_text(text, "chain.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   SkillMachine m(std::move(*r.skill));
   m.bus().wrench = Wrench(Vec3(0, 0, 5), Vec3::Zero());

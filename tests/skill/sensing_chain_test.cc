@@ -14,7 +14,7 @@ SensingDef sensing(const std::string& yaml) {
   const std::string text = "skill: s\nsensing:\n" + yaml +
                            "primitives:\n  v: {type: velocity}\nstates:\n  go: {run: [v], timeout: "
                            "{after: 1 s, to: end}}\n  end: {final: success, reason: done}\ninitial: go\n";
-  LoadResult r = load_skill_text(text, "sensing.yaml");
+  SkillLoad r = load_skill_text(text, "sensing.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return r.skill->sensing;
 }

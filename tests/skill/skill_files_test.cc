@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "smp/config/yaml_text.h"
 #include "smp/skill/loader.h"
 
 namespace smp {
@@ -39,7 +41,7 @@ TEST(SkillFiles, EveryBadFileFailsWithItsPinnedFirstMessage) {
     const std::string prefix = "# expect: ";
     ASSERT_EQ(text.rfind(prefix, 0), 0u) << "the first line must be '# expect: MESSAGE'";
     const std::string expected = text.substr(prefix.size(), text.find('\n') - prefix.size());
-    const LoadResult r = load_skill_text(text, path.filename().string());
+    const SkillLoad r = load_skill_text(text, path.filename().string());
     EXPECT_FALSE(r.skill);
     ASSERT_FALSE(r.diagnostics.all().empty());
     EXPECT_EQ(r.diagnostics.all().front().text(), expected);
@@ -52,7 +54,7 @@ TEST(SkillFiles, TheProjectsSkillsAndTheGoodFilesLoadCleanly) {
   files.insert(files.end(), good.begin(), good.end());
   ASSERT_FALSE(files.empty());
   for (const fs::path& path : files) {
-    const LoadResult r = load_skill_file(path.string());
+    const SkillLoad r = load_skill_file(path.string());
     EXPECT_TRUE(r.skill) << r.diagnostics.text();
     EXPECT_TRUE(r.diagnostics.all().empty()) << r.diagnostics.text();
   }
@@ -60,7 +62,7 @@ TEST(SkillFiles, TheProjectsSkillsAndTheGoodFilesLoadCleanly) {
 
 TEST(SkillFiles, AFileOverOneMebibyteIsRefused) {
   std::string text = "skill: big\ndescription: '" + std::string((1 << 20) + 10, 'x') + "'\n";
-  const LoadResult r = load_skill_text(text, "big.yaml");
+  const SkillLoad r = load_skill_text(text, "big.yaml");
   ASSERT_FALSE(r.skill);
   EXPECT_EQ(r.diagnostics.all().front().text(),
             "big.yaml: error: file is " + std::to_string(text.size()) +
@@ -68,9 +70,26 @@ TEST(SkillFiles, AFileOverOneMebibyteIsRefused) {
 }
 
 TEST(SkillFiles, AMissingFileIsAnErrorNotACrash) {
-  const LoadResult r = load_skill_file("no/such/skill.yaml");
+  const SkillLoad r = load_skill_file("no/such/skill.yaml");
   ASSERT_FALSE(r.skill);
-  EXPECT_EQ(r.diagnostics.all().front().text(), "no/such/skill.yaml: error: cannot open the file");
+  EXPECT_EQ(r.diagnostics.all().front().text(),
+            "no/such/skill.yaml: error: cannot read it (No such file or directory)");
+}
+
+// A folder, a device or a file over the bound is refused before it is read, with its real size
+// and the kind of file it was meant to be.
+TEST(SkillFiles, AFolderADeviceOrATooLargeFileIsRefusedForWhatItIs) {
+  const auto first = [](const SkillLoad& r) { return r.diagnostics.all().front().text(); };
+  EXPECT_EQ(first(load_skill_file("/")), "/: error: is a directory, not a skill file");
+  EXPECT_EQ(first(load_skill_file("/dev/zero")),
+            "/dev/zero: error: is a character device, not a skill file");
+  const std::string big = ::testing::TempDir() + "smp_big_world.yaml";
+  std::ofstream(big) << std::string(10'500'575, '#');
+  Diagnostics d;
+  EXPECT_FALSE(config::read_config_file(big, d, "a world file"));
+  EXPECT_EQ(d.all().front().text(),
+            big + ": error: 10500575 bytes, more than the 1048576 bytes a world file may have");
+  std::remove(big.c_str());
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 namespace smp::test {
 
 inline SkillDefinition load_scripted_skill(const std::vector<Override>& overrides = {}) {
-  LoadResult r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml",
+  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml",
                                  overrides);
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);

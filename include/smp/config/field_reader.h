@@ -1,6 +1,6 @@
 #pragma once
 // The one reader of configuration structs: a YAML mapping read into a struct by the struct's
-// field table (smp/primitives/params.h), every problem a diagnostic at the node it is about:
+// field table (smp/config/params.h), every problem a diagnostic at the node it is about:
 // unknown keys (with the closest names) and duplicates at the key, wrong types, units and
 // ranges at the value. Fields the mapping leaves out keep the struct's values. Setup only.
 #include <algorithm>

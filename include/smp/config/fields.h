@@ -1,5 +1,5 @@
 #pragma once
-// A configuration struct checked against its field table (smp/primitives/params.h), without
+// A configuration struct checked against its field table (smp/config/params.h), without
 // YAML: every field's value finite and in its range, as the message a file reader (at the
 // field's node) and a validate() (in its exception) both report. Setup phase only.
 #include <array>
@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "smp/primitives/params.h"
+#include "smp/config/params.h"
 
 namespace YAML {
 class Node;

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "smp/primitives/params.h"
-#include "smp/skill/diagnostics.h"
+#include "smp/config/params.h"
+#include "smp/diagnostics/diagnostics.h"
 
 namespace smp::config {
 

@@ -8,19 +8,24 @@
 #include <string>
 #include <string_view>
 
-#include "smp/skill/diagnostics.h"
+#include "smp/diagnostics/diagnostics.h"
 
 namespace smp::config {
 
 inline constexpr std::size_t kMaxFileBytes = 1 << 20;  // 1 MiB
 inline constexpr int kMaxNesting = 64;
 
-// Parses `text`; on any problem reports it (with its place) and returns nothing.
-std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& file, Diagnostics& d);
+// Parses `text`; on any problem reports it (with its place) and returns nothing. `what` names
+// the kind of file in messages: "a skill file", "a world file", "a sweep file".
+std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& file, Diagnostics& d,
+                                     std::string_view what = "a skill file");
 
-// A configuration file's text, read up to just past kMaxFileBytes (parse_yaml reports a file
-// that is too long); nothing, and "cannot open the file" at `path`, when it cannot be read.
-std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d);
+// A configuration file's text: only a regular file (a folder or a device is refused before a
+// byte is read) of at most kMaxFileBytes; nothing, and the reason at `path` ("is a directory,
+// not a world file", "10500575 bytes, more than the 1048576 bytes a skill file may have",
+// "cannot read it (No such file or directory)"), when it cannot be read.
+std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d,
+                                            std::string_view what = "a skill file");
 
 // Where a node starts, 1-based.
 Location at(const std::string& file, const YAML::Node& node);

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "smp/primitives/event.h"
-#include "smp/primitives/params.h"
+#include "smp/config/params.h"
 #include "smp/spatial/pose.h"
 
 namespace smp {

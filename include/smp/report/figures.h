@@ -22,7 +22,7 @@ struct FigureOptions {
   std::string correlation;          // the correlation column; empty: auto (see correlation_column)
   double threshold = 0.95;          // the goal threshold drawn on the correlation figures
   char axis = 'x';                  // the dither axis of Fig. 6b: 'x', 'y' or 'z'
-  bool no_goal_figures = true;      // also draw Fig. 6a-c (meant for a run with goal detection off)
+  bool dither_figures = true;      // also draw Fig. 6a-c (meant for a run with goal detection off)
   bool keep_scripts = false;        // leave the gnuplot scripts and data beside the PNGs
   std::string gnuplot = "gnuplot";  // the program to run
   int width = 1000;                 // px, every figure (Fig. 5a is taller: two panels)

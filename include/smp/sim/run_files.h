@@ -16,7 +16,7 @@ namespace smp::sim {
 std::string default_world_path(const std::string& skill_path, const std::string& skill_name);
 
 struct RunFiles {
-  LoadResult skill;                // its diagnostics, and the skill when it loaded
+  SkillLoad skill;                // its diagnostics, and the skill when it loaded
   std::string world_path;          // the world file read (empty when the skill did not load)
   std::optional<WorldLoad> world;  // read only when the skill loaded
   bool ok() const noexcept { return skill.skill && world && world->world; }

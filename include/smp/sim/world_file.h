@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "smp/sim/world_config.h"
-#include "smp/skill/diagnostics.h"
+#include "smp/diagnostics/diagnostics.h"
 #include "smp/skill/loader.h"
 
 namespace smp::sim {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "smp/primitives/primitive.h"
-#include "smp/skill/diagnostics.h"
+#include "smp/diagnostics/diagnostics.h"
 
 namespace smp {
 

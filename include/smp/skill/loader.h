@@ -20,15 +20,15 @@ struct Override {
 // Parses "name=value"; nothing if there is no '='.
 std::optional<Override> parse_override(std::string_view text);
 
-struct LoadResult {
+struct SkillLoad {
   std::optional<SkillDefinition> skill;  // set when there was no error
   Diagnostics diagnostics;               // errors and warnings, in the order found
 };
 
 // `file` names the text in messages.
-LoadResult load_skill_text(std::string_view text, const std::string& file,
+SkillLoad load_skill_text(std::string_view text, const std::string& file,
                            const std::vector<Override>& overrides = {});
 // Reads the file first (an unreadable file is an error like any other).
-LoadResult load_skill_file(const std::string& path, const std::vector<Override>& overrides = {});
+SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides = {});
 
 }  // namespace smp

@@ -5,6 +5,6 @@ project(smp_consumer LANGUAGES CXX)
 find_package(smp REQUIRED)
 message(STATUS "smp ${smp_VERSION} from ${smp_DIR}")
 
-# No C++ standard set here: smp::smp must bring C++20 with it.
+# No C++ standard set here: smp::smp must bring C++20 with it. Each exported library is used.
 add_executable(smp_consumer main.cc)
-target_link_libraries(smp_consumer PRIVATE smp::smp)
+target_link_libraries(smp_consumer PRIVATE smp::smp smp::report smp::sim smp::montecarlo)

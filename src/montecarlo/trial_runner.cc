@@ -1,0 +1,103 @@
+#include "smp/montecarlo/trial_runner.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "smp/sim/cell_run.h"
+#include "smp/sim/run_files.h"
+
+namespace smp::montecarlo {
+namespace {
+
+// The first error of a trial's load, moved to the swept parameter's key when it is about the
+// `--set NAME=VALUE` a drawn value made.
+Diagnostic trial_error(const SweepDefinition& s, const TrialValues& v, const Diagnostics& d) {
+  const Diagnostic* first = nullptr;
+  for (const Diagnostic& m : d.all())
+    if (m.severity == Severity::kError && first == nullptr) first = &m;
+  Location at = first->where;
+  for (const SweptParameter& p : s.parameters)  // "--set NAME=VALUE": the parameter
+    if (at.file.rfind("--set " + p.name + "=", 0) == 0) at = p.where;
+  const bool moved = at.file != first->where.file;
+  return Diagnostic{Severity::kError, at,
+                    fmt::format("trial {} (seed {}): {}", v.index, v.seed,
+                                moved ? first->where.file + ": " + first->message : first->text())};
+}
+
+}  // namespace
+
+TrialLoad load_trial(const SweepDefinition& s, std::size_t index) {
+  TrialLoad out;
+  TrialValues v = sample_trial(s, index);
+  SplitOverrides sets;
+  overrides_of(s, v, sets.skill, sets.world);
+  sim::RunFiles files = sim::load_run_files(s.skill, s.world, sets);
+  for (const Diagnostics* d :
+       {&files.skill.diagnostics, files.world ? &files.world->diagnostics : nullptr}) {
+    if (d == nullptr || !d->has_errors()) continue;
+    out.error = trial_error(s, v, *d);
+    return out;
+  }
+  if (!files.ok()) {  // (a loader that refused without an error: not expected)
+    out.error = Diagnostic{Severity::kError,
+                           {s.file, 0, 0},
+                           fmt::format("trial {} (seed {}): did not load", v.index, v.seed)};
+    return out;
+  }
+  sim::WorldConfig world = std::move(*files.world->world);
+  world.seed = v.seed;
+  out.trial = LoadedTrial{std::move(v), std::move(*files.skill.skill), std::move(world),
+                          std::move(files.world_path)};
+  return out;
+}
+
+TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
+  const std::size_t total = s.total_trials();
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> refused{false};  // a trial did not load: no further trial starts
+  std::mutex mutex;                  // guards run and on_done
+  TrialRun run;
+  const auto stopped = [&] {
+    return refused.load() || (options.stop != nullptr && *options.stop != 0);
+  };
+  const auto worker = [&] {
+    while (!stopped()) {
+      const std::size_t i = next++;
+      if (i >= total) return;
+      TrialLoad load = load_trial(s, i);
+      if (!load.trial) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!run.refused || i < run.refused_trial) {  // the first in trial order
+          run.refused = std::move(load.error);
+          run.refused_trial = i;
+        }
+        refused = true;
+        return;
+      }
+      TrialResult r;
+      r.values = std::move(load.trial->values);
+      try {
+        sim::CellRun cell_run(std::move(load.trial->skill), load.trial->world);
+        r.summary = cell_run.run(s.max_time);
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (options.on_done) options.on_done(r);
+      run.results.push_back(std::move(r));
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int k = 0; k < std::max(1, options.jobs); ++k) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  std::sort(run.results.begin(), run.results.end(), [](const TrialResult& a, const TrialResult& b) {
+    return a.values.index < b.values.index;
+  });
+  return run;
+}
+
+}  // namespace smp::montecarlo

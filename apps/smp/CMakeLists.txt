@@ -38,6 +38,10 @@ if(SMP_BUILD_TESTS)
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke)
   smp_cli_check(smp_replay_matches_its_run check_replay.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/replay_dconnector_9pin)
+  # Bad options and inputs refused with exit 2 and their message (docs/cli.md).
+  smp_cli_check(smp_refuses_bad_input check_refusals.cmake SKILL=${DE9}
+                SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/refusals)
   # A full disk (a 1 MB tmpfs): exit 3, the file and the reason named, the trace in whole rows.
   add_test(NAME smp_run_full_disk
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_full_disk.sh $<TARGET_FILE:smp_cli>

@@ -53,25 +53,25 @@ void write_file(const std::string& path, const std::string& text) {
   files::write_file_atomically(path, text);
 }
 
-CLI::Validator whole_number(const std::string& option, long long low, long long high) {
+CLI::Validator whole_number(long long low, long long high) {
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         long long v = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
         if (ec == std::errc() && end == text.data() + text.size() && v >= low && v <= high) return "";
-        return fmt::format("{}: '{}' is not a whole number from {} to {}", option, text, low, high);
+        return fmt::format("'{}' is not a whole number from {} to {}", text, low, high);
       },
       fmt::format("INT in [{}, {}]", low, high));
 }
 
-CLI::Validator positive_seconds(const std::string& option) {
+CLI::Validator positive_seconds() {
   return CLI::Validator(
-      [=](std::string& text) -> std::string {
+      [](std::string& text) -> std::string {
         double v = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
         if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(v) && v > 0)
           return "";
-        return fmt::format("{}: '{}' is not a time in seconds above 0", option, text);
+        return fmt::format("'{}' is not a time in seconds above 0", text);
       },
       "SECONDS > 0");
 }

@@ -24,10 +24,10 @@ void print_error(const char* command, const std::string& message);
 void print_warning(const char* command, const std::string& message);
 
 // Option checks whose messages say what is wanted (CLI11's own print the type's limits):
-// a whole number in [low, high] ("-j 0": "-j: 0 is not a whole number from 1 to 1024"), and a
-// time in seconds, finite and > 0 ("--max-time nan").
-CLI::Validator whole_number(const std::string& option, long long low, long long high);
-CLI::Validator positive_seconds(const std::string& option);
+// a whole number in [low, high] ("-j 0": "--jobs: '0' is not a whole number from 1 to 1024"),
+// and a time in seconds, finite and > 0 ("--max-time nan"). CLI11 puts the option first.
+CLI::Validator whole_number(long long low, long long high);
+CLI::Validator positive_seconds();
 
 // The --set values, parsed; nothing (after printing the error) when one is not name=value.
 std::optional<std::vector<Override>> parse_sets(const char* command,

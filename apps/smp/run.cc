@@ -30,10 +30,10 @@ CLI::App* add_run(CLI::App& app, RunArgs& a) {
   run->add_option("--world", a.world, "world file (default: worlds/<skill>.yaml)");
   run->add_option("--out", a.out, "output folder (default: runs/<timestamp>)");
   run->add_option("--seed", a.seed, "seed of the world's random streams (sensor noise)")
-      ->check(whole_number("--seed", 0, std::numeric_limits<std::int64_t>::max()));
+      ->check(whole_number(0, std::numeric_limits<std::int64_t>::max()));
   run->add_option("--set", a.sets, "skill parameter or world field: name=value");
   run->add_option("--max-time", a.max_time, "simulated time limit, s")
-      ->check(positive_seconds("--max-time"));
+      ->check(positive_seconds());
   run->add_flag("!--no-figures", a.figures, "skip the PNG figures");
   run->add_flag("--quiet", a.quiet, "print only the result line");
   run->add_flag("--realtime", a.realtime,

@@ -64,9 +64,9 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
   CLI::App* s = app.add_subcommand("sweep", "run a sweep file's trials in the simulated cell");
   s->add_option("file", a.file, "sweep file (sweeps/*.yaml, experiments/*.yaml)")->required();
   s->add_option("-j,--jobs", a.jobs, "trials run at once (default: every core; at most the trials)")
-      ->check(whole_number("-j", 1, kMaxJobs));
+      ->check(whole_number(1, kMaxJobs));
   s->add_option("--trials", a.trials, "trials (per grid point), instead of the file's")
-      ->check(whole_number("--trials", 1, static_cast<long long>(montecarlo::kMaxTrials)));
+      ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
   s->add_option("--out", a.out, "output folder (default: runs/<sweep>-<timestamp>)");
   s->add_flag("!--no-figures", a.figures, "skip the PNG plots");
   s->add_flag("--quiet", a.quiet, "no progress line");

@@ -42,7 +42,9 @@ std::optional<SkillFileSchema> parse_skill_file(const YAML::Node& root, SkillFil
 
 // Pass 2 (reports nothing: pass 1 checked the sugar's structure).
 void desugar(SkillFileSchema& schema);
-// The file's skill parameters, then the command line's overrides of them, into c.values.
+
+// Pass 3a, the `settings:` section: config::read_skill_settings (smp/skill/skill_settings.h),
+// the field table's reader. Then the file's skill parameters, then the command line's overrides of them, into c.values.
 void read_skill_parameters(const std::vector<SkillParameterSchema>& parameters,
                            const std::vector<Override>& overrides, SkillFileContext& c);
 // Pass 3b, types and parameter values: the sensing chain and every instance (hidden ones

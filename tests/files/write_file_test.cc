@@ -3,26 +3,22 @@
 // file system) is an error naming the file and the reason, and leaves no partial file.
 #include "smp/files/write_file.h"
 
+#include "smp/files/read_file.h"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace smp::files {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// What the file holds, through the project's own bounded reader.
+std::string read(const fs::path& p) { return read_regular_file(p.string(), 1 << 20, "a test file"); }
 
 struct TempDir {
   fs::path path = fs::temp_directory_path() /

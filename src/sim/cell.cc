@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
+#include "mujoco_load.h"
 #include "site_wrench.h"
 #include "smp/sim/friction_hold.h"
 
@@ -28,14 +28,7 @@ mjModel* load_model(const std::string& xml) {
   const int file = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[1024] = "";
-  // MuJoCo 2.2's XML loader keeps the last parsed model in a global (for mj_saveLastXML): one
-  // load at a time, so that cells can be built on several threads (smp sweep).
-  static std::mutex loader;
-  mjModel* m = nullptr;
-  {
-    const std::lock_guard<std::mutex> lock(loader);
-    m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  }
+  mjModel* m = load_xml_serialized(name, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
   if (m == nullptr)
     throw std::runtime_error(std::string("MuJoCo refused the cell's model: ") + error);

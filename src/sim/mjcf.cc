@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "smp/sim/connector_geometry.h"
+#include "smp/sim/mjcf_part.h"
 #include "smp/sim/peg_geometry.h"
 #include "smp/sim/shape_mjcf.h"
 
@@ -42,6 +43,7 @@ PartGeometry make_part_geometry(const WorldConfig& c) {
     case PartKind::kDsub: return make_dsub_geometry(c.part, c.dsub);
     case PartKind::kRoundPeg: return make_round_peg_geometry(c.part, c.round_peg);
     case PartKind::kRectPeg: return make_rect_peg_geometry(c.part, c.rect_peg);
+    case PartKind::kMjcf: return make_mjcf_part_geometry(c.mjcf);
   }
   throw std::invalid_argument("part.kind: not a part kind");
 }

@@ -1,5 +1,8 @@
 #include "smp/sim/part_geometry.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 namespace smp::sim {
@@ -33,6 +36,32 @@ Shape Shape::convex_mesh(std::string name, const Vec3& position, std::vector<Vec
   s.position = position;
   s.vertices = std::move(vertices);
   return s;
+}
+
+double support(const Shape& s, const Vec3& direction) {
+  const Vec3 u = s.orientation.conjugate() * direction;  // shape frame
+  const Vec3& h = s.half_size;
+  const double centre = s.position.dot(direction);
+  const double across = std::hypot(u.x(), u.y());  // of u, normal to the shape's z
+  switch (s.kind) {
+    case Shape::Kind::kBox: return centre + h.cwiseProduct(u.cwiseAbs()).sum();
+    case Shape::Kind::kCylinder: return centre + h.z() * std::abs(u.z()) + h.x() * across;
+    case Shape::Kind::kSphere: return centre + h.x() * u.norm();
+    case Shape::Kind::kCapsule: return centre + h.z() * std::abs(u.z()) + h.x() * u.norm();
+    case Shape::Kind::kEllipsoid: return centre + h.cwiseProduct(u).norm();
+    case Shape::Kind::kConvexMesh: {
+      double most = -std::numeric_limits<double>::infinity();
+      for (const Vec3& v : s.vertices) most = std::max(most, v.dot(u));
+      return centre + most;
+    }
+  }
+  return centre;
+}
+
+double support(const std::vector<Shape>& shapes, const Vec3& direction) {
+  double most = -std::numeric_limits<double>::infinity();
+  for (const Shape& s : shapes) most = std::max(most, support(s, direction));
+  return most;
 }
 
 bool HoleOutline::contains(const Vec2& p) const noexcept {

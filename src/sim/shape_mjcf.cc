@@ -28,6 +28,15 @@ std::string mjcf_geom(const Shape& s, const std::string& prefix, const Vec3& ori
     case Shape::Kind::kConvexMesh:
       return fmt::format("<geom type=\"mesh\" mesh=\"{}{}\" {} {}/>", prefix, s.name, where,
                          collides);
+    case Shape::Kind::kSphere:
+      return fmt::format("<geom type=\"sphere\" {} size=\"{}\" {}/>", where, s.half_size.x(),
+                         collides);
+    case Shape::Kind::kCapsule:
+      return fmt::format("<geom type=\"capsule\" {} size=\"{} {}\" {}/>", where, s.half_size.x(),
+                         s.half_size.z(), collides);
+    case Shape::Kind::kEllipsoid:
+      return fmt::format("<geom type=\"ellipsoid\" {} size=\"{}\" {}/>", where,
+                         vec(s.half_size), collides);
   }
   return {};
 }

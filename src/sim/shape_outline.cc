@@ -7,6 +7,7 @@ namespace smp::sim {
 namespace {
 
 constexpr int kCylinderSides = 48;  // the drawn circle's polygon
+constexpr double kPi = 3.14159265358979323846;
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
@@ -25,13 +26,34 @@ std::vector<Vec3> shape_points(const Shape& s, const Pose& place) {
       break;
     case Shape::Kind::kCylinder:
       for (int i = 0; i < kCylinderSides; ++i) {
-        const double a = 2.0 * 3.14159265358979323846 * i / kCylinderSides;
+        const double a = 2.0 * kPi * i / kCylinderSides;
         for (int sz : {-1, 1})
           local.emplace_back(s.half_size.x() * std::cos(a), s.half_size.x() * std::sin(a),
                              sz * s.half_size.z());
       }
       break;
     case Shape::Kind::kConvexMesh: local = s.vertices; break;
+    case Shape::Kind::kSphere:
+    case Shape::Kind::kCapsule:
+    case Shape::Kind::kEllipsoid:
+      // Points on the surface by latitude and longitude (the capsule's hemispheres apart by its
+      // length), close enough for a drawing.
+      for (int i = 0; i <= kCylinderSides / 2; ++i) {
+        const double lat = kPi * i / (kCylinderSides / 2) - 0.5 * kPi;
+        const double lift =
+            s.kind == Shape::Kind::kCapsule ? (lat < 0 ? -s.half_size.z() : s.half_size.z()) : 0.0;
+        const Vec3 r = s.kind == Shape::Kind::kEllipsoid
+                           ? s.half_size
+                           : Vec3(s.half_size.x(), s.half_size.x(), s.half_size.x());
+        for (int j = 0; j < kCylinderSides; ++j) {
+          const double lon = 2.0 * kPi * j / kCylinderSides;
+          local.emplace_back(r.x() * std::cos(lat) * std::cos(lon),
+                             r.y() * std::cos(lat) * std::sin(lon), r.z() * std::sin(lat) + lift);
+          if (lift != 0.0 && i == kCylinderSides / 4)  // the equator twice: the capsule's side
+            local.emplace_back(local.back() - Vec3(0, 0, 2.0 * lift));
+        }
+      }
+      break;
   }
   std::vector<Vec3> out;
   out.reserve(local.size());

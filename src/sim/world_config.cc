@@ -26,7 +26,8 @@ const std::array<ParamSpec<PartConfig>, 5>& part_fields() {
   using P = PartConfig;
   static const std::array<ParamSpec<P>, 5> t{
       choice<&P::kind>("kind",
-                       "dsub (section dsub:), round_peg (round_peg:) or rect_peg (rect_peg:)"),
+                       "dsub (section dsub:), round_peg (round_peg:), rect_peg (rect_peg:) or "
+                       "mjcf (mjcf:, your own part)"),
       real("mass", &P::mass, Q::kMass, kPositive, "the part in the gripper"),
       real("friction", &P::friction, Q::kDimensionless, kNonNegative,
            "Coulomb coefficient of every contact"),
@@ -116,6 +117,27 @@ const std::array<ParamSpec<RectPegConfig>, 10>& rect_peg_fields() {
                "of the peg, from its tip to its top; the gripper holds its top"),
       },
       chamfer_and_hole_fields<P>());
+  return t;
+}
+
+const std::array<ParamSpec<MjcfPartConfig>, 9>& mjcf_fields() {
+  using P = MjcfPartConfig;
+  static const std::array<ParamSpec<P>, 9> t{
+      text("file", &P::file, "the MJCF file of the plug and the fixture (relative: to this file)",
+           true),
+      text("fixture_file", &P::fixture_file, "the fixture's MJCF file, if not `file`"),
+      text("plug_body", &P::plug_body, "the plug: this body and the bodies below it"),
+      text("fixture_body", &P::fixture_body, "the fixture: this body and the bodies below it"),
+      text("tip_site", &P::tip_site,
+           "on the plug: the tool point, z along the plug away from its tip"),
+      text("mating_site", &P::mating_site, "on the fixture: the hole's mouth, z out of the hole"),
+      text("grasp_site", &P::grasp_site,
+           "on the plug: the jaws' centre (not given: the plug's centre of mass)"),
+      real("depth", &P::depth, Q::kLength, kNonNegative,
+           "seated: the tip site this far below the mating site", true),
+      real("hole_radius", &P::hole_radius, Q::kLength, kNonNegative,
+           "ground truth counts a depth only within this of the hole's axis", true),
+  };
   return t;
 }
 
@@ -279,6 +301,8 @@ const std::vector<config::Section<WorldConfig>>& world_sections() {
               round_peg_fields()),
       section("rect_peg", "a rectangular peg and its hole (part.kind: rect_peg)", &W::rect_peg,
               rect_peg_fields()),
+      section("mjcf", "your own plug and fixture, from an MJCF file (part.kind: mjcf)", &W::mjcf,
+              mjcf_fields()),
       section("receptacle", "where the receptacle stands on the table", &W::receptacle,
               receptacle_fields()),
       section("start", "where the plug starts, and the pose error the robot does not know about",
@@ -323,7 +347,8 @@ std::vector<config::FieldProblem> world_rule_problems(const WorldConfig& c) {
     make_part_geometry(c);
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
-    const std::string first = message.substr(0, message.find_first_of(" ("));
+    std::string first = message.substr(0, message.find_first_of(" ("));
+    if (first.ends_with(':')) first.pop_back();
     const std::string section(ChoiceNames<PartKind>::names[static_cast<std::size_t>(c.part.kind)]);
     out.push_back({first.find('.') != std::string::npos ? first : section, message});
   }

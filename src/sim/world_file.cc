@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -77,6 +78,19 @@ std::string connector_section_moved(const YAML::Node& old) {
       "'dsub:' (the D-sub's own fields; type de9 is shell E, db25 shell B, "
       "engagement_depth is depth, plug_mass is part.mass). Write instead:\n{}{}",
       part, dsub);
+}
+
+// The part's MJCF files: a relative path the world file writes is from the file's folder; one a
+// --set gives, from the working directory (as any path on the command line).
+void resolve_part_files(MjcfPartConfig& c, const std::string& world_file,
+                        const config::FieldSources& sources) {
+  const std::filesystem::path folder = std::filesystem::path(world_file).parent_path();
+  for (const auto& [field, path] :
+       {std::pair{"mjcf.file", &c.file}, std::pair{"mjcf.fixture_file", &c.fixture_file}}) {
+    if (path->empty() || std::filesystem::path(*path).is_absolute() || sources.override_of(field))
+      continue;
+    *path = (folder / *path).lexically_normal().string();
+  }
 }
 
 }  // namespace
@@ -185,6 +199,7 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
                                  key, key, choice_name(w.part.kind), key));
   }
   if (d.has_errors()) return out;
+  resolve_part_files(w.mjcf, file, sources);
   for (const config::FieldProblem& p : world_rule_problems(w)) {
     d.error(sources.where(p.field, Location{file, 0, 0}), p.message);
   }

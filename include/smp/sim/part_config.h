@@ -1,8 +1,9 @@
 #pragma once
 // The part in the gripper and the fixture it goes into, as a world file describes them: the
 // `part:` section (what every kind has) and one section per kind (`dsub:`, `round_peg:`,
-// `rect_peg:`), SI units. Frames: see part_geometry.h.
+// `rect_peg:`, `mjcf:`), SI units. Frames: see part_geometry.h.
 #include <cmath>
+#include <string>
 
 namespace smp::sim {
 
@@ -10,6 +11,7 @@ enum class PartKind {
   kDsub,      // a D-subminiature plug into its receptacle (section dsub:)
   kRoundPeg,  // a round peg into a round hole (section round_peg:)
   kRectPeg,   // a rectangular peg into a rectangular hole (section rect_peg:)
+  kMjcf,      // the user's own plug and fixture, MuJoCo geoms in an MJCF file (section mjcf:)
 };
 
 // D-sub shell sizes, standard density: E (DE-9), A (DA-15), B (DB-25), C (DC-37), D (DD-50).
@@ -64,6 +66,22 @@ struct RectPegConfig {
   double peg_chamfer_width = 0.0;              // m, on the peg's tip
   double peg_chamfer_angle = 45.0 * kDegree;   // rad
   bool through = false;
+};
+
+// The user's own part (mjcf_part.h): two bodies of an MJCF file, each with a site that gives its
+// frame. Tip site (on the plug): origin at the tool point, z along the plug away from its tip.
+// Mating site (on the fixture): origin at the hole's mouth, z out of the hole. Seated: the tip
+// site `depth` below the mating site, the two z axes aligned.
+struct MjcfPartConfig {
+  std::string file;          // the MJCF file; a relative path is from the world file's folder
+  std::string fixture_file;  // the fixture's MJCF file, if not the same file
+  std::string plug_body = "plug";        // the plug: this body and the bodies below it
+  std::string fixture_body = "fixture";  // the fixture: this body and the bodies below it
+  std::string tip_site = "tip";          // on the plug (or a body below it)
+  std::string mating_site = "mating";    // on the fixture
+  std::string grasp_site;  // where the jaws' centre is, on the plug; "": its centre of mass
+  double depth = 0.0;        // m, of the seated tip site below the mating site (required)
+  double hole_radius = 0.0;  // m, ground truth counts a depth within this of the hole's axis
 };
 
 }  // namespace smp::sim

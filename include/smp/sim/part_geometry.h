@@ -23,6 +23,9 @@ struct Shape {
     kBox,         // half_size: half sizes along the shape's own x, y, z
     kCylinder,    // about the shape's own z: half_size.x() radius, half_size.z() half length
     kConvexMesh,  // the convex hull of `vertices` (shape frame)
+    kSphere,      // half_size.x() radius
+    kCapsule,     // about the shape's own z: half_size.x() radius, half_size.z() half length
+    kEllipsoid,   // half_size: the semi-axes along the shape's own x, y, z
   };
   Kind kind = Kind::kBox;
   std::string name;                     // unique within its owner ("wall_17")
@@ -39,6 +42,12 @@ struct Shape {
                         const Quat& orientation = Quat::Identity());
   static Shape convex_mesh(std::string name, const Vec3& position, std::vector<Vec3> vertices);
 };
+
+// m, owner frame: how far the shape reaches along the unit vector `direction` (owner frame),
+// max over its points p of direction . p (the support function of a convex shape).
+double support(const Shape& shape, const Vec3& direction);
+// m: the same over several shapes (-inf for none).
+double support(const std::vector<Shape>& shapes, const Vec3& direction);
 
 // The hole's opening in the fixture's xy-plane: a convex polygon (n . p <= offset for every
 // side, n the outward unit normal) within a circle of `radius` about the origin. Ground truth

@@ -129,6 +129,7 @@ struct WorldConfig {
   DsubConfig dsub;           // read when part.kind is dsub
   RoundPegConfig round_peg;  // when round_peg
   RectPegConfig rect_peg;    // when rect_peg
+  MjcfPartConfig mjcf;       // when mjcf
   ReceptacleConfig receptacle;
   PlugStartConfig start;
   SensorConfig sensor;
@@ -165,7 +166,8 @@ void validate(const WorldConfig& c);
 namespace smp {
 template <>
 struct ChoiceNames<sim::PartKind> {
-  static constexpr std::array<std::string_view, 3> names{"dsub", "round_peg", "rect_peg"};
+  static constexpr std::array<std::string_view, 4> names{"dsub", "round_peg", "rect_peg",
+                                                         "mjcf"};
 };
 template <>
 struct ChoiceNames<sim::DShell> {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 namespace smp::config {
 
 void FieldSources::override_with(const std::string& dotted, ValueReader& reader) {
@@ -16,10 +18,14 @@ ValueReader* FieldSources::override_of(const std::string& dotted) const {
 Location FieldSources::where(const std::string& dotted, const Location& fallback) const {
   if (const auto it = places_.find(dotted); it != places_.end()) return it->second;
   const std::string section = dotted.substr(0, dotted.find('.') + 1);
+  const Location* first = nullptr;  // in file order
   for (const auto& [name, place] : places_) {
-    if (name.starts_with(section)) return place;
+    if (name.starts_with(section) &&
+        (first == nullptr || std::pair(place.line, place.column) <
+                                 std::pair(first->line, first->column)))
+      first = &place;
   }
-  return fallback;
+  return first != nullptr ? *first : fallback;
 }
 
 std::string field_name(const FieldReadOptions& o, std::string_view name) {

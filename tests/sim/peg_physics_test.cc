@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "smp/sim/mjcf_part.h"
 #include "smp/sim/peg_geometry.h"
 #include "smp/sim/shape_mjcf.h"
 
@@ -246,6 +247,38 @@ TEST(PegPhysics, RectFreePlayMatchesTheClosedFormAcrossFacesAndCorners) {
   }
 }
 
+// The user's own part, worlds/parts/hex_peg.xml: a hexagonal shaft 10 mm across flats in a bore
+// 0.05 mm wider, both with flats facing x at 0, 60, 120 deg.
+PartGeometry hex_part() {
+  MjcfPartConfig c;
+  c.file = std::string(SMP_SOURCE_DIR) + "/worlds/parts/hex_peg.xml";
+  c.plug_body = "hex_shaft";
+  c.fixture_body = "hex_bore";
+  c.mating_site = "mouth";
+  c.depth = 10e-3;
+  c.hole_radius = 5e-3;
+  return make_mjcf_part_geometry(c);
+}
+
+// Closed form: the shaft's centre moves in a hexagon of apothem clearance / 2 (a hexagon inside
+// a like one turned the same way), so along `yaw` the travel is the clearance over the cosine of
+// yaw's angle to the nearest flat's normal.
+double hex_free_play(double clearance, double yaw) {
+  const double sector = M_PI / 3.0;
+  const double off = yaw - sector * std::round(yaw / sector);
+  return clearance / std::cos(off);
+}
+
+TEST(MjcfPartPhysics, HexFreePlayMatchesTheClosedFormAcrossFlatsAndCorners) {
+  const PartGeometry g = hex_part();
+  for (double yaw : {0.0, M_PI / 6, M_PI / 12, M_PI / 3, 2.0}) {
+    const double measured = measured_free_play(g, yaw), expected = hex_free_play(0.05e-3, yaw);
+    std::cout << "hex free play at " << yaw << " rad: " << measured * 1e6 << " um, closed form "
+              << expected * 1e6 << " um\n";
+    EXPECT_NEAR(measured, expected, kFreePlayTolerance) << yaw;
+  }
+}
+
 // 10 mm peg, 0.02 mm clearance: thrown at the wall at 20 mm/s with a 20 N push while going down
 // at 10 mm/s to the floor, and pressed there: the axis never leaves the free play by more than
 // the contacts' penetration, which stays below 0.05 mm.
@@ -285,7 +318,7 @@ TEST(PegPhysics, TightRoundPegPushedSidewaysAndDownNeverLeavesTheHole) {
 
 struct Insertion {
   const char* name;
-  bool rect;
+  bool rect;  // else round (or the hex, below)
   bool through;
   Vec2 offset;  // m, of the start (and of the lateral actuators' target) from the hole's axis
 };
@@ -344,6 +377,33 @@ INSTANTIATE_TEST_SUITE_P(
                       Insertion{"rect_off_axis", true, false, Vec2(0, -0.3e-3)},
                       Insertion{"rect_off_axis_corner", true, false, Vec2(0.25e-3, 0.25e-3)}),
     [](const ::testing::TestParamInfo<Insertion>& i) { return std::string(i.param.name); });
+
+// The hex shaft from the user's MJCF file, on the axis and 0.3 mm off it across a flat and
+// toward a corner, driven as the pegs above: the bore's chamfer takes it in to its floor.
+TEST(MjcfPartPhysics, HexStraightInsertionReachesTheFloor) {
+  const PartGeometry g = hex_part();
+  for (const Vec2 offset : {Vec2(0, 0), Vec2(0.3e-3, 0), Vec2(0.15e-3, 0.26e-3)}) {
+    Drive drive;
+    drive.u = drive.v = {1000.0, 20.0, 11.0};
+    drive.z = {2e4, 20.0, 50.0};
+    const Vec3 start(offset.x(), offset.y(), 1e-3);
+    PegSim sim(g, start, drive);
+    ASSERT_TRUE(sim.loaded()) << sim.error();
+    const double end = g.depth + 1e-3;  // 1 mm into the floor: 20 N on it
+    double deepest = 0.0;
+    for (int k = 0; k < 5200; ++k) {  // 1.3 s
+      const double t = k * kTimestep;
+      sim.hold(start - std::min(10e-3 * t, start.z() + end) * Vec3::UnitZ());
+      sim.step();
+      deepest = std::max(deepest, -sim.tip().z());
+    }
+    const Vec3 tip = sim.tip();
+    EXPECT_TRUE(g.outline.contains(Vec2(tip.x(), tip.y()))) << offset.transpose();
+    EXPECT_NEAR(-tip.z(), g.depth, 0.05e-3) << "on the floor, from " << offset.transpose();
+    EXPECT_LT(deepest, g.depth + 0.05e-3);
+    EXPECT_LT(Vec2(tip.x(), tip.y()).norm(), 0.05e-3) << "in the bore: the chamfer moved it";
+  }
+}
 
 // The cost: physics steps per second of wall time, the round peg inside its hole pressed on the
 // wall (every sector a collision pair to test).

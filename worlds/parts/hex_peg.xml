@@ -44,7 +44,7 @@
     <body name="hex_shaft" pos="0 0 0.017">
       <freejoint/>
       <geom name="shaft" type="mesh" mesh="hex_prism"/>
-      <geom name="marker" type="sphere" size="0.001" pos="0.005 0 0.018" contype="0" conaffinity="0" rgba="1 0 0 1"/>
+      <geom name="marker" type="sphere" size="0.001" pos="0.005 0 0.018" contype="0" conaffinity="0" density="0" rgba="1 0 0 1"/>
       <site name="tip" pos="0 0 0"/>
     </body>
   </worldbody>

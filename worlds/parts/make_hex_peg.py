@@ -67,8 +67,9 @@ xml = f"""<!-- A hexagonal shaft into a hex bore: 10 mm across flats, 0.05 mm cl
      their sites (docs/parts.md, "Your own part"):
        plug body "hex_shaft", site "tip": the centre of its tip face, z up along the shaft;
        fixture body "hex_bore", site "mouth": the centre of the bore's mouth, z out of the bore.
-     The floor plane, the shaft's free joint and the visual marker are for viewing this file
-     on its own (MuJoCo's simulate); the cell leaves them out. -->
+     The floor plane, the shaft's free joint and the marker (a visual geom: no contype,
+     conaffinity or density) are for viewing this file on its own (MuJoCo's simulate); the
+     cell leaves them out. -->
 <mujoco model="hex_peg">
   <compiler angle="degree"/>
   <asset>
@@ -85,7 +86,7 @@ xml = f"""<!-- A hexagonal shaft into a hex bore: 10 mm across flats, 0.05 mm cl
     <body name="hex_shaft" pos="0 0 {f(FLOOR + DEPTH + 5e-3)}">
       <freejoint/>
       <geom name="shaft" type="mesh" mesh="hex_prism"/>
-      <geom name="marker" type="sphere" size="0.001" pos="{f(a_peg)} 0 {f(LENGTH - 2e-3)}" contype="0" conaffinity="0" rgba="1 0 0 1"/>
+      <geom name="marker" type="sphere" size="0.001" pos="{f(a_peg)} 0 {f(LENGTH - 2e-3)}" contype="0" conaffinity="0" density="0" rgba="1 0 0 1"/>
       <site name="tip" pos="0 0 0"/>
     </body>
   </worldbody>

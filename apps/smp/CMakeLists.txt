@@ -32,7 +32,9 @@ if(SMP_BUILD_TESTS)
   add_test(NAME smp_validate_shipped_files COMMAND smp_cli validate ${SMP_SHIPPED_FILES})
   set_tests_properties(smp_validate_shipped_files PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")
   smp_cli_check(smp_draw_every_part_kind check_draw.cmake
-                WORLD=${PROJECT_SOURCE_DIR}/worlds/dsub.yaml OUT=${CMAKE_CURRENT_BINARY_DIR}/draw)
+                WORLD=${PROJECT_SOURCE_DIR}/worlds/dsub.yaml
+                MJCF_WORLD=${PROJECT_SOURCE_DIR}/worlds/hex_peg.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/draw)
   smp_cli_check(smp_run_dconnector_9pin check_run.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin EXPECT_SEATED=ON)
   # The round peg (issue 14): from on the hole's axis, and 2 mm off it and 1 deg tilted, where

@@ -1,9 +1,10 @@
 # `smp draw` of every part kind writes a PNG of the part and its fixture: exit 0, and a drawing
 # of some size (a blank 1400 x 640 PNG is under 10 kB; a drawing of a part, 40-90 kB). The
-# D-sub from WORLD; each peg from a world file of its kind's defaults written here.
+# D-sub from WORLD, the user's own part (an MJCF file) from MJCF_WORLD; each peg from a world file
+# of its kind's defaults written here.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-set(worlds ${WORLD})
+set(worlds ${WORLD} ${MJCF_WORLD})
 foreach(kind round_peg rect_peg)
   file(WRITE ${OUT}/${kind}.yaml
        "world: ${kind}\npart: {kind: ${kind}}\nstart: {position: [0, 0, 2 mm]}\n")

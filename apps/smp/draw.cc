@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -45,6 +46,52 @@ Views views(const std::vector<sim::Shape>& shapes, const Pose& place) {
   return v;
 }
 
+// m, fixture frame: how far the shapes placed at `place` reach along the unit vector u.
+double reach(const std::vector<sim::Shape>& shapes, const Pose& place, const Vec3& u) {
+  return sim::support(shapes, place.orientation.conjugate() * u) + u.dot(place.position);
+}
+
+// The drawing's extents and the dimensions it labels, mm, in the fixture frame.
+struct Dimensions {
+  Vec3 low, high;            // of everything drawn, less the table
+  Vec3 plug_low, plug_high;  // of the plug at the start
+  Vec3 tip_low, tip_high;    // of its shapes that reach its tip (what goes into the hole)
+  double depth = 0.0;        // of the seated tip below the mating face
+  double face_height = 0.0;  // of the mating face above the table
+};
+
+Dimensions dimensions(const sim::PartGeometry& g, const Pose& start) {
+  Dimensions d;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 u = Vec3::Unit(i);
+    d.plug_low[i] = -1e3 * reach(g.plug, start, -u);
+    d.plug_high[i] = 1e3 * reach(g.plug, start, u);
+    d.low[i] = std::min(d.plug_low[i], -1e3 * reach(g.fixture, Pose(), -u));
+    d.high[i] = std::max(d.plug_high[i], 1e3 * reach(g.fixture, Pose(), u));
+  }
+  std::vector<sim::Shape> tip;
+  const double lowest = -sim::support(g.plug, -Vec3::UnitZ());
+  for (const sim::Shape& s : g.plug)
+    if (-sim::support(s, -Vec3::UnitZ()) < lowest + 0.1e-3) tip.push_back(s);
+  for (int i = 0; i < 3; ++i) {
+    d.tip_low[i] = -1e3 * reach(tip, start, -Vec3::Unit(i));
+    d.tip_high[i] = 1e3 * reach(tip, start, Vec3::Unit(i));
+  }
+  d.depth = 1e3 * g.depth;
+  d.face_height = 1e3 * g.mating_face_height;
+  return d;
+}
+
+// A gnuplot dimension line from a to b (first coordinates, mm) labelled `what` and its length.
+std::string dimension(const Vec2& a, const Vec2& b, bool vertical, const char* what = "") {
+  const Vec2 mid = 0.5 * (a + b);
+  return fmt::format(
+      "set arrow from {},{} to {},{} heads size screen 0.006,90 lw 1 lc rgb '#404040' front\n"
+      "set label '{}{:.2f} mm' at {},{} {} offset {} tc rgb '#404040' front\n",
+      a.x(), a.y(), b.x(), b.y(), what, (b - a).norm(), mid.x(), mid.y(),
+      vertical ? "rotate by 90 center" : "center", vertical ? "-0.8,0" : "0,-0.8");
+}
+
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
@@ -53,7 +100,8 @@ void write_text(const fs::path& path, const std::string& text) {
 
 // The gnuplot script: two panels, top view and section, sharing the legend's meaning.
 std::string script(const std::string& terminal, const std::string& png, const std::string& title,
-                   double table_z_mm, const Vec3& tip_mm) {
+                   const Dimensions& d, const Vec3& tip_mm) {
+  const double table_z_mm = -d.face_height, gap = 2.0;  // mm, from the drawing to a dimension
   std::string s;
   auto it = std::back_inserter(s);
   fmt::format_to(it,
@@ -76,10 +124,37 @@ std::string script(const std::string& terminal, const std::string& png, const st
     const double tip_v = side ? tip_mm.z() : tip_mm.y();
     fmt::format_to(it, "set label 'tool point (start)' at {},{} offset 1,0.6 front\n", tip_mm.x(),
                    tip_v);
+    // The top view: the plug's tip (what goes in) along x below, along y to the right. The
+    // section: the plug's width below, its height to the right, and to the left the seated
+    // depth and the mating face's height.
+    const double bottom = side ? table_z_mm - gap : d.low.y() - gap;
+    const Vec3& low = side ? d.plug_low : d.tip_low;
+    const Vec3& high = side ? d.plug_high : d.tip_high;
+    const char* what = side ? "" : "tip ";
+    fmt::format_to(it, "{}",
+                   dimension(Vec2(low.x(), bottom), Vec2(high.x(), bottom), false, what));
+    const int v = side ? 2 : 1;
+    fmt::format_to(it, "{}",
+                   dimension(Vec2(d.high.x() + gap, low[v]), Vec2(d.high.x() + gap, high[v]), true,
+                             what));
+    if (side) {
+      fmt::format_to(it, "{}", dimension(Vec2(d.low.x() - gap, -d.depth), Vec2(d.low.x() - gap, 0),
+                                         true, "depth "));
+      fmt::format_to(it, "{}",
+                     dimension(Vec2(d.low.x() - 3 * gap, table_z_mm),
+                               Vec2(d.low.x() - 3 * gap, 0), true, "face "));
+      fmt::format_to(it, "set arrow from {},0 to 0,0 nohead dt 3 lc rgb '#404040' back\n",
+                     d.low.x() - 3 * gap);
+      fmt::format_to(it, "set arrow from {0},{1} to 0,{1} nohead dt 3 lc rgb '#404040' back\n",
+                     d.low.x() - gap, -d.depth);
+    }
+    const double low_v = side ? table_z_mm : d.low.y(), high_v = d.high[v];
+    fmt::format_to(it, "set xrange [{}:{}]\nset yrange [{}:{}]\n", d.low.x() - 4 * gap - 2,
+                   d.high.x() + 2 * gap + 2, low_v - 2 * gap - 1, high_v + gap + 1);
     if (side)
       fmt::format_to(it,
                      "set arrow from graph 0, first {0} to graph 1, first {0} nohead lw 2 "
-                     "lc rgb '#8c564b' back\nset label 'table' at graph 0.02, first {0} "
+                     "lc rgb '#8c564b' back\nset label 'table' at graph 0.98, first {0} right "
                      "offset 0,-0.8\n",
                      table_z_mm);
     fmt::format_to(it,
@@ -140,7 +215,7 @@ int draw(const DrawArgs& a) {
   try {
     const gnuplot::Terminal t = gnuplot::find_terminal("gnuplot");
     const fs::path target = fs::absolute(png);
-    write_text(work / "draw.gp", script(t.name, target.string(), title, -1e3 * g.mating_face_height,
+    write_text(work / "draw.gp", script(t.name, target.string(), title, dimensions(g, start),
                                         1e3 * c.start.position));
     gnuplot::draw("gnuplot", work, work / "draw.gp", target);
     fmt::print("{}\n", png.string());

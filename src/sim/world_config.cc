@@ -134,9 +134,9 @@ const std::array<ParamSpec<MjcfPartConfig>, 9>& mjcf_fields() {
       text("grasp_site", &P::grasp_site,
            "on the plug: the jaws' centre (not given: the plug's centre of mass)"),
       real("depth", &P::depth, Q::kLength, kNonNegative,
-           "seated: the tip site this far below the mating site", true),
+           "seated: the tip site this far below the mating site (more than 0)", true),
       real("hole_radius", &P::hole_radius, Q::kLength, kNonNegative,
-           "ground truth counts a depth only within this of the hole's axis", true),
+           "ground truth counts a depth only within this of the hole's axis (more than 0)", true),
   };
   return t;
 }

@@ -37,7 +37,7 @@ RunSummary summarize(const SkillMachine& skill) {
   for (const TransitionRecord& r : skill.transitions()) {
     s.transitions.push_back({r.t, d.states[r.from].name, d.states[r.to].name,
                              d.instances[r.instance].name + "." + std::string(event_name(r.event))});
-    if (r.event == Event::kGoal && d.states[r.to].final) s.goal_time_s = r.t;
+    if (d.states[r.to].final && d.states[r.to].success) s.goal_time_s = r.t;
   }
   return s;
 }

@@ -107,5 +107,36 @@ TEST(Summary, SaysWhatTheRealtimeRunnerMeasuredOnlyForARealtimeRun) {
   EXPECT_EQ(json::parse(to_json(s))["realtime"]["watchdog_cycle"], 42);
 }
 
+// The goal time is when the skill declared success, whichever event took it there (the pegs'
+// skills end on a distance limit, not a correlation); a failure has none.
+TEST(Summary, TheGoalTimeIsWhenTheSkillEnteredSuccessByAnyEvent) {
+  for (const bool success : {true, false}) {
+    const std::string text =
+        std::string(
+            "skill: waits\nprimitives:\n  wait: {type: timeout, duration: 0.25 s}\n"
+            "states:\n  hold:\n    run: [wait]\n    on:\n      wait.timeout: ") +
+        (success ? "done" : "failed") +
+        "\n  done: {final: success, reason: waited}\n  failed: {final: failure, reason: gave up}\n"
+        "initial: hold\n";
+    SkillLoad load = load_skill_text(text, "waits.yaml");
+    ASSERT_TRUE(load.skill) << load.diagnostics.text();
+    SensingChain sensing(load.skill->sensing);
+    SkillMachine skill(*load.skill);
+    test::ScriptedRobot robot;
+    ControlCycle cycle(robot, sensing, skill);
+    run_lockstep(cycle, robot, 5.0);
+    const RunSummary s = summarize(skill);
+    ASSERT_EQ(s.transitions.size(), 1u);
+    EXPECT_EQ(s.transitions[0].event, "wait.timeout");
+    if (success) {
+      ASSERT_TRUE(s.goal_time_s);
+      EXPECT_EQ(*s.goal_time_s, s.transitions[0].t);
+      EXPECT_NEAR(*s.goal_time_s, 0.25, 2e-3);
+    } else {
+      EXPECT_FALSE(s.goal_time_s);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace smp

@@ -18,7 +18,9 @@ struct RunSummary {
   std::uint64_t seed = 0;
   double sim_time_s = 0.0;      // simulated, from the skill's start
   double wall_time_s = 0.0;
-  std::optional<double> goal_time_s;       // when a goal event ended the skill
+  // When the skill declared success (entered a final success state), by whatever event: a
+  // correlation's goal, a distance limit, a timeout.
+  std::optional<double> goal_time_s;
   std::optional<bool> seated;              // ground truth, when the world knows it
   std::optional<double> insertion_depth_m; // ground truth
   std::optional<double> part_left_gripper_s;  // ground truth: when the part slid out of the jaws

@@ -48,6 +48,8 @@ if(SMP_BUILD_TESTS)
                 "SETS=start.position_error=[0.0014,-0.0014,0]|start.rotation_error=[0.0123,0.0123,0]")
   smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
+  smp_cli_check(smp_run_false_goal_says_so check_false_goal.cmake
+                SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_false_goal)
   # `smp run --realtime` for 3 s of wall-clock time: the runner's counts on screen and in
   # summary.json, its warnings when SCHED_FIFO or locked memory are refused.
   smp_cli_check(smp_run_realtime check_realtime.cmake

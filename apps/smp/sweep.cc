@@ -147,7 +147,7 @@ int sweep(const SweepArgs& a) {
 
   const montecarlo::SweepTally t = montecarlo::tally(done);
   const std::size_t successes = t.successes, errors = t.errors;
-  const std::size_t false_goals = t.count(montecarlo::GoalOutcome::kFalsePositive);
+  const std::size_t false_goals = t.count(GoalOutcome::kFalsePositive);
   const std::vector<double>& times = t.goal_times;
   const montecarlo::Interval ci = montecarlo::wilson_interval(successes, done.size());
   const std::string time_text =

@@ -58,16 +58,6 @@ GoalOutcome goal_outcome(const TrialResult& r) {
   return seated ? GoalOutcome::kFalseNegative : GoalOutcome::kTrueNegative;
 }
 
-std::string_view outcome_name(GoalOutcome o) {
-  switch (o) {
-    case GoalOutcome::kTruePositive: return "tp";
-    case GoalOutcome::kFalsePositive: return "fp";
-    case GoalOutcome::kTrueNegative: return "tn";
-    case GoalOutcome::kFalseNegative: return "fn";
-  }
-  return "?";
-}
-
 std::vector<SuccessBin> success_by_parameter(const SweepDefinition& sweep,
                                              const std::vector<TrialResult>& results,
                                              std::size_t j, std::size_t max_bins) {

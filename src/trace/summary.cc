@@ -70,6 +70,33 @@ RunSummary summarize(const ControlCycle& cycle) {
   return s;
 }
 
+std::optional<GoalOutcome> goal_outcome(const RunSummary& s) {
+  if (!s.seated) return std::nullopt;
+  if (s.result == "success")
+    return *s.seated ? GoalOutcome::kTruePositive : GoalOutcome::kFalsePositive;
+  return *s.seated ? GoalOutcome::kFalseNegative : GoalOutcome::kTrueNegative;
+}
+
+std::string_view outcome_name(GoalOutcome o) {
+  switch (o) {
+    case GoalOutcome::kTruePositive: return "tp";
+    case GoalOutcome::kFalsePositive: return "fp";
+    case GoalOutcome::kTrueNegative: return "tn";
+    case GoalOutcome::kFalseNegative: return "fn";
+  }
+  return "?";
+}
+
+std::string_view outcome_long_name(GoalOutcome o) {
+  switch (o) {
+    case GoalOutcome::kTruePositive: return "true_positive";
+    case GoalOutcome::kFalsePositive: return "false_positive";
+    case GoalOutcome::kTrueNegative: return "true_negative";
+    case GoalOutcome::kFalseNegative: return "false_negative";
+  }
+  return "?";
+}
+
 std::string to_json(const RunSummary& s) {
   Json j;
   j["skill"] = s.skill;
@@ -81,6 +108,8 @@ std::string to_json(const RunSummary& s) {
   j["wall_time_s"] = number(s.wall_time_s);
   j["goal_time_s"] = optional_number(s.goal_time_s);
   j["seated"] = s.seated ? Json(*s.seated) : Json();
+  const auto outcome = goal_outcome(s);  // the verdict against ground truth
+  j["goal"] = outcome ? Json(std::string(outcome_long_name(*outcome))) : Json();
   j["insertion_depth_m"] = optional_number(s.insertion_depth_m);
   j["part_left_gripper_s"] = optional_number(s.part_left_gripper_s);
   j["peak_force_n"] = number(s.peak_force_n);

@@ -19,12 +19,9 @@ struct TrialResult {
   std::string error;  // non-empty: the trial could not run (what was thrown); a failure
 };
 
-// The goal detection against ground truth. Positive: the skill declared its goal (ended in a
-// success state); true: the simulator says the plug is seated at the end of the run (which a
-// goal ends). A false positive is a goal declared with the plug not seated.
-enum class GoalOutcome { kTruePositive, kFalsePositive, kTrueNegative, kFalseNegative };
+// The goal detection against ground truth (trace/summary.h); a trial that could not run, or ran
+// without ground truth, is a negative that is not seated.
 GoalOutcome goal_outcome(const TrialResult& r);
-std::string_view outcome_name(GoalOutcome o);  // "tp", "fp", "tn", "fn"
 
 // Success against one parameter: a grid's values in file order; a uniform or normal draw in
 // up to max_bins bins of equal counts (at least 10 trials each), ordered by value.

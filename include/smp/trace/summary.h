@@ -2,6 +2,7 @@
 // summary.json of a run: the result and what it is measured by (docs/results.md explains it).
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "smp/control/cycle.h"
@@ -54,6 +55,15 @@ struct RunSummary {
   // lockstep run. JSON: its counts, times (s), watchdog and scheduling fields and warnings.
   std::optional<RealtimeResult> realtime;
 };
+
+// The goal detection against ground truth. Positive: the skill declared its goal (ended in a
+// success state); true: the simulator says the part is seated at the end of the run (which a
+// goal ends). A false positive is a goal declared with the part not seated: a FALSE GOAL.
+enum class GoalOutcome { kTruePositive, kFalsePositive, kTrueNegative, kFalseNegative };
+// Empty when the run has no ground truth (a robot, not the simulated cell).
+std::optional<GoalOutcome> goal_outcome(const RunSummary& s);
+std::string_view outcome_name(GoalOutcome o);       // "tp", "fp", "tn", "fn"
+std::string_view outcome_long_name(GoalOutcome o);  // "true_positive", "false_positive", ...
 
 // One line: "supervisor fault force_limit on wrench.|f| (52.1 > 50) at t = 3.214 s", t in s.
 std::string fault_reason(const FaultRecord& f, double t);

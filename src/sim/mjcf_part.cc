@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -17,6 +18,8 @@
 
 namespace smp::sim {
 namespace {
+
+constexpr double kMaxPartReach = 1.0;  // m, from the tip or mating site: the table's half size
 
 [[noreturn]] void refuse(const std::string& message) { throw std::invalid_argument(message); }
 
@@ -64,6 +67,18 @@ struct LoadedModel {
   }
 };
 
+// MuJoCo's message on one line: its line breaks and runs of blanks as one space.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const bool blank = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (!blank) out += c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 LoadedModel load(const std::string& file, const std::string& field) {
   if (file.empty())
     refuse(fmt::format("{}: name the MJCF file of the part (part.kind: mjcf)", field));
@@ -76,7 +91,8 @@ LoadedModel load(const std::string& file, const std::string& field) {
   LoadedModel out;
   out.file = file;
   out.m.reset(load_xml_serialized(file.c_str(), nullptr, error, sizeof error));
-  if (!out.m) refuse(fmt::format("{}: {}: not an MJCF model MuJoCo loads ({})", field, file, error));
+  if (!out.m)
+    refuse(fmt::format("{}: {}: not an MJCF model MuJoCo loads ({})", field, file, one_line(error)));
   out.d.reset(mj_makeData(out.m.get()));
   if (!out.d) refuse(fmt::format("{}: {}: MuJoCo cannot allocate its data", field, file));
   mj_kinematics(out.m.get(), out.d.get());
@@ -166,6 +182,14 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
         break;
       }
       default: break;  // a box
+    }
+    // The cell is a 1 m table: a geom that reaches farther (or not a finite number) is a typo.
+    for (int i = 0; i < 6; ++i) {
+      const double r = support(s, (i < 3 ? 1.0 : -1.0) * Vec3::Unit(i % 3));
+      if (!(std::abs(r) <= kMaxPartReach))
+        refuse(fmt::format("{}: geom {} of the {} reaches {} m from its site: a part is within "
+                           "{} m of it",
+                           field, shown, role, r, kMaxPartReach));
     }
     out.push_back(std::move(s));
   }

@@ -210,6 +210,11 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
                                        "        <geom type=\"sphere\" size=\"0.01\"/>\n"
                                        "      </body>\n",
                                        ""));
+  write(dir / "stl.xml",
+        "<mujoco>\n  <asset><mesh name=\"m\" file=\"nope.stl\"/></asset>\n  <worldbody>\n"
+        "    <body name=\"plug\"><site name=\"tip\"/><geom type=\"mesh\" mesh=\"m\"/></body>\n"
+        "  </worldbody>\n</mujoco>\n");
+  write(dir / "huge.xml", small_model("      <geom type=\"sphere\" size=\"2\"/>\n", ""));
   write(dir / "plane.xml",
         small_model("", "      <geom name=\"ground\" type=\"plane\" size=\"1 1 1\"/>\n"));
   const std::string ok = "  depth: 5 mm\n  hole_radius: 2 mm\n";
@@ -253,7 +258,14 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
       {"  file: good.xml\n  depth: 0 mm\n  hole_radius: 2 mm\n",
        "6:10: error: mjcf.depth = 0 m: give the seated tip's depth below the mating site (more "
        "than 0)"},
+      {"  file: stl.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.file: {0}/stl.xml: not an MJCF model MuJoCo loads (Error: "
+                   "could not open STL file '{0}/nope.stl' Object name = m, id = 0, line = 2",
+                   in)},
       // Not written: at the section's first field in the file.
+      {"  file: huge.xml\n" + ok,
+       "5:9: error: mjcf.plug_body: geom #1 of the plug reaches 2 m from its site: a part is "
+       "within 1 m of it"},
       {"  file: joint.xml\n" + ok,
        "5:9: error: mjcf.plug_body: body 'inner' below the plug body 'plug' has a joint "
        "('hinge'): the plug is one rigid piece (only the plug body itself may have one, which "

@@ -131,18 +131,18 @@ std::string script(const std::string& terminal, const std::string& png, const st
     const Vec3& low = side ? d.plug_low : d.tip_low;
     const Vec3& high = side ? d.plug_high : d.tip_high;
     const char* what = side ? "" : "tip ";
-    fmt::format_to(it, "{}",
-                   dimension(Vec2(low.x(), bottom), Vec2(high.x(), bottom), false, what));
+    fmt::format_to(it, "{}", dimension(Vec2(low.x(), bottom), Vec2(high.x(), bottom), false, what));
     const int v = side ? 2 : 1;
-    fmt::format_to(it, "{}",
-                   dimension(Vec2(d.high.x() + gap, low[v]), Vec2(d.high.x() + gap, high[v]), true,
-                             what));
+    fmt::format_to(
+        it, "{}",
+        dimension(Vec2(d.high.x() + gap, low[v]), Vec2(d.high.x() + gap, high[v]), true, what));
     if (side) {
-      fmt::format_to(it, "{}", dimension(Vec2(d.low.x() - gap, -d.depth), Vec2(d.low.x() - gap, 0),
-                                         true, "depth "));
+      fmt::format_to(
+          it, "{}",
+          dimension(Vec2(d.low.x() - gap, -d.depth), Vec2(d.low.x() - gap, 0), true, "depth "));
       fmt::format_to(it, "{}",
-                     dimension(Vec2(d.low.x() - 3 * gap, table_z_mm),
-                               Vec2(d.low.x() - 3 * gap, 0), true, "face "));
+                     dimension(Vec2(d.low.x() - 3 * gap, table_z_mm), Vec2(d.low.x() - 3 * gap, 0),
+                               true, "face "));
       fmt::format_to(it, "set arrow from {},0 to 0,0 nohead dt 3 lc rgb '#404040' back\n",
                      d.low.x() - 3 * gap);
       fmt::format_to(it, "set arrow from {0},{1} to 0,{1} nohead dt 3 lc rgb '#404040' back\n",

@@ -145,17 +145,19 @@ int run(const RunArgs& a) {
   }
   const double speed = run->cycle().time() / std::max(summary.wall_time_s, 1e-9);
   if (goal_outcome(summary) == GoalOutcome::kFalsePositive) {  // ground truth says otherwise
-    fmt::print("{}: FALSE GOAL in '{}' after {:.3f} s ({}): the skill declared success but the "
-               "part is not seated, depth {:.2f} mm; peak force {:.1f} N, {:.1f}x real time\n",
-               summary.skill, summary.final_state, summary.sim_time_s, summary.reason,
-               *summary.insertion_depth_m * 1e3, summary.peak_force_n, speed);
+    fmt::print(
+        "{}: FALSE GOAL in '{}' after {:.3f} s ({}): the skill declared success but the "
+        "part is not seated, depth {:.2f} mm; peak force {:.1f} N, {:.1f}x real time\n",
+        summary.skill, summary.final_state, summary.sim_time_s, summary.reason,
+        *summary.insertion_depth_m * 1e3, summary.peak_force_n, speed);
     return kExitFailure;
   }
-  fmt::print("{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
-             "{:.1f}x real time\n",
-             summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
-             *summary.seated ? "yes" : "no", *summary.insertion_depth_m * 1e3, summary.peak_force_n,
-             speed);
+  fmt::print(
+      "{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
+      "{:.1f}x real time\n",
+      summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
+      *summary.seated ? "yes" : "no", *summary.insertion_depth_m * 1e3, summary.peak_force_n,
+      speed);
   return summary.result == "success" ? 0 : 1;
 }
 

@@ -21,8 +21,8 @@ Location FieldSources::where(const std::string& dotted, const Location& fallback
   const Location* first = nullptr;  // in file order
   for (const auto& [name, place] : places_) {
     if (name.starts_with(section) &&
-        (first == nullptr || std::pair(place.line, place.column) <
-                                 std::pair(first->line, first->column)))
+        (first == nullptr ||
+         std::pair(place.line, place.column) < std::pair(first->line, first->column)))
       first = &place;
   }
   return first != nullptr ? *first : fallback;

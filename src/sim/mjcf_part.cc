@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mujoco_load.h"
@@ -21,7 +22,10 @@ namespace {
 
 constexpr double kMaxPartReach = 1.0;  // m, from the tip or mating site: the table's half size
 
-[[noreturn]] void refuse(const std::string& message) { throw std::invalid_argument(message); }
+template <class... Args>
+[[noreturn]] void refuse(fmt::format_string<Args...> text, Args&&... args) {
+  throw std::invalid_argument(fmt::format(text, std::forward<Args>(args)...));
+}
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -55,15 +59,17 @@ struct LoadedModel {
     Mat3 r;
     const double* x = d->site_xmat + 9 * site;
     r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
-    return Pose(Vec3(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]),
-                Quat(r));
+    return Pose(
+        Vec3(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]),
+        Quat(r));
   }
   Pose geom_pose(int geom) const {
     Mat3 r;
     const double* x = d->geom_xmat + 9 * geom;
     r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
-    return Pose(Vec3(d->geom_xpos[3 * geom], d->geom_xpos[3 * geom + 1], d->geom_xpos[3 * geom + 2]),
-                Quat(r));
+    return Pose(
+        Vec3(d->geom_xpos[3 * geom], d->geom_xpos[3 * geom + 1], d->geom_xpos[3 * geom + 2]),
+        Quat(r));
   }
 };
 
@@ -72,29 +78,29 @@ std::string one_line(const std::string& text) {
   std::string out;
   for (const char c : text) {
     const bool blank = c == '\n' || c == '\r' || c == '\t' || c == ' ';
-    if (!blank) out += c;
-    else if (!out.empty() && out.back() != ' ') out += ' ';
+    if (!blank)
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
 
 LoadedModel load(const std::string& file, const std::string& field) {
-  if (file.empty())
-    refuse(fmt::format("{}: name the MJCF file of the part (part.kind: mjcf)", field));
+  if (file.empty()) refuse("{}: name the MJCF file of the part (part.kind: mjcf)", field);
   try {  // a folder, a device, a pipe or a huge file is refused before MuJoCo opens it
     files::read_regular_file(file, kMaxMjcfPartBytes, "an MJCF file");
   } catch (const files::ReadError& e) {
-    refuse(fmt::format("{}: {}", field, e.what()));
+    refuse("{}: {}", field, e.what());
   }
   char error[1024] = "";
   LoadedModel out;
   out.file = file;
   out.m.reset(load_xml_serialized(file.c_str(), nullptr, error, sizeof error));
-  if (!out.m)
-    refuse(fmt::format("{}: {}: not an MJCF model MuJoCo loads ({})", field, file, one_line(error)));
+  if (!out.m) refuse("{}: {}: not an MJCF model MuJoCo loads ({})", field, file, one_line(error));
   out.d.reset(mj_makeData(out.m.get()));
-  if (!out.d) refuse(fmt::format("{}: {}: MuJoCo cannot allocate its data", field, file));
+  if (!out.d) refuse("{}: {}: MuJoCo cannot allocate its data", field, file);
   mj_kinematics(out.m.get(), out.d.get());
   mj_comPos(out.m.get(), out.d.get());
   return out;
@@ -105,9 +111,8 @@ int find(const LoadedModel& x, int type, int count, const std::string& wanted,
   const int id = wanted.empty() ? -1 : mj_name2id(x.m.get(), type, wanted.c_str());
   if (id >= 0) return id;
   const std::vector<std::string> all = x.names(type, count);
-  refuse(fmt::format("{}: {} has no {} named '{}'{}", field, x.file, what, wanted,
-                     all.empty() ? fmt::format(" (it has no named {})", what)
-                                 : did_you_mean(wanted, all)));
+  refuse("{}: {} has no {} named '{}'{}", field, x.file, what, wanted,
+         all.empty() ? fmt::format(" (it has no named {})", what) : did_you_mean(wanted, all));
 }
 
 // The body named by `field`, and the site on it (or below it) named by `site_field`.
@@ -120,19 +125,19 @@ Owner find_owner(const LoadedModel& x, const std::string& body, const std::strin
   Owner o;
   o.body = find(x, mjOBJ_BODY, x.m->nbody, body, body_field, "body");
   if (o.body == 0)
-    refuse(fmt::format("{}: 'world' is MuJoCo's world body; name the {}'s own body", body_field,
-                       role));
+    refuse("{}: 'world' is MuJoCo's world body; name the {}'s own body", body_field, role);
   o.site = find(x, mjOBJ_SITE, x.m->nsite, site, site_field, "site");
   const int on = x.m->site_bodyid[o.site];
   if (!x.inside(on, o.body))
-    refuse(fmt::format("{}: site '{}' is on body '{}', which is not the {} body '{}' nor below it",
-                       site_field, site, x.name(mjOBJ_BODY, on), role, body));
+    refuse("{}: site '{}' is on body '{}', which is not the {} body '{}' nor below it", site_field,
+           site, x.name(mjOBJ_BODY, on), role, body);
   for (int b = 0; b < x.m->nbody; ++b) {
     if (b == o.body || !x.inside(b, o.body) || x.m->body_jntnum[b] == 0) continue;
-    refuse(fmt::format("{}: body '{}' below the {} body '{}' has a joint ('{}'): the {} is one "
-                       "rigid piece (only the {} body itself may have one, which the cell ignores)",
-                       body_field, x.name(mjOBJ_BODY, b), role, body,
-                       x.name(mjOBJ_JOINT, x.m->body_jntadr[b]), role, role));
+    refuse(
+        "{}: body '{}' below the {} body '{}' has a joint ('{}'): the {} is one "
+        "rigid piece (only the {} body itself may have one, which the cell ignores)",
+        body_field, x.name(mjOBJ_BODY, b), role, body, x.name(mjOBJ_JOINT, x.m->body_jntadr[b]),
+        role, role);
   }
   return o;
 }
@@ -141,7 +146,7 @@ Owner find_owner(const LoadedModel& x, const std::string& body, const std::strin
 // the file).
 std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
                              const std::string& field, const char* role) {
-  static constexpr const char* kTypeNames[] = {"plane",    "height field", "sphere", "capsule",
+  static constexpr const char* kTypeNames[] = {"plane",     "height field", "sphere", "capsule",
                                                "ellipsoid", "cylinder",     "box",    "mesh"};
   std::vector<Shape> out;
   const mjModel* m = x.m.get();
@@ -153,10 +158,11 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
     const int type = m->geom_type[g];
     if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_ELLIPSOID &&
         type != mjGEOM_CYLINDER && type != mjGEOM_BOX && type != mjGEOM_MESH)
-      refuse(fmt::format("{}: geom {} of the {} is a {}: a part is made of boxes, spheres, "
-                         "capsules, cylinders, ellipsoids and meshes (the cell has its own table)",
-                         field, shown, role,
-                         type >= 0 && type <= mjGEOM_MESH ? kTypeNames[type] : "geom of no kind"));
+      refuse(
+          "{}: geom {} of the {} is a {}: a part is made of boxes, spheres, "
+          "capsules, cylinders, ellipsoids and meshes (the cell has its own table)",
+          field, shown, role,
+          type >= 0 && type <= mjGEOM_MESH ? kTypeNames[type] : "geom of no kind");
     const Pose p = frame.inverse() * x.geom_pose(g);
     const double* size = m->geom_size + 3 * g;
     Shape s = Shape::box(name.empty() ? fmt::format("geom{}", g) : fmt::format("{}_{}", g, name),
@@ -187,16 +193,18 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
     for (int i = 0; i < 6; ++i) {
       const double r = support(s, (i < 3 ? 1.0 : -1.0) * Vec3::Unit(i % 3));
       if (!(std::abs(r) <= kMaxPartReach))
-        refuse(fmt::format("{}: geom {} of the {} reaches {} m from its site: a part is within "
-                           "{} m of it",
-                           field, shown, role, r, kMaxPartReach));
+        refuse(
+            "{}: geom {} of the {} reaches {} m from its site: a part is within "
+            "{} m of it",
+            field, shown, role, r, kMaxPartReach);
     }
     out.push_back(std::move(s));
   }
   if (out.empty())
-    refuse(fmt::format("{}: the {} body '{}' in {} has no geom that collides (every geom has "
-                       "contype and conaffinity 0, or it has none)",
-                       field, role, x.name(mjOBJ_BODY, body), x.file));
+    refuse(
+        "{}: the {} body '{}' in {} has no geom that collides (every geom has "
+        "contype and conaffinity 0, or it has none)",
+        field, role, x.name(mjOBJ_BODY, body), x.file);
   return out;
 }
 
@@ -209,7 +217,8 @@ std::string file_name(const std::string& path) {
 PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
   const LoadedModel plug_file = load(c.file, "mjcf.file");
   const bool one_file = c.fixture_file.empty() || c.fixture_file == c.file;
-  const LoadedModel fixture_file = one_file ? LoadedModel{} : load(c.fixture_file, "mjcf.fixture_file");
+  const LoadedModel fixture_file =
+      one_file ? LoadedModel{} : load(c.fixture_file, "mjcf.fixture_file");
   const LoadedModel& fx = one_file ? plug_file : fixture_file;
 
   const Owner plug =
@@ -217,18 +226,21 @@ PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
   const Owner fixture = find_owner(fx, c.fixture_body, "mjcf.fixture_body", c.mating_site,
                                    "mjcf.mating_site", "fixture");
   if (one_file && (fx.inside(fixture.body, plug.body) || fx.inside(plug.body, fixture.body)))
-    refuse(fmt::format("mjcf.fixture_body: '{}' and the plug body '{}' are {}: the plug and the "
-                       "fixture are separate bodies",
-                       c.fixture_body, c.plug_body,
-                       fixture.body == plug.body ? "the same body" : "one inside the other"));
+    refuse(
+        "mjcf.fixture_body: '{}' and the plug body '{}' are {}: the plug and the "
+        "fixture are separate bodies",
+        c.fixture_body, c.plug_body,
+        fixture.body == plug.body ? "the same body" : "one inside the other");
   if (!(c.depth > 0.0))
-    refuse(fmt::format("mjcf.depth = {}: give the seated tip's depth below the mating site "
-                       "(more than 0)",
-                       format_value(c.depth, Quantity::kLength)));
+    refuse(
+        "mjcf.depth = {}: give the seated tip's depth below the mating site "
+        "(more than 0)",
+        format_value(c.depth, Quantity::kLength));
   if (!(c.hole_radius > 0.0))
-    refuse(fmt::format("mjcf.hole_radius = {}: give the radius about the hole's axis within "
-                       "which the tip counts as in the hole (more than 0)",
-                       format_value(c.hole_radius, Quantity::kLength)));
+    refuse(
+        "mjcf.hole_radius = {}: give the radius about the hole's axis within "
+        "which the tip counts as in the hole (more than 0)",
+        format_value(c.hole_radius, Quantity::kLength));
 
   PartGeometry g;
   const Pose tip = plug_file.site_pose(plug.site);
@@ -238,32 +250,34 @@ PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
   g.fixture = shapes_of(fx, fixture.body, mating, "mjcf.fixture_body", "fixture");
 
   if (!c.grasp_site.empty()) {
-    const int site = find(plug_file, mjOBJ_SITE, plug_file.m->nsite, c.grasp_site,
-                          "mjcf.grasp_site", "site");
+    const int site =
+        find(plug_file, mjOBJ_SITE, plug_file.m->nsite, c.grasp_site, "mjcf.grasp_site", "site");
     if (!plug_file.inside(plug_file.m->site_bodyid[site], plug.body))
-      refuse(fmt::format("mjcf.grasp_site: site '{}' is not on the plug body '{}' nor below it",
-                         c.grasp_site, c.plug_body));
+      refuse("mjcf.grasp_site: site '{}' is not on the plug body '{}' nor below it", c.grasp_site,
+             c.plug_body);
     g.grasp_point = (tip.inverse() * plug_file.site_pose(site)).position;
   } else {
     if (!(plug_file.m->body_subtreemass[plug.body] > 0.0))
-      refuse(fmt::format("mjcf.grasp_site: the plug body '{}' has no mass to find its centre "
-                         "of mass by: name the site where the jaws hold it",
-                         c.plug_body));
+      refuse(
+          "mjcf.grasp_site: the plug body '{}' has no mass to find its centre "
+          "of mass by: name the site where the jaws hold it",
+          c.plug_body);
     const double* com = plug_file.d->subtree_com + 3 * plug.body;
     g.grasp_point = tip.inverse() * Vec3(com[0], com[1], com[2]);
   }
 
   const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
-  g.inertia_box = Vec3(support(g.plug, x) + support(g.plug, -x),
-                       support(g.plug, y) + support(g.plug, -y),
-                       support(g.plug, z) + support(g.plug, -z));
+  g.inertia_box =
+      Vec3(support(g.plug, x) + support(g.plug, -x), support(g.plug, y) + support(g.plug, -y),
+           support(g.plug, z) + support(g.plug, -z));
   g.grip_reach = 0.5 * g.inertia_box.z();
   g.depth = c.depth;
   g.mating_face_height = support(g.fixture, -z);  // its lowest point on the table
   if (!(g.mating_face_height > 0.0))
-    refuse(fmt::format("mjcf.mating_site: nothing of the fixture '{}' is below its mating site "
-                       "'{}' (z out of the hole): the hole must go down into the fixture",
-                       c.fixture_body, c.mating_site));
+    refuse(
+        "mjcf.mating_site: nothing of the fixture '{}' is below its mating site "
+        "'{}' (z out of the hole): the hole must go down into the fixture",
+        c.fixture_body, c.mating_site);
   g.outline.radius = c.hole_radius;
   g.contacts = 0;
   return g;

@@ -35,8 +35,8 @@ std::string mjcf_geom(const Shape& s, const std::string& prefix, const Vec3& ori
       return fmt::format("<geom type=\"capsule\" {} size=\"{} {}\" {}/>", where, s.half_size.x(),
                          s.half_size.z(), collides);
     case Shape::Kind::kEllipsoid:
-      return fmt::format("<geom type=\"ellipsoid\" {} size=\"{}\" {}/>", where,
-                         vec(s.half_size), collides);
+      return fmt::format("<geom type=\"ellipsoid\" {} size=\"{}\" {}/>", where, vec(s.half_size),
+                         collides);
   }
   return {};
 }

@@ -23,7 +23,9 @@ namespace {
 std::string vec(const Vec3& v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); }
 std::string quat(const Quat& q) { return fmt::format("{} {} {} {}", q.w(), q.x(), q.y(), q.z()); }
 
-Quat turned(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+Quat turned(double angle, const Vec3& axis) {
+  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
+}
 
 // A folder of its own for each test's files.
 std::filesystem::path test_dir() {
@@ -94,14 +96,14 @@ TEST(MjcfPart, ShapesComeBackInTheSitesFramesWhereverTheFilePutsThem) {
   const Pose tip_site(Vec3(0.01, 0.02, -0.03), turned(-0.7, Vec3(0, 1, 1)));
   const Pose fixture_frame(Vec3(-0.1, 0.05, 0.02), turned(0.4, Vec3(3, -1, 2)));
   const Pose mating_site(Vec3(0.0, -0.004, 0.012), turned(1.1, Vec3(-1, 0, 2)));
-  const std::string grasp_site = fmt::format("      <site name=\"jaws\" pos=\"{}\"/>\n",
-                                             vec(tip_site * built.grasp_point));
-  const std::string file = write(
-      test_dir() / "square.xml",
-      model_xml(built.plug, built.fixture,
-                body_xml("plug", plug_frame, "tip", tip_site, built.plug, "p_",
-                         grasp_site + "      <freejoint/>\n") +
-                    body_xml("fixture", fixture_frame, "mating", mating_site, built.fixture, "f_")));
+  const std::string grasp_site =
+      fmt::format("      <site name=\"jaws\" pos=\"{}\"/>\n", vec(tip_site * built.grasp_point));
+  const std::string file = write(test_dir() / "square.xml",
+                                 model_xml(built.plug, built.fixture,
+                                           body_xml("plug", plug_frame, "tip", tip_site, built.plug,
+                                                    "p_", grasp_site + "      <freejoint/>\n") +
+                                               body_xml("fixture", fixture_frame, "mating",
+                                                        mating_site, built.fixture, "f_")));
   MjcfPartConfig c = config(file);
   c.grasp_site = "jaws";
   const PartGeometry g = make_mjcf_part_geometry(c);
@@ -129,8 +131,10 @@ TEST(MjcfPart, EveryConvexGeomKindAndTheCentreOfMass) {
   plug[1].half_size = Vec3::Constant(0.005);
   std::vector<Shape> fixture{
       Shape::cylinder("c", Vec3(0, 0, -0.005), 0.01, 0.005, turned(0.2, Vec3(1, 0, 0))),
-      Shape::box("cap", Vec3(0.02, 0, -0.01), Vec3(0.002, 0.002, 0.006), turned(0.5, Vec3(1, 1, 0))),
-      Shape::box("ell", Vec3(-0.02, 0.01, -0.008), Vec3(0.003, 0.004, 0.005), turned(1.0, Vec3(0, 1, 2))),
+      Shape::box("cap", Vec3(0.02, 0, -0.01), Vec3(0.002, 0.002, 0.006),
+                 turned(0.5, Vec3(1, 1, 0))),
+      Shape::box("ell", Vec3(-0.02, 0.01, -0.008), Vec3(0.003, 0.004, 0.005),
+                 turned(1.0, Vec3(0, 1, 2))),
       Shape::convex_mesh("m", Vec3(0, 0.02, -0.01),
                          {Vec3(0, 0, 0), Vec3(0.004, 0, 0), Vec3(0, 0.004, 0), Vec3(0, 0, 0.006),
                           Vec3(0.003, 0.003, 0.004)})};
@@ -138,19 +142,19 @@ TEST(MjcfPart, EveryConvexGeomKindAndTheCentreOfMass) {
   fixture[1].half_size.y() = fixture[1].half_size.x();
   fixture[2].kind = Shape::Kind::kEllipsoid;
   fixture[3].orientation = turned(0.8, Vec3(2, 1, 0));
-  const std::string file =
-      write(test_dir() / "kinds.xml",
-            model_xml(plug, fixture,
-                      body_xml("plug", Pose(Vec3(0, 0, 0.1), turned(0.5, Vec3(1, 0, 0))), "tip",
-                               Pose(Vec3(0, 0, 0.001), Quat::Identity()), plug, "p_") +
-                          body_xml("fixture", Pose(Vec3(0, 0, 0.02), Quat::Identity()), "mating",
-                                   Pose(Vec3(0.001, 0, 0), turned(0.1, Vec3(0, 0, 1))), fixture,
-                                   "f_")));
+  const std::string file = write(
+      test_dir() / "kinds.xml",
+      model_xml(plug, fixture,
+                body_xml("plug", Pose(Vec3(0, 0, 0.1), turned(0.5, Vec3(1, 0, 0))), "tip",
+                         Pose(Vec3(0, 0, 0.001), Quat::Identity()), plug, "p_") +
+                    body_xml("fixture", Pose(Vec3(0, 0, 0.02), Quat::Identity()), "mating",
+                             Pose(Vec3(0.001, 0, 0), turned(0.1, Vec3(0, 0, 1))), fixture, "f_")));
   const PartGeometry g = make_mjcf_part_geometry(config(file));
   ASSERT_EQ(g.plug.size(), 2u);
   ASSERT_EQ(g.fixture.size(), 4u);
   for (std::size_t i = 0; i < plug.size(); ++i) expect_same_shape(g.plug[i], plug[i], 1e-9);
-  for (std::size_t i = 0; i < fixture.size(); ++i) expect_same_shape(g.fixture[i], fixture[i], 1e-9);
+  for (std::size_t i = 0; i < fixture.size(); ++i)
+    expect_same_shape(g.fixture[i], fixture[i], 1e-9);
   const double box = 0.008 * 0.006 * 0.02, sphere = 4.0 / 3.0 * M_PI * 0.005 * 0.005 * 0.005;
   const Vec3 centre = (box * plug[0].position + sphere * plug[1].position) / (box + sphere);
   EXPECT_LT((g.grasp_point - centre).norm(), 1e-9) << g.grasp_point.transpose();
@@ -168,7 +172,8 @@ TEST(MjcfPart, TheShippedHexPartLoadsFromItsWorldFile) {
   EXPECT_EQ(g.fixture.size(), 13u) << "6 chamfers, 6 walls, the floor plate";
   // 10 mm across the shaft's flats; the bore 10.05 mm; the mouth 12 mm above the table.
   EXPECT_NEAR(support(g.plug, Vec3::UnitX()), 5e-3, 1e-9);
-  EXPECT_NEAR(support(g.plug, turned(M_PI / 6, Vec3::UnitZ()) * Vec3::UnitX()), 5e-3 / std::cos(M_PI / 6), 1e-9);
+  EXPECT_NEAR(support(g.plug, turned(M_PI / 6, Vec3::UnitZ()) * Vec3::UnitX()),
+              5e-3 / std::cos(M_PI / 6), 1e-9);
   EXPECT_NEAR(g.mating_face_height, 12e-3, 1e-9);
   EXPECT_LT((g.grasp_point - Vec3(0, 0, 10e-3)).norm(), 1e-9) << "the prism's centre";
   EXPECT_NEAR(g.grip_reach, 10e-3, 1e-9);
@@ -203,13 +208,15 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
   write(dir / "not_xml.xml", "part:\n  kind: dsub\n");
   write(dir / "urdf.xml", "<robot name=\"r\"><link name=\"a\"/></robot>\n");
   write(dir / "good.xml",
-        small_model("", "", "    <body name=\"ghost\">\n      <site name=\"ghost_site\"/>\n"
-                            "      <geom type=\"box\" size=\"0.01 0.01 0.01\" contype=\"0\" "
-                            "conaffinity=\"0\"/>\n    </body>\n"));
-  write(dir / "joint.xml", small_model("      <body name=\"inner\">\n        <joint name=\"hinge\"/>\n"
-                                       "        <geom type=\"sphere\" size=\"0.01\"/>\n"
-                                       "      </body>\n",
-                                       ""));
+        small_model("", "",
+                    "    <body name=\"ghost\">\n      <site name=\"ghost_site\"/>\n"
+                    "      <geom type=\"box\" size=\"0.01 0.01 0.01\" contype=\"0\" "
+                    "conaffinity=\"0\"/>\n    </body>\n"));
+  write(dir / "joint.xml",
+        small_model("      <body name=\"inner\">\n        <joint name=\"hinge\"/>\n"
+                    "        <geom type=\"sphere\" size=\"0.01\"/>\n"
+                    "      </body>\n",
+                    ""));
   write(dir / "stl.xml",
         "<mujoco>\n  <asset><mesh name=\"m\" file=\"nope.stl\"/></asset>\n  <worldbody>\n"
         "    <body name=\"plug\"><site name=\"tip\"/><geom type=\"mesh\" mesh=\"m\"/></body>\n"
@@ -278,8 +285,8 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
   for (const Case& c : cases) {
     const WorldLoad w = load_part_world(dir, c.section);
     EXPECT_FALSE(w.world) << c.section;
-    EXPECT_TRUE(first_error(w).starts_with(at + ":" + c.message))
-        << first_error(w) << "\nwanted\n" << at << ":" << c.message;
+    EXPECT_TRUE(first_error(w).starts_with(at + ":" + c.message)) << first_error(w) << "\nwanted\n"
+                                                                  << at << ":" << c.message;
   }
   const WorldLoad good = load_part_world(dir, "  file: good.xml\n" + ok);
   EXPECT_TRUE(good.world) << good.diagnostics.text();

@@ -73,13 +73,13 @@ struct RectPegConfig {
 // Mating site (on the fixture): origin at the hole's mouth, z out of the hole. Seated: the tip
 // site `depth` below the mating site, the two z axes aligned.
 struct MjcfPartConfig {
-  std::string file;          // the MJCF file; a relative path is from the world file's folder
-  std::string fixture_file;  // the fixture's MJCF file, if not the same file
-  std::string plug_body = "plug";        // the plug: this body and the bodies below it
+  std::string file;                // the MJCF file; a relative path is from the world file's folder
+  std::string fixture_file;        // the fixture's MJCF file, if not the same file
+  std::string plug_body = "plug";  // the plug: this body and the bodies below it
   std::string fixture_body = "fixture";  // the fixture: this body and the bodies below it
   std::string tip_site = "tip";          // on the plug (or a body below it)
   std::string mating_site = "mating";    // on the fixture
-  std::string grasp_site;  // where the jaws' centre is, on the plug; "": its centre of mass
+  std::string grasp_site;    // where the jaws' centre is, on the plug; "": its centre of mass
   double depth = 0.0;        // m, of the seated tip site below the mating site (required)
   double hole_radius = 0.0;  // m, ground truth counts a depth within this of the hole's axis
 };

@@ -166,8 +166,7 @@ void validate(const WorldConfig& c);
 namespace smp {
 template <>
 struct ChoiceNames<sim::PartKind> {
-  static constexpr std::array<std::string_view, 4> names{"dsub", "round_peg", "rect_peg",
-                                                         "mjcf"};
+  static constexpr std::array<std::string_view, 4> names{"dsub", "round_peg", "rect_peg", "mjcf"};
 };
 template <>
 struct ChoiceNames<sim::DShell> {

@@ -14,8 +14,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # simulator: MuJoCo's exported CMake target also needs qhull and OpenGL development files
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
-  # plots
-  gnuplot-nox
+  # plots, and the state graphs
+  gnuplot-nox graphviz
   # second compiler with its sanitizer runtimes, formatting and static analysis
   clang-14 libclang-rt-14-dev clang-format clang-tidy
 )

@@ -1,7 +1,7 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc plot.cc progress.cc replay.cc run.cc sweep.cc
+add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc replay.cc run.cc sweep.cc
                        validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
@@ -48,6 +48,8 @@ if(SMP_BUILD_TESTS)
                 "SETS=start.position_error=[0.0014,-0.0014,0]|start.rotation_error=[0.0123,0.0123,0]")
   smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
+  smp_cli_check(smp_graph_draws_the_states check_graph.cmake
+                SKILL=${PROJECT_SOURCE_DIR}/skills/dsub.yaml OUT=${CMAKE_CURRENT_BINARY_DIR}/graph)
   smp_cli_check(smp_run_false_goal_says_so check_false_goal.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_false_goal)
   # `smp run --realtime` for 3 s of wall-clock time: the runner's counts on screen and in

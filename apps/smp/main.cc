@@ -1,13 +1,14 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
 // trials of one, with sampled parameters), `smp replay` (a run's cycle again on its recorded
 // sensing), `smp validate` (skill, world and sweep files), `smp plot` (the
-// paper's figures from a trace), `smp draw` (a world's part and fixture), `smp describe` (the
-// primitive reference).
+// paper's figures from a trace), `smp draw` (a world's part and fixture), `smp graph` (a skill's
+// state machine), `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
 #include "describe.h"
 #include "draw.h"
+#include "graph.h"
 #include "plot.h"
 #include "replay.h"
 #include "run.h"
@@ -56,6 +57,9 @@ int main(int argc, char** argv) {
   smp::cli::DrawArgs draw_args;
   CLI::App* draw = smp::cli::add_draw(app, draw_args);
 
+  smp::cli::GraphArgs graph_args;
+  CLI::App* graph = smp::cli::add_graph(app, graph_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,5 +89,6 @@ int main(int argc, char** argv) {
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);
   if (draw->parsed()) return guarded("draw", [&] { return smp::cli::draw(draw_args); });
+  if (graph->parsed()) return guarded("graph", [&] { return smp::cli::graph(graph_args); });
   return 2;
 }

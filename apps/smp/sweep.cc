@@ -137,11 +137,20 @@ int sweep(const SweepArgs& a) {
   const bool interrupted = done.size() < total;
   write_file((fs::path(out) / "results.csv").string(), montecarlo::results_csv(s, done));
   write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
+  // The state machine with how many trials took each transition: where the skill fails.
+  const TransitionCounts counts = montecarlo::transition_counts(done);
+  const std::string states_dot = skill_dot(first.trial->skill, &counts);
+  write_file((fs::path(out) / "states.dot").string(), states_dot);
   if (a.figures && !done.empty()) {
     try {
       montecarlo::write_success_plots(s, done, out);
     } catch (const std::exception& e) {
       print_warning("sweep", fmt::format("no plots: {}", e.what()));
+    }
+    try {
+      render_dot(states_dot, fs::path(out) / "states.png", "png");
+    } catch (const GraphvizError& e) {
+      print_warning("sweep", fmt::format("no state graph: {}", e.what()));
     }
   }
 

@@ -2,12 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <set>
+#include <tuple>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <set>
+#include <tuple>
 
 #include "smp/report/gnuplot.h"
 #include "smp/trace/json.h"
@@ -118,6 +123,17 @@ SweepTally tally(const std::vector<TrialResult>& results) {
     if (r.error.empty()) t.peak_forces.push_back(r.summary.peak_force_n);
   }
   return t;
+}
+
+TransitionCounts transition_counts(const std::vector<TrialResult>& results) {
+  TransitionCounts c;
+  c.trials = results.size();
+  for (const TrialResult& r : results) {
+    std::set<std::tuple<std::string, std::string, std::string>> taken;
+    for (const RunSummary::Transition& t : r.summary.transitions) taken.insert({t.from, t.to, t.event});
+    for (const auto& key : taken) ++c.taken[key];
+  }
+  return c;
 }
 
 std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results) {

@@ -9,6 +9,7 @@
 #include "smp/montecarlo/sampling.h"
 #include "smp/montecarlo/statistics.h"
 #include "smp/montecarlo/sweep_file.h"
+#include "smp/report/skill_graph.h"
 #include "smp/trace/summary.h"
 
 namespace smp::montecarlo {
@@ -45,6 +46,10 @@ struct SweepTally {
   std::size_t count(GoalOutcome o) const { return outcomes[static_cast<int>(o)]; }
 };
 SweepTally tally(const std::vector<TrialResult>& results);
+
+// How many trials took each of the skill's transitions (report/skill_graph.h): a transition a
+// trial took twice (a retry) counts once for it.
+TransitionCounts transition_counts(const std::vector<TrialResult>& results);
 
 struct SweepTiming {
   double wall_time_s = 0.0;

@@ -52,9 +52,19 @@ bool validate_one(const std::string& file, const SplitOverrides& sets) {
   }
   const SkillLoad r = load_skill_file(file, sets.skill);
   print_diagnostics(r.diagnostics);
-  if (r.skill)
-    fmt::print("{}: ok ({}: {} primitives, {} states)\n", file, r.skill->name,
-               r.skill->instances.size(), r.skill->states.size());
+  if (r.skill) {
+    // What the file wrote, and apart from it what the loader made: the states' timeouts and
+    // distances, the sensing chain's stages.
+    std::size_t written = 0, hidden = 0, sensing = 0, finals = 0;
+    for (const InstanceDef& i : r.skill->instances)
+      ++(i.role == InstanceRole::kPrimitive ? written
+                                            : i.role == InstanceRole::kHidden ? hidden : sensing);
+    for (const StateDef& st : r.skill->states) finals += st.final;
+    fmt::print("{}: ok ({}: {} primitives, {} states of which {} final; and {} state timeouts "
+               "and distances{})\n",
+               file, r.skill->name, written, r.skill->states.size(), finals, hidden,
+               sensing ? fmt::format(", {} sensing stages", sensing) : "");
+  }
   return r.skill.has_value();
 }
 

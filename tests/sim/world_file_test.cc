@@ -278,9 +278,9 @@ TEST(WorldFile, EveryDefaultFitsItsTableAndTheTablesCoverEverySection) {
     EXPECT_FALSE(s.check(WorldConfig{})) << s.name;
     EXPECT_FALSE(s.fields.empty()) << s.name;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"part", "dsub", "round_peg", "rect_peg", "receptacle",
-                                             "start", "sensor", "grasp", "servo", "physics",
-                                             "truth", "supervisor"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"part", "dsub", "round_peg", "rect_peg", "mjcf",
+                                             "receptacle", "start", "sensor", "grasp", "servo",
+                                             "physics", "truth", "supervisor"}));
   // Every physical field has a unit: the dimensionless ones are only these.
   std::vector<std::string> dimensionless;
   for (const auto& s : world_sections()) {

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,9 @@ struct SkillFileContext {
   std::string file;
   Diagnostics& diagnostics;
   ValueReader values;
+  // The user's instances whose type did not resolve (its error is reported): a state or binding
+  // that names one is not reported again, and the parameters its body names count as used.
+  std::set<std::string> untyped;
 };
 
 // Where each parameter the file gave was written, (instance name, parameter) -> place: a

@@ -104,6 +104,16 @@ void read_sensing(const std::vector<PrimitiveSchema>& stages, SkillFileContext& 
 
 }  // namespace
 
+// The skill parameters a node names ("$speed", also inside sequences and mappings), marked used.
+void mark_used(const YAML::Node& n, SkillFileContext& c) {
+  if (n.IsScalar() && n.Scalar().starts_with('$')) {
+    const auto it = c.values.parameters().find(n.Scalar().substr(1));
+    if (it != c.values.parameters().end()) it->second.used = true;
+  } else if (n.IsSequence() || n.IsMap()) {
+    for (const auto& item : n) mark_used(n.IsMap() ? item.second : item, c);
+  }
+}
+
 void read_instances(const SkillFileSchema& schema, SkillFileContext& c, SkillDefinition& def,
                     ParamPlaces& places) {
   read_sensing(schema.sensing, c, def.sensing, places);
@@ -112,7 +122,11 @@ void read_instances(const SkillFileSchema& schema, SkillFileContext& c, SkillDef
   for (const PrimitiveSchema& p : schema.primitives) {
     const PrimitiveInfo* info =
         p.role == InstanceRole::kPrimitive ? user_type(p, c) : find_primitive(p.type);
-    if (info == nullptr) continue;
+    if (info == nullptr) {  // reported: what names it or what it names is not reported again
+      c.untyped.insert(p.name);
+      for (const ParamSchema& e : p.body) mark_used(e.value, c);
+      continue;
+    }
     def.instances.push_back(instance_of(p, info, c));
     typed.push_back(&p);
   }

@@ -26,6 +26,7 @@ void bind_instance(const PrimitiveSchema& p, SkillFileContext& c, SkillDefinitio
     const std::string what = fmt::format("{}: '{}'", reader, port.name);
     const std::string name = b->value.IsScalar() ? b->value.Scalar() : "";
     const auto bound = find_user_instance(def, name);
+    if (!bound && c.untyped.count(name)) continue;  // its type's error says it all
     if (!bound) {
       c.values.error(b->value, fmt::format("{}: undefined primitive '{}'{}", what, name,
                                            did_you_mean(name, names)));

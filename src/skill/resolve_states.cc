@@ -52,6 +52,7 @@ void StateResolver::run_list(const StateSchema& s, StateDef& state) {
   for (const YAML::Node& item : s.run) {
     const std::string name = item.IsScalar() ? item.Scalar() : "";
     const auto index = find_user_instance(def_, name);
+    if (!index && c_.untyped.count(name)) continue;  // its type's error says it all
     if (!index) {
       c_.values.error(item, fmt::format("{}: undefined primitive '{}'{}", what, name,
                                         did_you_mean(name, names_)));
@@ -74,6 +75,7 @@ std::optional<std::size_t> StateResolver::instance_of(const TransitionSchema& t,
                                                       const std::string& what) {
   const auto index =
       t.hidden ? hidden_instance(def_, t.instance) : find_user_instance(def_, t.instance);
+  if (!index && !t.hidden && c_.untyped.count(t.instance)) return std::nullopt;
   if (!index) {
     c_.values.error(t.key_node, fmt::format("{}: undefined primitive '{}'{}", what, t.instance,
                                             did_you_mean(t.instance, names_)));

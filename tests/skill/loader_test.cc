@@ -96,6 +96,26 @@ initial: go
   EXPECT_EQ(r.diagnostics.all()[0].text(), "dup.yaml:3:36: error: primitive 'v': duplicate key 'frame' (first at line 3)");
 }
 
+// A typo in a primitive's type is one error, at the type: the states that run the instance,
+// wait for its events or bind it are not reported again, and the parameters its body names are
+// not "never used" (issue 16: one typo gave a screen of undefined-primitive errors).
+TEST(Loader, ATypeTypoIsOneErrorNotACascade) {
+  std::ifstream in(source_path("skills/dsub.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string skill = text.str();
+  for (std::size_t at = skill.find("type: dither"); at != std::string::npos;
+       at = skill.find("type: dither", at))
+    skill.replace(at, 12, "type: dithr");
+  const SkillLoad r = load_skill_text(skill, "dsub.yaml");
+  ASSERT_FALSE(r.skill);
+  ASSERT_EQ(r.diagnostics.all().size(), 4u) << r.diagnostics.text();  // twist, wiggle, two wide
+  for (const Diagnostic& d : r.diagnostics.all())
+    EXPECT_NE(d.text().find("unknown primitive type 'dithr'; did you mean 'dither'?"),
+              std::string::npos)
+        << d.text();
+}
+
 TEST(Events, NamesRoundTrip) {
   for (int e = 0; e < static_cast<int>(Event::kCount); ++e) {
     EXPECT_EQ(event_from_name(event_name(static_cast<Event>(e))), static_cast<Event>(e));

@@ -80,6 +80,30 @@ std::string connector_section_moved(const YAML::Node& old) {
       part, dsub);
 }
 
+// Empty when the override's SECTION.FIELD[.x|y|z] names a world field; else what is wrong, with
+// did-you-mean, so that the error is at the --set (not at a key the override made in the file).
+std::string unknown_override_field(const std::string& dotted) {
+  const auto dot = dotted.find('.');
+  const std::string section = dotted.substr(0, dot);
+  const std::string rest = dotted.substr(dot + 1);
+  const std::string field = rest.substr(0, rest.find('.'));
+  const auto& sections = world_sections();
+  std::vector<std::string> names;
+  for (const auto& s : sections) names.emplace_back(s.name);
+  const auto s = std::find_if(sections.begin(), sections.end(),
+                              [&](const auto& x) { return x.name == section; });
+  if (s == sections.end())
+    return fmt::format("'{}': the world has no section '{}'{}", dotted, section,
+                       did_you_mean(section, names));
+  std::vector<std::string> fields;
+  for (const ParamInfo& f : s->fields) fields.emplace_back(f.name);
+  if (section == "sensor") fields.emplace_back("model");
+  if (std::find(fields.begin(), fields.end(), field) == fields.end())
+    return fmt::format("'{}': section '{}' has no field '{}'{}", dotted, section, field,
+                       did_you_mean(field, fields));
+  return {};
+}
+
 // The part's MJCF files: a relative path the world file writes is from the file's folder; one a
 // --set gives, from the working directory (as any path on the command line).
 void resolve_part_files(MjcfPartConfig& c, const std::string& world_file,
@@ -116,6 +140,10 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
       d.error(
           {origin, 0, 0},
           fmt::format("world field '{}' should be SECTION.FIELD, e.g. 'dsub.clearance'", o.name));
+      continue;
+    }
+    if (const std::string unknown = unknown_override_field(o.name); !unknown.empty()) {
+      d.error({origin, 0, 0}, unknown);
       continue;
     }
     try {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "smp/sim/run_files.h"
+
 namespace smp::sim {
 namespace {
 
@@ -41,6 +45,48 @@ TEST(WorldFile, OverridesNameFieldsByTheirDottedNameAndRulesAreChecked) {
   EXPECT_EQ(bad.diagnostics.all()[0].text(),
             "--set dsub.clearance=-1 mm: error: dsub.clearance = -0.001 m is out of "
             "range (0, 0.002] m");
+}
+
+// A --set that names no world field is reported at the --set with did-you-mean, not at a key
+// it made in the file (issue 16: the error was at `world.yaml`).
+TEST(WorldFile, AnOverrideOfNoFieldIsReportedAtTheSet) {
+  const std::string text = "world: w\ndsub: {clearance: 0.2 mm}\n";
+  const WorldLoad field = load_world_text(text, "w.yaml", {{"dsub.clearnce", "0.1 mm"}});
+  ASSERT_FALSE(field.world);
+  EXPECT_EQ(field.diagnostics.all()[0].text(),
+            "--set dsub.clearnce=0.1 mm: error: 'dsub.clearnce': section 'dsub' has no field "
+            "'clearnce'; did you mean 'clearance'?");
+  const WorldLoad section = load_world_text(text, "w.yaml", {{"dsb.clearance", "0.1 mm"}});
+  ASSERT_FALSE(section.world);
+  EXPECT_EQ(section.diagnostics.all()[0].text(),
+            "--set dsb.clearance=0.1 mm: error: 'dsb.clearance': the world has no section 'dsb'; "
+            "did you mean 'dsub'?");
+  const WorldLoad preset = load_world_text(text, "w.yaml", {{"sensor.model", "lord_15_50"}});
+  EXPECT_TRUE(preset.world) << preset.diagnostics.text();
+}
+
+// A skill run without --world whose default world is not there: the message says how the world
+// is chosen, not only that a file is missing.
+TEST(RunFiles, AMissingDefaultWorldSaysHowTheWorldIsChosen) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "run_files" / "mine";
+  fs::create_directories(dir);
+  const fs::path skill = dir / "dsub.yaml";
+  fs::copy_file(std::string(SMP_SOURCE_DIR) + "/skills/dsub.yaml", skill,
+                fs::copy_options::overwrite_existing);
+  const RunFiles files = load_run_files(skill.string(), "", {});
+  ASSERT_TRUE(files.skill.skill) << files.skill.diagnostics.text();
+  ASSERT_TRUE(files.world);
+  EXPECT_FALSE(files.ok());
+  const std::string expected_world = (dir.parent_path() / "worlds" / "dsub.yaml").string();
+  EXPECT_EQ(files.world->diagnostics.all()[0].text(),
+            skill.string() + ": error: no world file given, and the skill's default world " +
+                expected_world +
+                " does not exist (the default is worlds/<skill name>.yaml beside the skill "
+                "file's folder, here worlds/dsub.yaml): name one with --world FILE, or `world:` "
+                "in a sweep file");
+  const RunFiles given = load_run_files(skill.string(), std::string(SMP_SOURCE_DIR) + "/worlds/dsub.yaml", {});
+  EXPECT_TRUE(given.ok()) << given.world->diagnostics.text();
 }
 
 TEST(WorldFile, AComponentOverrideChangesOneComponentOfAVectorAndKeepsTheOthers) {

@@ -10,6 +10,8 @@ packages=(
   build-essential cmake ninja-build git pkg-config
   # libraries
   libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libssl-dev nlohmann-json3-dev
+  # optimizer of `smp tune` (CMA-ES)
+  libpagmo-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # simulator: MuJoCo's exported CMake target also needs qhull and OpenGL development files

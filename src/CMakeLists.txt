@@ -4,7 +4,8 @@
 #   smp::report      report/: the figures through gnuplot, the live printing of a run's states
 #   smp::sim         sim/: the MuJoCo cell (src/sim/CMakeLists.txt)
 #   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
-#                    statistics and reports
+#                    statistics and reports, and the tuner of skill parameters (pagmo2's
+#                    CMA-ES, private)
 # Sources mirror include/smp/ folder by folder.
 set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -40,4 +41,5 @@ smp_library(report report PUBLIC smp::smp PRIVATE fmt::fmt)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
-smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt)
+find_package(Pagmo REQUIRED)  # libpagmo-dev: CMA-ES for `smp tune` (montecarlo/tuner.cc)
+smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt Pagmo::pagmo)

@@ -1,8 +1,8 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
-// trials of one, with sampled parameters), `smp replay` (a run's cycle again on its recorded
-// sensing), `smp validate` (skill, world and sweep files), `smp plot` (the
-// paper's figures from a trace), `smp draw` (a world's part and fixture), `smp describe` (the
-// primitive reference).
+// trials of one, with sampled parameters), `smp tune` (a skill's parameters searched), `smp replay`
+// (a run's cycle again on its recorded sensing), `smp validate` (skill, world and sweep files),
+// `smp plot` (the paper's figures from a trace), `smp draw` (a world's part and fixture),
+// `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
@@ -13,6 +13,7 @@
 #include "run.h"
 #include "smp/files/write_file.h"
 #include "sweep.h"
+#include "tune.h"
 #include "validate.h"
 
 int main(int argc, char** argv) {
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
 
   smp::cli::SweepArgs sweep_args;
   CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
+
+  smp::cli::TuneArgs tune_args;
+  CLI::App* tune = smp::cli::add_tune(app, tune_args);
 
   smp::cli::ReplayArgs replay_args;
   CLI::App* replay = smp::cli::add_replay(app, replay_args);
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
   if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
+  if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);
   if (draw->parsed()) return guarded("draw", [&] { return smp::cli::draw(draw_args); });
   return 2;

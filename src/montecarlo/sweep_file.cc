@@ -240,20 +240,10 @@ SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
   ValueReader r(file, d);
   SweepDefinition s;
   s.file = file;
-  ParameterReader parameters(r);
   config::FieldReadOptions top;
   top.what = "sweep file";
   top.other_keys = {"parameters"};
-  top.other = [&](const MapEntry& e) {
-    const auto entries = r.mapping(e.value, "parameters");
-    if (!entries) return;
-    for (const MapEntry& p : *entries) {
-      auto dist = parameters.read(p.value, fmt::format("parameter '{}'", p.key));
-      if (!dist) continue;
-      s.parameters.push_back(
-          {p.key, p.key.find('.') != std::string::npos, std::move(*dist), r.loc(p.key_node)});
-    }
-  };
+  top.other = [&](const MapEntry& e) { read_swept_parameters(r, e.value, s.parameters); };
   const auto missing = config::read_fields(r, *root, top_fields(), s, top);
   if (!s.skill.empty()) s.skill = resolved(file, s.skill);
   if (!s.world.empty()) s.world = resolved(file, s.world);
@@ -278,6 +268,24 @@ std::string folder_name_problem(const std::string& name) {
   for (const char c : name)
     if (static_cast<unsigned char>(c) < 0x20) return "has a control character: it names the output folder";
   return "";
+}
+
+std::optional<WrittenNumber> written_number(const std::string& text) {
+  const auto n = number_of(text);
+  if (!n) return std::nullopt;
+  return WrittenNumber{n->si, n->quantity, n->unit, n->unit_scale};
+}
+
+void read_swept_parameters(ValueReader& r, const YAML::Node& n, std::vector<SweptParameter>& out) {
+  const auto entries = r.mapping(n, "parameters");
+  if (!entries) return;
+  ParameterReader parameters(r);
+  for (const MapEntry& p : *entries) {
+    auto dist = parameters.read(p.value, fmt::format("parameter '{}'", p.key));
+    if (!dist) continue;
+    out.push_back(
+        {p.key, p.key.find('.') != std::string::npos, std::move(*dist), r.loc(p.key_node)});
+  }
 }
 
 std::vector<ParamInfo> sweep_fields() { return config::field_infos(top_fields()); }

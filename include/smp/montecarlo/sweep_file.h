@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "smp/config/params.h"
+#include "smp/config/value_reader.h"
 #include "smp/diagnostics/diagnostics.h"
 
 namespace smp::montecarlo {
@@ -76,5 +77,20 @@ SweepLoad load_sweep_file(const std::string& path);
 std::vector<ParamInfo> sweep_fields();
 
 std::string_view distribution_name(DistributionKind k) noexcept;  // "fixed", "uniform", ...
+
+// A number as written, of whatever quantity its unit says ("0.5 mm": 5e-4 m, unit "mm"; the
+// first quantity whose units parse it); nothing when it is not a number with a known unit.
+struct WrittenNumber {
+  double si = 0.0;
+  Quantity quantity = Quantity::kDimensionless;
+  std::string unit;         // as written after the number; empty for a bare (SI) number
+  double unit_scale = 1.0;  // the unit in SI (1e-3 for mm)
+};
+std::optional<WrittenNumber> written_number(const std::string& text);
+
+// A `parameters:` mapping as a sweep file has it (a tune file's `training:` has one too), read
+// into `out` in file order; its problems are diagnostics of r.
+void read_swept_parameters(config::ValueReader& r, const YAML::Node& n,
+                           std::vector<SweptParameter>& out);
 
 }  // namespace smp::montecarlo

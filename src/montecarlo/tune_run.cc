@@ -1,0 +1,193 @@
+#include "smp/montecarlo/tune_run.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "smp/files/write_file.h"
+#include "smp/montecarlo/trial_runner.h"
+#include "smp/skill/loader.h"
+
+namespace smp::montecarlo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<std::string> read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A stopped run's evaluations, when its folder holds this search's checkpoint and tune.csv.
+std::optional<EvaluationCache> resume_cache(const TuneDefinition& tune, const std::string& dir,
+                                            std::string& error) {
+  const auto checkpoint = read_text(fs::path(dir) / "checkpoint.json");
+  const auto csv = read_text(fs::path(dir) / "tune.csv");
+  if (!checkpoint || !csv) {
+    error = fmt::format("--resume {}: no checkpoint.json and tune.csv there", dir);
+    return std::nullopt;
+  }
+  const auto signature = checkpoint_signature(*checkpoint);
+  if (!signature || *signature != search_signature(tune)) {
+    error = fmt::format("--resume {}: its checkpoint is of another search (the tune file, the "
+                        "skill or the world changed; only budget: may)",
+                        dir);
+    return std::nullopt;
+  }
+  std::string why;
+  auto cache = read_tune_csv(tune, *csv, &why);
+  if (!cache) error = fmt::format("--resume {}: tune.csv: {}", dir, why);
+  return cache;
+}
+
+// The candidate's trials, or nothing when Ctrl-C stopped them (or a trial did not load).
+std::optional<std::vector<TrialResult>> run_candidate(const SweepDefinition& sweep,
+                                                      const TuneRunOptions& o,
+                                                      std::optional<Diagnostic>& refused) {
+  TrialRunOptions options;
+  options.jobs = std::max(1, o.jobs);
+  options.stop = o.stop;
+  TrialRun run = run_trials(sweep, options);
+  if (run.refused) {
+    refused = std::move(run.refused);
+    return std::nullopt;
+  }
+  if (run.results.size() < sweep.total_trials()) return std::nullopt;
+  return std::move(run.results);
+}
+
+}  // namespace
+
+TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
+  TuneOutcome outcome;
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  EvaluationCache cache;
+  if (!o.resume.empty()) {
+    auto loaded = resume_cache(tune, o.resume, outcome.error);
+    if (!loaded) return outcome;
+    cache = std::move(*loaded);
+  }
+  const std::string csv_path = (out / "tune.csv").string();
+  const std::string checkpoint_path = (out / "checkpoint.json").string();
+
+  SearchSettings settings;
+  for (const SearchedParameter& p : tune.search) settings.start.push_back(p.to_unit(p.current));
+  settings.population = tune.optimizer.population;
+  settings.seed = static_cast<std::uint32_t>(tune.optimizer.seed);
+  settings.step = tune.optimizer.step;
+  settings.max_evaluations = tune.budget.evaluations;
+  settings.max_wall_s = tune.budget.wall_time;
+
+  std::vector<EvaluationRecord> records;  // as the search makes them, for tune.csv
+  std::size_t from_cache = 0;
+  std::optional<Diagnostic> refused;
+  SearchCallbacks callbacks;
+  callbacks.evaluate = [&](const std::vector<double>& x) {
+    const SweepDefinition sweep = candidate_sweep(tune, tune.training, si_values(tune, x));
+    const auto results = run_candidate(sweep, o, refused);
+    if (!results) throw SearchStopped("stopped");
+    const CandidateScore c = score(tune, *results, tune.training.max_time);
+    return Evaluation{c.fitness, c.measures()};
+  };
+  callbacks.on_evaluation = [&](const EvaluationRecord& r) {
+    records.push_back(r);
+    if (r.from_cache) ++from_cache;
+    files::write_file_atomically(csv_path, tune_csv(tune, records));
+  };
+  callbacks.on_generation = [&](const GenerationReport& g) {
+    CheckpointState state{g.generation, g.evaluations, o.resume_command};
+    files::write_file_atomically(checkpoint_path, checkpoint_json(tune, state));
+    if (!o.on_generation) return;
+    TuneProgress p{g.generation, g.evaluations, from_cache, std::nullopt, g.wall_s};
+    if (!records.empty()) {
+      const EvaluationRecord& b = records.at(g.best);
+      p.best = CandidateScore::from(b.result.measures, b.result.fitness);
+    }
+    o.on_generation(p);
+  };
+  callbacks.stop = [&] { return o.stop != nullptr && *o.stop != 0; };
+  const auto started = std::chrono::steady_clock::now();
+  SearchResult search = cmaes_search(settings, callbacks, cache);
+  outcome.evaluations = search.evaluations;
+  TuneSummary& s = outcome.summary;
+  s.evaluations = search.evaluations.size();
+  s.generations = search.generations;
+  s.end = std::string(search_end_text(search.end));
+  s.jobs = std::max(1, o.jobs);
+  outcome.written = {csv_path, checkpoint_path};
+  if (refused) {
+    outcome.refused = std::move(refused);
+    return outcome;
+  }
+  if (search.end == SearchEnd::kStopped) {
+    outcome.stopped = true;
+    files::write_file_atomically(
+        checkpoint_path,
+        checkpoint_json(tune, {search.generations, search.evaluations.size(), o.resume_command}));
+    return outcome;
+  }
+  if (search.evaluations.empty()) return outcome;
+  s.best = search.best;
+  const EvaluationRecord& best = search.evaluations[search.best];
+  const CandidateScore best_score = CandidateScore::from(best.result.measures, best.result.fitness);
+  outcome.feasible = best_score.feasible;
+
+  // best.yaml: the skill's own text, the searched values replaced; it must load.
+  s.best_values = written_values(tune, si_values(tune, best.x));
+  const auto skill_text = read_text(tune.skill);
+  if (!skill_text) throw std::runtime_error(tune.skill + ": cannot read it again");
+  const std::string best_text = best_skill_text(tune, *skill_text, s.best_values.texts);
+  const std::string best_path = (out / "best.yaml").string();
+  const SkillLoad check = load_skill_text(best_text, best_path);
+  if (!check.skill) {
+    outcome.error = fmt::format("best.yaml does not load: {}",
+                                check.diagnostics.all().empty()
+                                    ? std::string("?")
+                                    : check.diagnostics.all().front().text());
+    return outcome;
+  }
+  files::write_file_atomically(best_path, best_text);
+  outcome.written.push_back(best_path);
+
+  // The held-out check: best.yaml's values (as written) on trials the search never saw.
+  if (o.on_note)
+    o.on_note(fmt::format("held-out check: the best candidate on {} trials, seeds {}..{}",
+                          tune.held_out().total_trials(), tune.held_out_seed,
+                          tune.held_out_seed + tune.held_out().total_trials() - 1));
+  const SweepDefinition held = candidate_sweep(tune, tune.held_out(), s.best_values.si);
+  const auto held_results = run_candidate(held, o, refused);
+  if (refused) {
+    outcome.refused = std::move(refused);
+    return outcome;
+  }
+  if (held_results) {
+    HeldOutCheck h;
+    h.score = score(tune, *held_results, tune.training.max_time);
+    h.wilson = wilson_interval(h.score.successes, h.score.trials);
+    s.held_out = h;
+  } else {
+    outcome.stopped = true;  // Ctrl-C during the held-out trials: the search itself is done
+  }
+  s.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::string summary_path = (out / "summary.json").string();
+  files::write_file_atomically(summary_path, tune_summary_json(tune, search.evaluations, s));
+  outcome.written.push_back(summary_path);
+  if (o.figures) {
+    try {
+      outcome.written.push_back(write_convergence_plot(tune, search.evaluations, o.out));
+    } catch (const std::exception& e) {  // gnuplot missing or failing: the rest is written
+      outcome.warnings.push_back(fmt::format("no convergence.png: {}", e.what()));
+    }
+  }
+  return outcome;
+}
+
+}  // namespace smp::montecarlo

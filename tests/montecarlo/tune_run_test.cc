@@ -1,0 +1,189 @@
+// A whole tune on a fast skill (tests/tune_files/fast_peg.yaml: a guarded move down a hole's
+// axis, its time goal_travel / approach_speed until the landing passes max_force): the search
+// finds a faster skill that keeps its success, the same for -j 1 and -j 2, resumed after a
+// stop the same as uninterrupted, its best.yaml loads with the comments kept, and an
+// infeasible constraint is reported as such.
+#include "smp/montecarlo/tune_run.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "smp/skill/loader.h"
+
+namespace smp::montecarlo {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFile = std::string(SMP_SOURCE_DIR) + "/tests/tune_files/fast_peg_tune.yaml";
+
+TuneDefinition tune_of(const std::string& constraint = "{success: 1.0, false_goals: 0}",
+                       int evaluations = 13) {
+  std::ifstream in(kFile);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string key = "constraint: {success: 1.0, false_goals: 0}";
+  s.replace(s.find(key), key.size(), "constraint: " + constraint);
+  const std::string budget = "evaluations: 13";
+  s.replace(s.find(budget), budget.size(), fmt::format("evaluations: {}", evaluations));
+  const TuneLoad l = load_tune_text(s, kFile);
+  EXPECT_TRUE(l.tune) << l.diagnostics.text();
+  return *l.tune;
+}
+
+fs::path folder(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / fmt::format("smp_tune_{}_{}", ::getpid(), name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TuneOutcome run(const TuneDefinition& t, const fs::path& out, int jobs,
+                const std::string& resume = "", const volatile std::sig_atomic_t* stop = nullptr,
+                std::function<void(const TuneProgress&)> on_generation = {}) {
+  TuneRunOptions o;
+  o.jobs = jobs;
+  o.out = out.string();
+  o.resume = resume;
+  o.stop = stop;
+  o.figures = false;
+  o.on_generation = std::move(on_generation);
+  return run_tune(t, o);
+}
+
+class TuneRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tune_ = new TuneDefinition(tune_of());
+    one_ = folder("j1");
+    whole_ = new TuneOutcome(run(*tune_, one_, 1));
+  }
+  static void TearDownTestSuite() {
+    delete whole_;
+    delete tune_;
+  }
+  static TuneDefinition* tune_;
+  static TuneOutcome* whole_;  // -j 1, uninterrupted
+  static fs::path one_;
+};
+TuneDefinition* TuneRun::tune_ = nullptr;
+TuneOutcome* TuneRun::whole_ = nullptr;
+fs::path TuneRun::one_;
+
+TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccess) {
+  const TuneOutcome& r = *whole_;
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_FALSE(r.refused) << r.refused->text();
+  ASSERT_TRUE(r.summary.best);
+  EXPECT_FALSE(r.stopped);
+  EXPECT_TRUE(r.feasible);
+  const EvaluationRecord& start = r.evaluations.front();
+  const EvaluationRecord& best = r.evaluations[*r.summary.best];
+  const CandidateScore s0 = CandidateScore::from(start.result.measures, start.result.fitness);
+  const CandidateScore b = CandidateScore::from(best.result.measures, best.result.fitness);
+  // The skill's own 4 mm/s seats every trial in about 12 mm / 4 mm/s = 3 s.
+  EXPECT_TRUE(s0.feasible);
+  EXPECT_NEAR(s0.median_time, 3.0, 0.4);
+  EXPECT_EQ(b.successes, b.trials);
+  EXPECT_EQ(b.false_goals, 0u);
+  // Faster: time is the travel over the speed, so the best is the fastest that still seats.
+  const double speed = tune_->search[0].from_unit(best.x[0]);
+  EXPECT_GT(speed, 0.004);
+  EXPECT_LT(b.median_time, s0.median_time);
+  EXPECT_NEAR(b.median_time, 0.012 / speed, 0.25 * 0.012 / speed);
+  for (const EvaluationRecord& e : r.evaluations)  // the best is the fastest feasible one
+    if (CandidateScore::from(e.result.measures, e.result.fitness).feasible)
+      EXPECT_GE(e.result.fitness, best.result.fitness);
+  // The held-out check ran on its own seeds.
+  ASSERT_TRUE(r.summary.held_out);
+  EXPECT_EQ(r.summary.held_out->score.trials, 6u);
+  EXPECT_GT(r.summary.held_out->wilson.high, r.summary.held_out->wilson.low);
+}
+
+TEST_F(TuneRun, GivesTheSameResultForAnyJobs) {
+  const fs::path two = folder("j2");
+  const TuneOutcome r = run(*tune_, two, 2);
+  ASSERT_TRUE(r.summary.best);
+  EXPECT_EQ(*r.summary.best, *whole_->summary.best);
+  EXPECT_EQ(read(two / "tune.csv"), read(one_ / "tune.csv"));
+  EXPECT_EQ(read(two / "best.yaml"), read(one_ / "best.yaml"));
+  fs::remove_all(two);
+}
+
+TEST_F(TuneRun, ResumedAfterAStopReachesTheUninterruptedResult) {
+  const fs::path dir = folder("resume");
+  volatile std::sig_atomic_t stop = 0;
+  const TuneOutcome first = run(*tune_, dir, 2, "", &stop, [&](const TuneProgress& p) {
+    if (p.generation == 1) stop = 1;  // as Ctrl-C would, after the first generation
+  });
+  EXPECT_TRUE(first.stopped);
+  EXPECT_FALSE(first.summary.best);
+  EXPECT_LT(first.evaluations.size(), whole_->evaluations.size());
+  EXPECT_FALSE(fs::exists(dir / "best.yaml"));
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.json"));
+  const TuneOutcome resumed = run(*tune_, dir, 1, dir.string());
+  ASSERT_TRUE(resumed.error.empty()) << resumed.error;
+  ASSERT_TRUE(resumed.summary.best);
+  EXPECT_EQ(*resumed.summary.best, *whole_->summary.best);
+  EXPECT_EQ(read(dir / "tune.csv"), read(one_ / "tune.csv"));
+  EXPECT_EQ(read(dir / "best.yaml"), read(one_ / "best.yaml"));
+  std::size_t cached = 0;
+  for (const EvaluationRecord& e : resumed.evaluations) cached += e.from_cache ? 1 : 0;
+  EXPECT_EQ(cached, first.evaluations.size());
+  fs::remove_all(dir);
+}
+
+TEST_F(TuneRun, RefusesToResumeAnotherSearch) {
+  TuneDefinition other = *tune_;
+  other.optimizer.seed = 4;
+  const TuneOutcome r = run(other, folder("other"), 1, one_.string());
+  EXPECT_NE(r.error.find("its checkpoint is of another search"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.evaluations.empty());
+}
+
+TEST_F(TuneRun, WritesABestSkillThatLoadsWithItsCommentsKept) {
+  const std::string best = read(one_ / "best.yaml");
+  const std::string own = read(tune_->skill);
+  const SkillLoad l = load_skill_text(best, (one_ / "best.yaml").string());
+  ASSERT_TRUE(l.skill) << l.diagnostics.text();
+  const std::string& value = whole_->summary.best_values.texts.at(0);
+  EXPECT_NE(best.find("  approach_speed: " + value + "   # down the hole's axis\n"),
+            std::string::npos)
+      << best;
+  // Everything else byte for byte: the same text with the old value back in.
+  std::string back = best;
+  back.replace(back.find(value), value.size(), "4 mm/s");
+  EXPECT_EQ(back, own);
+  const std::string csv = read(one_ / "tune.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "generation,index,approach_speed (mm/s),trials,successes,false_goals,errors,"
+            "median_time_s,p95_time_s,peak_force_n,objective_s,feasible,fitness,key");
+}
+
+TEST(TuneRunInfeasible, ReportsTheBestFoundAsInfeasible) {
+  // No trial seats within max_time 1 s at any speed up to 8 mm/s (12 mm of travel).
+  TuneDefinition t = tune_of();
+  t.training.max_time = 1.0;
+  t.search[0].high = 0.008;
+  const TuneOutcome r = run(t, folder("infeasible"), 2);
+  ASSERT_TRUE(r.summary.best);
+  EXPECT_FALSE(r.feasible);
+  const EvaluationRecord& b = r.evaluations[*r.summary.best];
+  EXPECT_GT(b.result.fitness, t.training.max_time);  // the penalty, above any feasible value
+}
+
+}  // namespace
+}  // namespace smp::montecarlo

@@ -25,10 +25,11 @@ if(SMP_BUILD_TESTS)
                 FLAG=--world-markdown DOC=${PROJECT_SOURCE_DIR}/docs/world-files.md)
   smp_cli_check(sweep_reference_up_to_date check_fields_reference.cmake
                 FLAG=--sweep-markdown DOC=${PROJECT_SOURCE_DIR}/docs/sweeps.md)
-  # Every skill, world and sweep file the project ships validates, each by its own loader (no
+  # Every skill, world, sweep and tune file the project ships validates, each by its own loader (no
   # warning either: a shipped file has none).
   file(GLOB SMP_SHIPPED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/skills/*.yaml
-       ${PROJECT_SOURCE_DIR}/worlds/*.yaml ${PROJECT_SOURCE_DIR}/sweeps/*.yaml)
+       ${PROJECT_SOURCE_DIR}/worlds/*.yaml ${PROJECT_SOURCE_DIR}/sweeps/*.yaml
+       ${PROJECT_SOURCE_DIR}/tunes/*.yaml)
   add_test(NAME smp_validate_shipped_files COMMAND smp_cli validate ${SMP_SHIPPED_FILES})
   set_tests_properties(smp_validate_shipped_files PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")
   smp_cli_check(smp_draw_every_part_kind check_draw.cmake
@@ -53,6 +54,12 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(smp_sweep_same_results_for_any_jobs check_sweep.cmake
                 SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke)
+  # `smp tune` (docs/tuning.md): a tiny tune run whole, stopped by SIGINT and resumed to the same
+  # result, an infeasible one (exit 1) and a bad tune file (exit 2).
+  add_test(NAME smp_tune_cli
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_tune.sh $<TARGET_FILE:smp_cli>
+                   ${PROJECT_SOURCE_DIR}/tests/tune_files/fast_peg_tune.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/tune_cli)
   smp_cli_check(smp_replay_matches_its_run check_replay.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/replay_dconnector_9pin)
   # Bad options and inputs refused with exit 2 and their message (docs/cli.md).

@@ -1,6 +1,6 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
 // trials of one, with sampled parameters), `smp tune` (a skill's parameters searched), `smp replay`
-// (a run's cycle again on its recorded sensing), `smp validate` (skill, world and sweep files),
+// (a run's cycle again on its recorded sensing), `smp validate` (skill, world, sweep, tune files),
 // `smp plot` (the paper's figures from a trace), `smp draw` (a world's part and fixture),
 // `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
@@ -33,10 +33,10 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> files, sets;
   CLI::App* validate = app.add_subcommand(
-      "validate", "check skill, world and sweep files; errors as FILE:LINE:COLUMN");
+      "validate", "check skill, world, sweep and tune files; errors as FILE:LINE:COLUMN");
   validate
       ->add_option("files", files,
-                   "skill, world or sweep files (told apart by their top-level key)")
+                   "skill, world, sweep or tune files (told apart by their top-level key)")
       ->required();
   validate->add_option(
       "--set", sets,

@@ -48,6 +48,10 @@ CLI::App* add_tune(CLI::App& app, TuneArgs& a) {
   t->add_option("--resume", a.resume,
                 "a stopped tune's folder: the same search again, its evaluations read back from "
                 "its tune.csv");
+  t->add_option("--trials", a.trials, "training trials per evaluation, instead of the file's")
+      ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
+  t->add_option("--evaluations", a.evaluations, "the budget's evaluations, instead of the file's")
+      ->check(whole_number(1, 1'000'000));
   t->add_flag("!--no-figures", a.figures, "skip convergence.png");
   t->add_flag("--quiet", a.quiet, "no progress lines");
   return t;
@@ -56,7 +60,25 @@ CLI::App* add_tune(CLI::App& app, TuneArgs& a) {
 int tune(const TuneArgs& a) {
   montecarlo::TuneLoad loaded = montecarlo::load_tune_file(a.file);
   if (print_diagnostics(loaded.diagnostics)) return kExitBadInput;
-  const montecarlo::TuneDefinition& t = *loaded.tune;
+  montecarlo::TuneDefinition& t = *loaded.tune;
+  if (a.trials > 0) t.training.trials = a.trials;
+  if (a.evaluations > 0) t.budget.evaluations = a.evaluations;
+  if (t.budget.evaluations < t.optimizer.population + 1) {
+    print_error("tune", fmt::format("--evaluations {} is fewer than the start and one generation "
+                                    "of the population's {} (at least {})",
+                                    a.evaluations, t.optimizer.population,
+                                    t.optimizer.population + 1));
+    return kExitBadInput;
+  }
+  if (a.trials > 0 && t.held_out_seed < t.training.seed + t.training.total_trials() &&
+      t.training.seed < t.held_out_seed + t.held_out().total_trials()) {
+    print_error("tune", fmt::format("--trials {} makes the training seeds {}..{} overlap the "
+                                    "held-out seeds from {}",
+                                    a.trials, t.training.seed,
+                                    t.training.seed + t.training.total_trials() - 1,
+                                    t.held_out_seed));
+    return kExitBadInput;
+  }
   // The first training trial, with the skill's own values, is checked before anything is written.
   std::vector<double> own;
   for (const montecarlo::SearchedParameter& p : t.search) own.push_back(p.current);
@@ -70,7 +92,9 @@ int tune(const TuneArgs& a) {
   const int jobs = a.jobs > 0 ? a.jobs : cores;
   const std::string out =
       !a.out.empty() ? a.out : (!a.resume.empty() ? a.resume : default_out_folder(t.name));
-  const std::string resume_command = fmt::format("smp tune {} --resume {}", a.file, out);
+  std::string resume_command = fmt::format("smp tune {} --resume {}", a.file, out);
+  if (a.trials > 0) resume_command += fmt::format(" --trials {}", a.trials);
+  if (a.evaluations > 0) resume_command += fmt::format(" --evaluations {}", a.evaluations);
   if (!a.quiet) {
     fmt::print("tune {}: {} parameter{} of {}, {} training trials per evaluation (seeds {}..{}), "
                "population {}, budget {} evaluations{}, {} job{}, output in {}{}\n",

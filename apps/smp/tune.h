@@ -1,5 +1,5 @@
 #pragma once
-// `smp tune TUNEFILE [-j N] [--out DIR] [--resume DIR]`: searches a skill's parameters for the
+// `smp tune TUNEFILE [-j N] [--out DIR] [--resume DIR] [--trials N] [--evaluations N]`: searches a skill's parameters for the
 // fastest skill that keeps its success (docs/tuning.md): pagmo2's CMA-ES over the tune file's
 // ranges, each candidate on the same training trials (montecarlo::run_tune), a progress line per
 // generation on stdout, tune.csv, checkpoint.json, best.yaml, summary.json and convergence.png
@@ -19,6 +19,8 @@ struct TuneArgs {
   int jobs = 0;        // 0: every core
   std::string out;     // empty: runs/<tune>-<timestamp>, or the --resume folder
   std::string resume;  // a stopped tune's folder
+  int trials = 0;       // 0: the file's training trials per evaluation
+  int evaluations = 0;  // 0: the file's budget of evaluations
   bool figures = true;
   bool quiet = false;
 };

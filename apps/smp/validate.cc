@@ -6,16 +6,17 @@
 #include "cli_support.h"
 #include "smp/config/yaml_text.h"
 #include "smp/montecarlo/sweep_file.h"
+#include "smp/montecarlo/tune_file.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/overrides.h"
 
 namespace smp::cli {
 namespace {
 
-enum class FileKind { kSkill, kWorld, kSweep };
+enum class FileKind { kSkill, kWorld, kSweep, kTune };
 
-// What a file is, by its top-level keys: a sweep file names its `sweep:`, a world file its
-// `world:` (and has no states); anything else is read as a skill file, whose errors then say
+// What a file is, by its top-level keys: a sweep file names its `sweep:`, a tune file its
+// `tune:`, a world file its `world:` (and has no states); anything else is read as a skill file, whose errors then say
 // what a skill file needs.
 FileKind kind_of(const std::string& path) {
   Diagnostics ignored;
@@ -25,6 +26,7 @@ FileKind kind_of(const std::string& path) {
     const YAML::Node root = YAML::Load(*text);
     if (!root.IsMap()) return FileKind::kSkill;
     if (root["sweep"]) return FileKind::kSweep;
+    if (root["tune"]) return FileKind::kTune;
     if (root["world"] && !root["states"]) return FileKind::kWorld;
   } catch (const YAML::Exception&) {
   }
@@ -47,6 +49,15 @@ bool validate_one(const std::string& file, const SplitOverrides& sets) {
         fmt::print("{}: ok (sweep '{}': {} trials)\n", file, s.sweep->name,
                    s.sweep->total_trials());
       return s.sweep.has_value();
+    }
+    case FileKind::kTune: {
+      const montecarlo::TuneLoad t = montecarlo::load_tune_file(file);
+      print_diagnostics(t.diagnostics);
+      if (t.tune)
+        fmt::print("{}: ok (tune '{}': {} parameters of {}, {} training trials)\n", file,
+                   t.tune->name, t.tune->search.size(), t.tune->skill,
+                   t.tune->training.total_trials());
+      return t.tune.has_value();
     }
     case FileKind::kSkill: break;
   }

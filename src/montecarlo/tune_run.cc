@@ -76,6 +76,9 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   }
   const std::string csv_path = (out / "tune.csv").string();
   const std::string checkpoint_path = (out / "checkpoint.json").string();
+  // A run stopped before its first evaluation can be resumed too (a resumed one keeps the file
+  // it reads until its own first evaluation rewrites it).
+  if (o.resume.empty()) files::write_file_atomically(csv_path, tune_csv(tune, {}));
 
   SearchSettings settings;
   for (const SearchedParameter& p : tune.search) settings.start.push_back(p.to_unit(p.current));

@@ -96,11 +96,11 @@ TEST(CmaesSearch, IsTheSameSearchForTheSameSeedAndAnotherForAnother) {
 
 TEST(CmaesSearch, StartsAGenerationOnlyWhenItFitsTheBudget) {
   SearchCallbacks c;
-  c.evaluate = [](const std::vector<double>& x) { return quadratic(x, {0.1}); };
+  c.evaluate = [](const std::vector<double>& x) { return quadratic(x, {0.4, 0.6}); };
   std::vector<int> generations;
   c.on_generation = [&](const GenerationReport& g) { generations.push_back(g.generation); };
   // 1 (the start) + 8 per generation: 3 generations fit in 30, a 4th would need 33.
-  const SearchResult r = cmaes_search(settings({0.5}, 30), c);
+  const SearchResult r = cmaes_search(settings({0.5, 0.5}, 30), c);
   EXPECT_EQ(r.generations, 3);
   EXPECT_EQ(r.evaluations.size(), 25u);
   EXPECT_EQ(generations, (std::vector<int>{0, 1, 2, 3}));

@@ -69,8 +69,8 @@ TEST(TuneFile, LoadsEveryKey) {
   EXPECT_DOUBLE_EQ(speed.high, 0.040);
   EXPECT_EQ(speed.scale, SearchScale::kLog);
   EXPECT_EQ(speed.unit, "mm/s");
-  EXPECT_DOUBLE_EQ(speed.current, 0.004);
-  EXPECT_EQ(speed.current_text, "4 mm/s");
+  EXPECT_DOUBLE_EQ(speed.current, 0.010);
+  EXPECT_EQ(speed.current_text, "10 mm/s");
   EXPECT_EQ(speed.current_at.line, 16);  // in fast_peg.yaml
   EXPECT_EQ(t.search[1].scale, SearchScale::kLinear);
   EXPECT_EQ(t.training.trials, 4);
@@ -118,9 +118,9 @@ TEST(TuneFile, RefusesANameTheSkillDoesNotHaveWithTheClosest) {
 }
 
 TEST(TuneFile, RefusesARangeThatExcludesTheSkillsOwnValue) {
-  EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 5 mm/s, high: 40 mm/s}")),
-            ":5:3: error: search 'approach_speed': the range 5 mm/s..40 mm/s excludes the skill's "
-            "own value 4 mm/s (" +
+  EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 12 mm/s, high: 40 mm/s}")),
+            ":5:3: error: search 'approach_speed': the range 12 mm/s..40 mm/s excludes the "
+            "skill's own value 10 mm/s (" +
                 std::string(SMP_SOURCE_DIR) +
                 "/tests/tune_files/fast_peg.yaml:16:19): the search starts there");
 }
@@ -145,7 +145,7 @@ TEST(TuneFile, RefusesABoundTheSkillRefuses) {
 TEST(TuneFile, RefusesARangeOfAnotherQuantity) {
   EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 2 mm, high: 40 mm}")),
             ":5:3: error: search 'approach_speed': the range is a length, the skill's value "
-            "'4 mm/s' a velocity");
+            "'10 mm/s' a velocity");
 }
 
 TEST(TuneFile, RefusesHeldOutSeedsThatOverlapTheTrainingSeeds) {
@@ -160,7 +160,7 @@ TEST(TuneFile, RefusesUnknownKeysWithTheClosest) {
   EXPECT_NE(top.find("'budget'"), std::string::npos) << top;
   const std::string inner =
       only_error(with_line(5, "  approach_speed: {low: 2 mm/s, high: 40 mm/s, scal: log}"));
-  EXPECT_EQ(inner.rfind(":5:50: error: ", 0), 0u) << inner;
+  EXPECT_EQ(inner.rfind(":5:48: error: ", 0), 0u) << inner;
   EXPECT_NE(inner.find("'scale'"), std::string::npos) << inner;
 }
 
@@ -183,7 +183,7 @@ TEST(TuneFile, RefusesABudgetSmallerThanOneGeneration) {
 }
 
 TEST(TuneFile, RefusesAMissingHeldOutSet) {
-  EXPECT_EQ(only_error(with_line(13, "")), ":0:0: error: missing 'held_out: {trials: N, seed: S}'");
+  EXPECT_EQ(only_error(with_line(13, "")), ": error: missing 'held_out: {trials: N, seed: S}'");
 }
 
 }  // namespace

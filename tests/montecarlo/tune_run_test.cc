@@ -23,17 +23,9 @@ namespace fs = std::filesystem;
 
 const std::string kFile = std::string(SMP_SOURCE_DIR) + "/tests/tune_files/fast_peg_tune.yaml";
 
-TuneDefinition tune_of(const std::string& constraint = "{success: 1.0, false_goals: 0}",
-                       int evaluations = 13) {
-  std::ifstream in(kFile);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string key = "constraint: {success: 1.0, false_goals: 0}";
-  s.replace(s.find(key), key.size(), "constraint: " + constraint);
-  const std::string budget = "evaluations: 13";
-  s.replace(s.find(budget), budget.size(), fmt::format("evaluations: {}", evaluations));
-  const TuneLoad l = load_tune_text(s, kFile);
+// Start at 10 mm/s, 5 per generation, 11 evaluations: the start and 2 generations.
+TuneDefinition tune_of() {
+  const TuneLoad l = load_tune_file(kFile);
   EXPECT_TRUE(l.tune) << l.diagnostics.text();
   return *l.tune;
 }
@@ -94,22 +86,24 @@ TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccess) {
   const EvaluationRecord& best = r.evaluations[*r.summary.best];
   const CandidateScore s0 = CandidateScore::from(start.result.measures, start.result.fitness);
   const CandidateScore b = CandidateScore::from(best.result.measures, best.result.fitness);
-  // The skill's own 4 mm/s seats every trial in about 12 mm / 4 mm/s = 3 s.
+  // The skill's own 10 mm/s seats every trial in about 12 mm / 10 mm/s = 1.2 s.
   EXPECT_TRUE(s0.feasible);
-  EXPECT_NEAR(s0.median_time, 3.0, 0.4);
+  EXPECT_NEAR(s0.median_time, 1.2, 0.15);
   EXPECT_EQ(b.successes, b.trials);
   EXPECT_EQ(b.false_goals, 0u);
   // Faster: time is the travel over the speed, so the best is the fastest that still seats.
   const double speed = tune_->search[0].from_unit(best.x[0]);
-  EXPECT_GT(speed, 0.004);
+  EXPECT_GT(speed, 0.010);
   EXPECT_LT(b.median_time, s0.median_time);
   EXPECT_NEAR(b.median_time, 0.012 / speed, 0.25 * 0.012 / speed);
-  for (const EvaluationRecord& e : r.evaluations)  // the best is the fastest feasible one
-    if (CandidateScore::from(e.result.measures, e.result.fitness).feasible)
+  for (const EvaluationRecord& e : r.evaluations) {  // the best is the fastest feasible one
+    if (CandidateScore::from(e.result.measures, e.result.fitness).feasible) {
       EXPECT_GE(e.result.fitness, best.result.fitness);
+    }
+  }
   // The held-out check ran on its own seeds.
   ASSERT_TRUE(r.summary.held_out);
-  EXPECT_EQ(r.summary.held_out->score.trials, 6u);
+  EXPECT_EQ(r.summary.held_out->score.trials, 4u);
   EXPECT_GT(r.summary.held_out->wilson.high, r.summary.held_out->wilson.low);
 }
 
@@ -160,12 +154,12 @@ TEST_F(TuneRun, WritesABestSkillThatLoadsWithItsCommentsKept) {
   const SkillLoad l = load_skill_text(best, (one_ / "best.yaml").string());
   ASSERT_TRUE(l.skill) << l.diagnostics.text();
   const std::string& value = whole_->summary.best_values.texts.at(0);
-  EXPECT_NE(best.find("  approach_speed: " + value + "   # down the hole's axis\n"),
+  EXPECT_NE(best.find("  approach_speed: " + value + "  # down the hole's axis\n"),
             std::string::npos)
       << best;
   // Everything else byte for byte: the same text with the old value back in.
   std::string back = best;
-  back.replace(back.find(value), value.size(), "4 mm/s");
+  back.replace(back.find(value), value.size(), "10 mm/s");
   EXPECT_EQ(back, own);
   const std::string csv = read(one_ / "tune.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -174,10 +168,9 @@ TEST_F(TuneRun, WritesABestSkillThatLoadsWithItsCommentsKept) {
 }
 
 TEST(TuneRunInfeasible, ReportsTheBestFoundAsInfeasible) {
-  // No trial seats within max_time 1 s at any speed up to 8 mm/s (12 mm of travel).
+  // No trial seats within max_time 0.1 s: 12 mm at the range's top, 100 mm/s, takes 0.135 s.
   TuneDefinition t = tune_of();
-  t.training.max_time = 1.0;
-  t.search[0].high = 0.008;
+  t.training.max_time = 0.1;
   const TuneOutcome r = run(t, folder("infeasible"), 2);
   ASSERT_TRUE(r.summary.best);
   EXPECT_FALSE(r.feasible);

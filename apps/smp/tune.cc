@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "cli_support.h"
-#include "sweep.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "smp/montecarlo/tune_run.h"
+#include "sweep.h"
 
 namespace smp::cli {
 namespace {
@@ -26,13 +26,12 @@ std::string duration_text(double s) {
 }
 
 std::string score_text(const CandidateScore& c, const montecarlo::TuneDefinition& t) {
-  return fmt::format("{}/{} succeeded, {} false goal{}, median {:.2f} s, p95 {:.2f} s, peak "
-                     "force {:.1f} N{}",
-                     c.successes, c.trials, c.false_goals, c.false_goals == 1 ? "" : "s",
-                     c.median_time, c.p95_time, c.peak_force,
-                     t.objective.peak_force_weight > 0.0
-                         ? fmt::format(", objective {:.3f} s", c.objective)
-                         : "");
+  return fmt::format(
+      "{}/{} succeeded, {} false goal{}, median {:.2f} s, p95 {:.2f} s, peak "
+      "force {:.1f} N{}",
+      c.successes, c.trials, c.false_goals, c.false_goals == 1 ? "" : "s", c.median_time,
+      c.p95_time, c.peak_force,
+      t.objective.peak_force_weight > 0.0 ? fmt::format(", objective {:.3f} s", c.objective) : "");
 }
 
 }  // namespace
@@ -52,6 +51,8 @@ CLI::App* add_tune(CLI::App& app, TuneArgs& a) {
       ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
   t->add_option("--evaluations", a.evaluations, "the budget's evaluations, instead of the file's")
       ->check(whole_number(1, 1'000'000));
+  t->add_option("--held-out", a.held_out, "held-out trials, instead of the file's")
+      ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
   t->add_flag("!--no-figures", a.figures, "skip convergence.png");
   t->add_flag("--quiet", a.quiet, "no progress lines");
   return t;
@@ -63,20 +64,21 @@ int tune(const TuneArgs& a) {
   montecarlo::TuneDefinition& t = *loaded.tune;
   if (a.trials > 0) t.training.trials = a.trials;
   if (a.evaluations > 0) t.budget.evaluations = a.evaluations;
+  if (a.held_out > 0) t.held_out_trials = a.held_out;
   if (t.budget.evaluations < t.optimizer.population + 1) {
-    print_error("tune", fmt::format("--evaluations {} is fewer than the start and one generation "
-                                    "of the population's {} (at least {})",
-                                    a.evaluations, t.optimizer.population,
-                                    t.optimizer.population + 1));
+    print_error("tune",
+                fmt::format("--evaluations {} is fewer than the start and one generation "
+                            "of the population's {} (at least {})",
+                            a.evaluations, t.optimizer.population, t.optimizer.population + 1));
     return kExitBadInput;
   }
-  if (a.trials > 0 && t.held_out_seed < t.training.seed + t.training.total_trials() &&
+  if ((a.trials > 0 || a.held_out > 0) && t.held_out_seed < t.training.seed + t.training.total_trials() &&
       t.training.seed < t.held_out_seed + t.held_out().total_trials()) {
-    print_error("tune", fmt::format("--trials {} makes the training seeds {}..{} overlap the "
-                                    "held-out seeds from {}",
-                                    a.trials, t.training.seed,
-                                    t.training.seed + t.training.total_trials() - 1,
-                                    t.held_out_seed));
+    print_error("tune",
+                fmt::format("--trials or --held-out make the training seeds {}..{} overlap the "
+                            "held-out seeds {}..{}",
+                            t.training.seed, t.training.seed + t.training.total_trials() - 1,
+                            t.held_out_seed, t.held_out_seed + t.held_out().total_trials() - 1));
     return kExitBadInput;
   }
   // The first training trial, with the skill's own values, is checked before anything is written.
@@ -95,18 +97,18 @@ int tune(const TuneArgs& a) {
   std::string resume_command = fmt::format("smp tune {} --resume {}", a.file, out);
   if (a.trials > 0) resume_command += fmt::format(" --trials {}", a.trials);
   if (a.evaluations > 0) resume_command += fmt::format(" --evaluations {}", a.evaluations);
+  if (a.held_out > 0) resume_command += fmt::format(" --held-out {}", a.held_out);
   if (!a.quiet) {
-    fmt::print("tune {}: {} parameter{} of {}, {} training trials per evaluation (seeds {}..{}), "
-               "population {}, budget {} evaluations{}, {} job{}, output in {}{}\n",
-               t.name, t.search.size(), t.search.size() == 1 ? "" : "s", t.skill,
-               t.training.total_trials(), t.training.seed,
-               t.training.seed + t.training.total_trials() - 1, t.optimizer.population,
-               t.budget.evaluations,
-               std::isfinite(t.budget.wall_time)
-                   ? fmt::format(" or {}", duration_text(t.budget.wall_time))
-                   : "",
-               jobs, jobs == 1 ? "" : "s", out,
-               a.resume.empty() ? "" : fmt::format(" (resuming {})", a.resume));
+    fmt::print(
+        "tune {}: {} parameter{} of {}, {} training trials per evaluation (seeds {}..{}), "
+        "population {}, budget {} evaluations{}, {} job{}, output in {}{}\n",
+        t.name, t.search.size(), t.search.size() == 1 ? "" : "s", t.skill,
+        t.training.total_trials(), t.training.seed, t.training.seed + t.training.total_trials() - 1,
+        t.optimizer.population, t.budget.evaluations,
+        std::isfinite(t.budget.wall_time) ? fmt::format(" or {}", duration_text(t.budget.wall_time))
+                                          : "",
+        jobs, jobs == 1 ? "" : "s", out,
+        a.resume.empty() ? "" : fmt::format(" (resuming {})", a.resume));
     std::fflush(stdout);
   }
 
@@ -132,12 +134,11 @@ int tune(const TuneArgs& a) {
     fmt::print("generation {}: {}/{} evaluations{}, best {}; {} used, {} left by the budget\n",
                p.generation, p.evaluations, t.budget.evaluations,
                p.from_cache ? fmt::format(" ({} from --resume)", p.from_cache) : "",
-               !p.best ? "none"
-               : p.best->feasible
-                   ? fmt::format("{} {:.3f} s ({})",
-                                 montecarlo::time_statistic_name(t.objective.time),
-                                 p.best->objective, score_text(*p.best, t))
-                   : fmt::format("infeasible ({})", score_text(*p.best, t)),
+               !p.best            ? "none"
+               : p.best->feasible ? fmt::format("{} {:.3f} s ({})",
+                                                montecarlo::time_statistic_name(t.objective.time),
+                                                p.best->objective, score_text(*p.best, t))
+                                  : fmt::format("infeasible ({})", score_text(*p.best, t)),
                duration_text(p.wall_s), duration_text(left));
     std::fflush(stdout);
   };
@@ -166,11 +167,11 @@ int tune(const TuneArgs& a) {
   const CandidateScore b = CandidateScore::from(best.result.measures, best.result.fitness);
   std::string values;
   for (std::size_t j = 0; j < t.search.size(); ++j)
-    values += fmt::format("{}{} = {}", j ? ", " : "", t.search[j].name,
-                          r.summary.best_values.texts[j]);
+    values +=
+        fmt::format("{}{} = {}", j ? ", " : "", t.search[j].name, r.summary.best_values.texts[j]);
   fmt::print("tune {}: {} after {} evaluations in {} generations; best (generation {}, {}): {}\n",
-             t.name, r.summary.end, r.summary.evaluations, r.summary.generations,
-             best.generation, values, b.feasible ? "feasible" : "INFEASIBLE");
+             t.name, r.summary.end, r.summary.evaluations, r.summary.generations, best.generation,
+             values, b.feasible ? "feasible" : "INFEASIBLE");
   fmt::print("  training: {}\n", score_text(b, t));
   if (r.summary.held_out) {
     const montecarlo::HeldOutCheck& h = *r.summary.held_out;

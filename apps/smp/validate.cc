@@ -16,8 +16,8 @@ namespace {
 enum class FileKind { kSkill, kWorld, kSweep, kTune };
 
 // What a file is, by its top-level keys: a sweep file names its `sweep:`, a tune file its
-// `tune:`, a world file its `world:` (and has no states); anything else is read as a skill file, whose errors then say
-// what a skill file needs.
+// `tune:`, a world file its `world:` (and has no states); anything else is read as a skill file,
+// whose errors then say what a skill file needs.
 FileKind kind_of(const std::string& path) {
   Diagnostics ignored;
   const auto text = config::read_config_file(path, ignored, "a file");

@@ -8,9 +8,8 @@
 namespace smp::montecarlo {
 
 std::vector<double> CandidateScore::measures() const {
-  return {double(trials),  double(successes), double(false_goals), double(errors),
-          median_time,     p95_time,          peak_force,          objective,
-          feasible ? 1.0 : 0.0};
+  return {double(trials), double(successes), double(false_goals), double(errors),      median_time,
+          p95_time,       peak_force,        objective,           feasible ? 1.0 : 0.0};
 }
 
 CandidateScore CandidateScore::from(const std::vector<double>& m, double fitness) {
@@ -71,9 +70,9 @@ CandidateScore score(const TuneDefinition& tune, const std::vector<TrialResult>&
     if (success) ++c.successes;
     if (o == GoalOutcome::kFalsePositive) ++c.false_goals;
     if (!r.error.empty()) ++c.errors;
-    const double t =
-        success ? std::min(r.summary.goal_time_s.value_or(r.summary.sim_time_s), max_time)
-                : max_time;
+    const double t = success
+                         ? std::min(r.summary.goal_time_s.value_or(r.summary.sim_time_s), max_time)
+                         : max_time;
     const double f = r.error.empty() ? r.summary.peak_force_n : 0.0;
     c.peak_force = std::max(c.peak_force, f);
     times.push_back(t);

@@ -18,7 +18,6 @@ namespace fs = std::filesystem;
 using config::MapEntry;
 using config::ValueReader;
 
-
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::array<ParamSpec<TuneDefinition>, 4>& top_fields() {
@@ -26,8 +25,8 @@ const std::array<ParamSpec<TuneDefinition>, 4>& top_fields() {
   static const std::array<ParamSpec<P>, 4> t{
       text("tune", &P::name, "a name for reports and the output folder", true),
       text("description", &P::description, "one line for reports"),
-      text("skill", &P::skill, "the skill file whose parameters are searched, relative to this file",
-           true),
+      text("skill", &P::skill,
+           "the skill file whose parameters are searched, relative to this file", true),
       text("world", &P::world, "the world file, relative to this file (default: the skill's)"),
   };
   return t;
@@ -110,8 +109,8 @@ class TuneReader {
     std::optional<MapEntry> search, training, held_out, objective;
     config::FieldReadOptions top;
     top.what = "tune file";
-    top.other_keys = {"search", "training", "held_out", "objective", "constraint", "budget",
-                      "optimizer"};
+    top.other_keys = {"search",     "training", "held_out", "objective",
+                      "constraint", "budget",   "optimizer"};
     top.other = [&](const MapEntry& e) {
       if (e.key == "search") search = e;
       if (e.key == "training") training = e;
@@ -124,12 +123,12 @@ class TuneReader {
     const auto missing = config::read_fields(r_, root, top_fields(), t, top);
     const Location whole{file_, 0, 0};
     for (const std::string_view key : missing)
-      d_.error(whole, key == "tune" ? "missing 'tune: NAME'"
-                                    : "missing 'skill: FILE' (the skill file, relative to this file)");
-    for (const auto& [entry, what] :
-         {std::pair{&search, "search: {NAME: {low: ..., high: ...}}"},
-          std::pair{&training, "training: {trials: N, ...}"},
-          std::pair{&held_out, "held_out: {trials: N, seed: S}"}}) {
+      d_.error(whole, key == "tune"
+                          ? "missing 'tune: NAME'"
+                          : "missing 'skill: FILE' (the skill file, relative to this file)");
+    for (const auto& [entry, what] : {std::pair{&search, "search: {NAME: {low: ..., high: ...}}"},
+                                      std::pair{&training, "training: {trials: N, ...}"},
+                                      std::pair{&held_out, "held_out: {trials: N, seed: S}"}}) {
       if (!*entry) d_.error(whole, fmt::format("missing '{}'", what));
     }
     if (d_.has_errors()) return std::nullopt;
@@ -169,11 +168,11 @@ class TuneReader {
       r_.error(node_at(root, "optimizer", "seed"),
                "optimizer.seed: must be below 2^32 (pagmo's CMA-ES takes 32 bits)");
     if (t.budget.evaluations < t.optimizer.population + 1)
-      r_.error(node_at(root, "budget", "evaluations"),
-               fmt::format("budget.evaluations: {} is fewer than the start and one generation "
-                           "of the population's {} (at least {})",
-                           t.budget.evaluations, t.optimizer.population,
-                           t.optimizer.population + 1));
+      r_.error(
+          node_at(root, "budget", "evaluations"),
+          fmt::format("budget.evaluations: {} is fewer than the start and one generation "
+                      "of the population's {} (at least {})",
+                      t.budget.evaluations, t.optimizer.population, t.optimizer.population + 1));
   }
 
   template <class P, std::size_t N>
@@ -311,14 +310,15 @@ class TuneReader {
         continue;
       }
       if (s.scale == SearchScale::kLog && !(s.low > 0.0)) {
-        r_.error(p.key_node, fmt::format("{}: a log scale needs low > 0 (low is {})", what,
-                                         shown(s, s.low)));
+        r_.error(p.key_node,
+                 fmt::format("{}: a log scale needs low > 0 (low is {})", what, shown(s, s.low)));
         continue;
       }
       if (std::any_of(t.training.parameters.begin(), t.training.parameters.end(),
                       [&](const SweptParameter& q) { return q.name == s.name; })) {
         r_.error(p.key_node, fmt::format("{}: also drawn in training.parameters: a parameter is "
-                                         "either searched or drawn", what));
+                                         "either searched or drawn",
+                                         what));
         continue;
       }
       t.search.push_back(std::move(s));
@@ -327,9 +327,8 @@ class TuneReader {
 
   void check_seeds(const YAML::Node& held_out, const TuneDefinition& t) {
     const std::uint64_t a = t.training.seed, n = t.training.total_trials();
-    const std::uint64_t b = t.held_out_seed,
-                        m = static_cast<std::uint64_t>(t.held_out_trials) *
-                            t.training.grid_points();
+    const std::uint64_t b = t.held_out_seed, m = static_cast<std::uint64_t>(t.held_out_trials) *
+                                                 t.training.grid_points();
     if (a < b + m && b < a + n)
       r_.error(held_out["seed"].IsDefined() ? held_out["seed"] : held_out,
                fmt::format("held_out: seeds {}..{} overlap the training seeds {}..{}: the held-out "
@@ -366,9 +365,9 @@ class TuneReader {
         continue;
       }
       if (current->quantity != s.quantity) {
-        d_.error(s.where, fmt::format("{}: the range is {}, the skill's value '{}' {}", what,
-                                      a_quantity(s.quantity), v.Scalar(),
-                                      a_quantity(current->quantity)));
+        d_.error(s.where,
+                 fmt::format("{}: the range is {}, the skill's value '{}' {}", what,
+                             a_quantity(s.quantity), v.Scalar(), a_quantity(current->quantity)));
         continue;
       }
       s.current = current->si;

@@ -122,8 +122,8 @@ std::string search_signature(const TuneDefinition& t) {
   for (const SearchedParameter& p : t.search)
     s += fmt::format(" {} {:a} {:a} {}", p.name, p.low, p.high,
                      p.scale == SearchScale::kLog ? "log" : "linear");
-  s += fmt::format("; training {} {} {:a}", t.training.trials, t.training.seed,
-                   t.training.max_time);
+  s +=
+      fmt::format("; training {} {} {:a}", t.training.trials, t.training.seed, t.training.max_time);
   for (const SweptParameter& p : t.training.parameters) {
     const Distribution& d = p.distribution;
     s += fmt::format(" {} {}", p.name, distribution_name(d.kind));
@@ -149,8 +149,7 @@ std::string checkpoint_json(const TuneDefinition& tune, const CheckpointState& s
 
 std::optional<std::string> checkpoint_signature(const std::string& json_text) {
   const json::Json j = json::Json::parse(json_text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("signature") ||
-      !j["signature"].is_string())
+  if (j.is_discarded() || !j.is_object() || !j.contains("signature") || !j["signature"].is_string())
     return std::nullopt;
   return j["signature"].get<std::string>();
 }
@@ -196,26 +195,26 @@ std::string best_skill_text(const TuneDefinition& tune, const std::string& skill
 
 std::string tune_summary_json(const TuneDefinition& tune,
                               const std::vector<EvaluationRecord>& records, const TuneSummary& s) {
-  json::Json j = {{"tune", tune.name},
-                  {"file", tune.file},
-                  {"skill", tune.skill},
-                  {"world", tune.world},
-                  {"objective", fmt::format("{} of time + {} s/N x peak force (a failed trial's "
-                                            "time: max_time, {} s)",
-                                            time_statistic_name(tune.objective.time),
-                                            tune.objective.peak_force_weight,
-                                            tune.training.max_time)},
-                  {"constraint", {{"success", tune.constraint.success},
-                                  {"false_goals", tune.constraint.false_goals}}},
-                  {"training", {{"trials", tune.training.total_trials()},
-                                {"seeds", json::Json::array({tune.training.seed,
-                                                             tune.training.seed +
-                                                                 tune.training.total_trials() - 1})}}},
-                  {"evaluations", s.evaluations},
-                  {"generations", s.generations},
-                  {"end", s.end},
-                  {"wall_time_s", number(s.wall_time_s)},
-                  {"jobs", s.jobs}};
+  json::Json j = {
+      {"tune", tune.name},
+      {"file", tune.file},
+      {"skill", tune.skill},
+      {"world", tune.world},
+      {"objective", fmt::format("{} of time + {} s/N x peak force (a failed trial's "
+                                "time: max_time, {} s)",
+                                time_statistic_name(tune.objective.time),
+                                tune.objective.peak_force_weight, tune.training.max_time)},
+      {"constraint",
+       {{"success", tune.constraint.success}, {"false_goals", tune.constraint.false_goals}}},
+      {"training",
+       {{"trials", tune.training.total_trials()},
+        {"seeds", json::Json::array({tune.training.seed,
+                                     tune.training.seed + tune.training.total_trials() - 1})}}},
+      {"evaluations", s.evaluations},
+      {"generations", s.generations},
+      {"end", s.end},
+      {"wall_time_s", number(s.wall_time_s)},
+      {"jobs", s.jobs}};
   if (s.best) {
     const EvaluationRecord& r = records.at(*s.best);
     const CandidateScore c = CandidateScore::from(r.result.measures, r.result.fitness);
@@ -234,8 +233,8 @@ std::string tune_summary_json(const TuneDefinition& tune,
     json::Json h = score_json(s.held_out->score);
     const std::uint64_t n = tune.held_out().total_trials();
     h["seeds"] = json::Json::array({tune.held_out_seed, tune.held_out_seed + n - 1});
-    h["wilson_95"] = json::Json::array({number(s.held_out->wilson.low),
-                                        number(s.held_out->wilson.high)});
+    h["wilson_95"] =
+        json::Json::array({number(s.held_out->wilson.low), number(s.held_out->wilson.high)});
     j["held_out"] = h;
   } else {
     j["held_out"] = nullptr;
@@ -262,10 +261,10 @@ std::string write_convergence_plot(const TuneDefinition& tune,
   std::string script = fmt::format("set terminal {} size 900,540 {}\n", terminal.name,
                                    terminal.name == "pngcairo" ? "font 'Sans,11'" : "");
   script += "set termoption noenhanced\nset output 'convergence.png'\n";
-  script += fmt::format("set title {}\n",
-                        gnuplot::quoted(fmt::format(
-                            "{}: best so far against evaluation ({} training trials each)",
-                            tune.name, tune.training.total_trials())));
+  script += fmt::format(
+      "set title {}\n",
+      gnuplot::quoted(fmt::format("{}: best so far against evaluation ({} training trials each)",
+                                  tune.name, tune.training.total_trials())));
   script += "set xlabel 'evaluation'\nset ylabel 's'\nset grid\nset key top right\n";
   script += fmt::format(
       "plot 'convergence.dat' using 1:2 with steps lw 4 lc rgb '#1f77b4' title 'best fitness "

@@ -35,9 +35,10 @@ std::optional<EvaluationCache> resume_cache(const TuneDefinition& tune, const st
   }
   const auto signature = checkpoint_signature(*checkpoint);
   if (!signature || *signature != search_signature(tune)) {
-    error = fmt::format("--resume {}: its checkpoint is of another search (the tune file, the "
-                        "skill or the world changed; only budget: may)",
-                        dir);
+    error = fmt::format(
+        "--resume {}: its checkpoint is of another search (the tune file, the "
+        "skill or the world changed; only budget: may)",
+        dir);
     return std::nullopt;
   }
   std::string why;
@@ -150,10 +151,10 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   const std::string best_path = (out / "best.yaml").string();
   const SkillLoad check = load_skill_text(best_text, best_path);
   if (!check.skill) {
-    outcome.error = fmt::format("best.yaml does not load: {}",
-                                check.diagnostics.all().empty()
-                                    ? std::string("?")
-                                    : check.diagnostics.all().front().text());
+    outcome.error =
+        fmt::format("best.yaml does not load: {}", check.diagnostics.all().empty()
+                                                       ? std::string("?")
+                                                       : check.diagnostics.all().front().text());
     return outcome;
   }
   files::write_file_atomically(best_path, best_text);
@@ -178,8 +179,7 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   } else {
     outcome.stopped = true;  // Ctrl-C during the held-out trials: the search itself is done
   }
-  s.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::string summary_path = (out / "summary.json").string();
   files::write_file_atomically(summary_path, tune_summary_json(tune, search.evaluations, s));
   outcome.written.push_back(summary_path);

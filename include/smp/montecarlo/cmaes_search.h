@@ -27,11 +27,11 @@ struct Evaluation {
 };
 
 struct EvaluationRecord {
-  int generation = 0;      // 0: the start; then 1, 2, ...
-  int index = 0;           // its place in its generation's population
-  std::vector<double> x;   // the unit vector
+  int generation = 0;     // 0: the start; then 1, 2, ...
+  int index = 0;          // its place in its generation's population
+  std::vector<double> x;  // the unit vector
   Evaluation result;
-  bool from_cache = false; // answered by the cache, not evaluated in this run
+  bool from_cache = false;  // answered by the cache, not evaluated in this run
 };
 
 // The exact key of a vector: its components in hex-float text ("0x1.8p-1"), ';'-separated.

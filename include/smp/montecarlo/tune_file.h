@@ -23,20 +23,20 @@ enum class SearchScale {
 
 // One skill parameter the search varies, and where the skill file writes its value.
 struct SearchedParameter {
-  std::string name;  // a skill parameter (`approach_speed`)
+  std::string name;              // a skill parameter (`approach_speed`)
   double low = 0.0, high = 0.0;  // SI, low < high
   SearchScale scale = SearchScale::kLinear;
   std::string unit;         // the unit the tune file wrote low in ("mm/s"; empty: SI)
   double unit_scale = 1.0;  // that unit in SI (1e-3)
   Quantity quantity = Quantity::kDimensionless;
-  Location where;  // the key in the tune file
-  double current = 0.0;       // SI: the skill file's own value
-  std::string current_text;   // as the skill file writes it ("5 mm/s")
-  Location current_at;        // where the skill file writes it
+  Location where;                  // the key in the tune file
+  double current = 0.0;            // SI: the skill file's own value
+  std::string current_text;        // as the skill file writes it ("5 mm/s")
+  Location current_at;             // where the skill file writes it
   std::size_t current_offset = 0;  // its first character's offset in the skill file's text
 
-  double to_unit(double si) const;    // SI to [0, 1] (by the scale; clamped)
-  double from_unit(double u) const;   // [0, 1] to SI
+  double to_unit(double si) const;   // SI to [0, 1] (by the scale; clamped)
+  double from_unit(double u) const;  // [0, 1] to SI
 };
 
 enum class TimeStatistic { kMedian, kP95 };

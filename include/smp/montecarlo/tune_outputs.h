@@ -56,7 +56,7 @@ struct HeldOutCheck {
 struct TuneSummary {
   std::size_t evaluations = 0;
   int generations = 0;
-  std::string end;                 // why the search ended
+  std::string end;                  // why the search ended
   std::optional<std::size_t> best;  // index into the records
   WrittenValues best_values;
   std::optional<HeldOutCheck> held_out;

@@ -19,17 +19,17 @@ namespace smp::montecarlo {
 
 struct TuneProgress {
   int generation = 0;
-  std::size_t evaluations = 0;  // made so far (from the cache too)
-  std::size_t from_cache = 0;   // of them, answered by --resume's tune.csv
+  std::size_t evaluations = 0;         // made so far (from the cache too)
+  std::size_t from_cache = 0;          // of them, answered by --resume's tune.csv
   std::optional<CandidateScore> best;  // the lowest fitness so far
-  double wall_s = 0.0;          // of this run
+  double wall_s = 0.0;                 // of this run
 };
 
 struct TuneRunOptions {
-  int jobs = 1;               // trials at once
-  std::string out;            // the output folder (created)
-  std::string resume;         // a stopped run's folder (may be `out`): its tune.csv answers
-  std::string resume_command; // what checkpoint.json and a stop tell the user to run
+  int jobs = 1;                // trials at once
+  std::string out;             // the output folder (created)
+  std::string resume;          // a stopped run's folder (may be `out`): its tune.csv answers
+  std::string resume_command;  // what checkpoint.json and a stop tell the user to run
   const volatile std::sig_atomic_t* stop = nullptr;  // nonzero: stop after the running trials
   bool figures = true;
   std::function<void(const TuneProgress&)> on_generation;
@@ -39,12 +39,12 @@ struct TuneRunOptions {
 struct TuneOutcome {
   std::vector<EvaluationRecord> evaluations;
   TuneSummary summary;
-  bool stopped = false;              // Ctrl-C: no best.yaml nor held-out check
-  bool feasible = false;             // the best candidate met the constraint on training
-  std::optional<Diagnostic> refused; // a trial did not load: the tune stopped
-  std::string error;                 // the resume folder was refused, or an output failed
-  std::vector<std::string> written;  // the files written
-  std::vector<std::string> warnings; // e.g. no figure (gnuplot missing)
+  bool stopped = false;               // Ctrl-C: no best.yaml nor held-out check
+  bool feasible = false;              // the best candidate met the constraint on training
+  std::optional<Diagnostic> refused;  // a trial did not load: the tune stopped
+  std::string error;                  // the resume folder was refused, or an output failed
+  std::vector<std::string> written;   // the files written
+  std::vector<std::string> warnings;  // e.g. no figure (gnuplot missing)
 };
 
 // @throw files::WriteError when an output cannot be written.

@@ -72,7 +72,8 @@ int tune(const TuneArgs& a) {
                             a.evaluations, t.optimizer.population, t.optimizer.population + 1));
     return kExitBadInput;
   }
-  if ((a.trials > 0 || a.held_out > 0) && t.held_out_seed < t.training.seed + t.training.total_trials() &&
+  if ((a.trials > 0 || a.held_out > 0) &&
+      t.held_out_seed < t.training.seed + t.training.total_trials() &&
       t.training.seed < t.held_out_seed + t.held_out().total_trials()) {
     print_error("tune",
                 fmt::format("--trials or --held-out make the training seeds {}..{} overlap the "

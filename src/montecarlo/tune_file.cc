@@ -267,6 +267,13 @@ class TuneReader {
     if (entries->empty()) r_.error(e.key_node, "search: names no parameter to search");
     for (const MapEntry& p : *entries) {
       const std::string what = fmt::format("search '{}'", p.key);
+      if (p.key.find('.') != std::string::npos) {  // a world field (sample_trial's rule)
+        r_.error(p.key_node, fmt::format("{}: a world field; only the skill's parameters are "
+                                         "searched (best.yaml is the skill file): draw world "
+                                         "fields in training.parameters",
+                                         what));
+        continue;
+      }
       const auto fields = r_.mapping(p.value, what);
       if (!fields) continue;
       r_.unknown_keys(*fields, {"low", "high", "scale"}, what);

@@ -117,6 +117,13 @@ TEST(TuneFile, RefusesANameTheSkillDoesNotHaveWithTheClosest) {
                 "'approach_speed'?");
 }
 
+TEST(TuneFile, RefusesAWorldField) {
+  EXPECT_EQ(only_error(with_line(6, "  round_peg.clearance: {low: 0.01 mm, high: 0.1 mm}")),
+            ":6:3: error: search 'round_peg.clearance': a world field; only the skill's parameters "
+            "are searched (best.yaml is the skill file): draw world fields in "
+            "training.parameters");
+}
+
 TEST(TuneFile, RefusesARangeThatExcludesTheSkillsOwnValue) {
   EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 12 mm/s, high: 40 mm/s}")),
             ":5:3: error: search 'approach_speed': the range 12 mm/s..40 mm/s excludes the "

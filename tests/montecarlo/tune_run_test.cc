@@ -75,7 +75,7 @@ TuneDefinition* TuneRun::tune_ = nullptr;
 TuneOutcome* TuneRun::whole_ = nullptr;
 fs::path TuneRun::one_;
 
-TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccess) {
+TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccessAndWritesItAsASkillFile) {
   const TuneOutcome& r = *whole_;
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_FALSE(r.refused) << r.refused->text();
@@ -105,6 +105,24 @@ TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccess) {
   ASSERT_TRUE(r.summary.held_out);
   EXPECT_EQ(r.summary.held_out->score.trials, 4u);
   EXPECT_GT(r.summary.held_out->wilson.high, r.summary.held_out->wilson.low);
+
+  // best.yaml: the skill file with the best value in place of its own, and it loads.
+  const std::string best_text = read(one_ / "best.yaml");
+  const std::string own = read(tune_->skill);
+  const SkillLoad l = load_skill_text(best_text, (one_ / "best.yaml").string());
+  ASSERT_TRUE(l.skill) << l.diagnostics.text();
+  const std::string& value = whole_->summary.best_values.texts.at(0);
+  EXPECT_NE(best_text.find("  approach_speed: " + value + "  # down the hole's axis\n"),
+            std::string::npos)
+      << best_text;
+  // Everything else byte for byte: the same text with the old value back in.
+  std::string back = best_text;
+  back.replace(back.find(value), value.size(), "10 mm/s");
+  EXPECT_EQ(back, own);
+  const std::string csv = read(one_ / "tune.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "generation,index,approach_speed (mm/s),trials,successes,false_goals,errors,"
+            "median_time_s,p95_time_s,peak_force_n,objective_s,feasible,fitness,key");
 }
 
 TEST_F(TuneRun, GivesTheSameResultForAnyJobs) {
@@ -117,7 +135,7 @@ TEST_F(TuneRun, GivesTheSameResultForAnyJobs) {
   fs::remove_all(two);
 }
 
-TEST_F(TuneRun, ResumedAfterAStopReachesTheUninterruptedResult) {
+TEST_F(TuneRun, ResumedAfterAStopReachesTheUninterruptedResultAndRefusesAnotherSearch) {
   const fs::path dir = folder("resume");
   volatile std::sig_atomic_t stop = 0;
   const TuneOutcome first = run(*tune_, dir, 2, "", &stop, [&](const TuneProgress& p) {
@@ -138,33 +156,15 @@ TEST_F(TuneRun, ResumedAfterAStopReachesTheUninterruptedResult) {
   for (const EvaluationRecord& e : resumed.evaluations) cached += e.from_cache ? 1 : 0;
   EXPECT_EQ(cached, first.evaluations.size());
   fs::remove_all(dir);
-}
 
-TEST_F(TuneRun, RefusesToResumeAnotherSearch) {
+  // The checkpoint of another search (another optimizer seed) is refused: its answers would be
+  // another search's.
   TuneDefinition other = *tune_;
   other.optimizer.seed = 4;
-  const TuneOutcome r = run(other, folder("other"), 1, one_.string());
-  EXPECT_NE(r.error.find("its checkpoint is of another search"), std::string::npos) << r.error;
-  EXPECT_TRUE(r.evaluations.empty());
-}
-
-TEST_F(TuneRun, WritesABestSkillThatLoadsWithItsCommentsKept) {
-  const std::string best = read(one_ / "best.yaml");
-  const std::string own = read(tune_->skill);
-  const SkillLoad l = load_skill_text(best, (one_ / "best.yaml").string());
-  ASSERT_TRUE(l.skill) << l.diagnostics.text();
-  const std::string& value = whole_->summary.best_values.texts.at(0);
-  EXPECT_NE(best.find("  approach_speed: " + value + "  # down the hole's axis\n"),
-            std::string::npos)
-      << best;
-  // Everything else byte for byte: the same text with the old value back in.
-  std::string back = best;
-  back.replace(back.find(value), value.size(), "10 mm/s");
-  EXPECT_EQ(back, own);
-  const std::string csv = read(one_ / "tune.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "generation,index,approach_speed (mm/s),trials,successes,false_goals,errors,"
-            "median_time_s,p95_time_s,peak_force_n,objective_s,feasible,fitness,key");
+  const TuneOutcome refused = run(other, folder("other"), 1, one_.string());
+  EXPECT_NE(refused.error.find("its checkpoint is of another search"), std::string::npos)
+      << refused.error;
+  EXPECT_TRUE(refused.evaluations.empty());
 }
 
 TEST(TuneRunInfeasible, ReportsTheBestFoundAsInfeasible) {

@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): configure with
 #   CXX=clang++-14 cmake -S . -B build-fuzz -DSMP_BUILD_FUZZERS=ON -DSMP_SANITIZE=address
-# skill_loader_fuzz: skill files; trace_reader_fuzz: traces; world_sweep_fuzz: world and sweep
-# files (links the simulated cell, whose library holds the world loader).
+# skill_loader_fuzz: skill files; trace_reader_fuzz: traces; world_sweep_fuzz: world, sweep and
+# tune files (links the simulated cell, whose library holds the world loader).
 function(smp_fuzzer name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE ${ARGN})

@@ -1,10 +1,11 @@
-// Fuzzes the world and sweep file loaders: any input must either load or be refused with a
+// Fuzzes the world, sweep and tune file loaders: any input must either load or be refused with a
 // FILE:LINE:COLUMN message; never a crash, a hang, an exception or an internal error.
 #include <cstdint>
 #include <string>
 
 #include "smp/sim/world_file.h"
 #include "smp/montecarlo/sweep_file.h"
+#include "smp/montecarlo/tune_file.h"
 
 namespace {
 
@@ -24,5 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(world, world.world.has_value());
   const auto sweep = smp::montecarlo::load_sweep_text(text, "fuzz.yaml");
   check(sweep, sweep.sweep.has_value());
+  const auto tune = smp::montecarlo::load_tune_text(text, "fuzz.yaml");
+  check(tune, tune.tune.has_value());
   return 0;
 }

@@ -351,7 +351,7 @@ class TuneReader {
     if (!text) return;
     const auto root = config::parse_yaml(*text, t.skill, d_, "a skill file");
     if (!root) return;
-    const YAML::Node params = (*root)["parameters"];
+    const YAML::Node params = root->IsMap() ? (*root)["parameters"] : YAML::Node();
     std::vector<std::string> names;
     if (params.IsMap())
       for (const auto& kv : params) names.push_back(kv.first.Scalar());
@@ -381,7 +381,8 @@ class TuneReader {
       s.current_text = v.Scalar();
       s.current_at = at;
       s.current_offset = static_cast<std::size_t>(v.Mark().pos);
-      if (text->compare(s.current_offset, s.current_text.size(), s.current_text) != 0) {
+      if (s.current_offset > text->size() ||
+          text->compare(s.current_offset, s.current_text.size(), s.current_text) != 0) {
         d_.error(s.where, fmt::format("{}: the skill's value at {}:{}:{} is not a plain scalar "
                                       "(best.yaml replaces its text): write it unquoted",
                                       what, at.file, at.line, at.column));

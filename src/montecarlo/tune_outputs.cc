@@ -184,7 +184,8 @@ std::string best_skill_text(const TuneDefinition& tune, const std::string& skill
   std::string out = skill_text;
   for (const std::size_t j : order) {  // from the end, so that earlier offsets stay valid
     const SearchedParameter& p = tune.search[j];
-    if (out.compare(p.current_offset, p.current_text.size(), p.current_text) != 0)
+    if (p.current_offset > out.size() ||
+        out.compare(p.current_offset, p.current_text.size(), p.current_text) != 0)
       throw std::runtime_error(fmt::format("{}: '{}' is no longer at {}:{}: the file changed",
                                            tune.skill, p.current_text, p.current_at.line,
                                            p.current_at.column));

@@ -195,3 +195,25 @@ TEST(TuneFile, RefusesAMissingHeldOutSet) {
 
 }  // namespace
 }  // namespace smp::montecarlo
+
+namespace smp::montecarlo {
+namespace {
+
+// Every prefix of the good file, and each line replaced by a scalar, a list or a mapping:
+// each loads or is refused with a message, never an exception (the fuzzer's rule).
+TEST(TuneFile, RefusesMangledFilesWithAMessageNeverAnException) {
+  std::vector<std::string> texts;
+  for (std::size_t n = 0; n < kGood.size(); n += 7) texts.push_back(kGood.substr(0, n));
+  for (int line = 1; line <= 17; ++line)
+    for (const char* junk : {"x", "- 1", "[", "a: {b: [c]}", "search: 3", "training: [1]",
+                             "held_out: {trials: -1, seed: x}", "skill: /dev/zero"})
+      texts.push_back(with_line(line, junk));
+  for (const std::string& text : texts) {
+    TuneLoad l;
+    EXPECT_NO_THROW(l = load_tune_text(text, kFile)) << text;
+    EXPECT_TRUE(l.tune.has_value() || l.diagnostics.has_errors()) << text;
+  }
+}
+
+}  // namespace
+}  // namespace smp::montecarlo

@@ -32,4 +32,7 @@ held_out: {trials: 200, seed: 70000}
 objective: median_time
 constraint: {success: 0.99, false_goals: 0}
 budget: {evaluations: 200, wall_time: 120 min}
-optimizer: {algorithm: cmaes, population: 8, seed: 1, step: 0.3}
+# step 0.15: in a first check with 0.3 (4 trials, 9 evaluations) every candidate of the first
+# generation failed the constraint (0 to 2 of 4 seated, up to 4 false goals): the skill's own
+# values sit in a narrow feasible region, and the search should polish them, not jump away.
+optimizer: {algorithm: cmaes, population: 8, seed: 1, step: 0.15}

@@ -69,8 +69,8 @@ TEST(TuneFile, LoadsEveryKey) {
   EXPECT_DOUBLE_EQ(speed.high, 0.040);
   EXPECT_EQ(speed.scale, SearchScale::kLog);
   EXPECT_EQ(speed.unit, "mm/s");
-  EXPECT_DOUBLE_EQ(speed.current, 0.010);
-  EXPECT_EQ(speed.current_text, "10 mm/s");
+  EXPECT_DOUBLE_EQ(speed.current, 0.020);
+  EXPECT_EQ(speed.current_text, "20 mm/s");
   EXPECT_EQ(speed.current_at.line, 16);  // in fast_peg.yaml
   EXPECT_EQ(t.search[1].scale, SearchScale::kLinear);
   EXPECT_EQ(t.training.trials, 4);
@@ -125,9 +125,9 @@ TEST(TuneFile, RefusesAWorldField) {
 }
 
 TEST(TuneFile, RefusesARangeThatExcludesTheSkillsOwnValue) {
-  EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 12 mm/s, high: 40 mm/s}")),
-            ":5:3: error: search 'approach_speed': the range 12 mm/s..40 mm/s excludes the "
-            "skill's own value 10 mm/s (" +
+  EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 25 mm/s, high: 40 mm/s}")),
+            ":5:3: error: search 'approach_speed': the range 25 mm/s..40 mm/s excludes the "
+            "skill's own value 20 mm/s (" +
                 std::string(SMP_SOURCE_DIR) +
                 "/tests/tune_files/fast_peg.yaml:16:19): the search starts there");
 }
@@ -152,7 +152,7 @@ TEST(TuneFile, RefusesABoundTheSkillRefuses) {
 TEST(TuneFile, RefusesARangeOfAnotherQuantity) {
   EXPECT_EQ(only_error(with_line(5, "  approach_speed: {low: 2 mm, high: 40 mm}")),
             ":5:3: error: search 'approach_speed': the range is a length, the skill's value "
-            "'10 mm/s' a velocity");
+            "'20 mm/s' a velocity");
 }
 
 TEST(TuneFile, RefusesHeldOutSeedsThatOverlapTheTrainingSeeds) {

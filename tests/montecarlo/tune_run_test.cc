@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 const std::string kFile = std::string(SMP_SOURCE_DIR) + "/tests/tune_files/fast_peg_tune.yaml";
 
-// Start at 10 mm/s, 5 per generation, 11 evaluations: the start and 2 generations.
+// Start at 20 mm/s, 5 per generation, 11 evaluations: the start and 2 generations.
 TuneDefinition tune_of() {
   const TuneLoad l = load_tune_file(kFile);
   EXPECT_TRUE(l.tune) << l.diagnostics.text();
@@ -86,14 +86,14 @@ TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccessAndWritesItAsASkillFile) {
   const EvaluationRecord& best = r.evaluations[*r.summary.best];
   const CandidateScore s0 = CandidateScore::from(start.result.measures, start.result.fitness);
   const CandidateScore b = CandidateScore::from(best.result.measures, best.result.fitness);
-  // The skill's own 10 mm/s seats every trial in about 12 mm / 10 mm/s = 1.2 s.
+  // The skill's own 20 mm/s seats every trial in about 12 mm / 20 mm/s = 0.6 s.
   EXPECT_TRUE(s0.feasible);
-  EXPECT_NEAR(s0.median_time, 1.2, 0.15);
+  EXPECT_NEAR(s0.median_time, 0.6, 0.08);
   EXPECT_EQ(b.successes, b.trials);
   EXPECT_EQ(b.false_goals, 0u);
   // Faster: time is the travel over the speed, so the best is the fastest that still seats.
   const double speed = tune_->search[0].from_unit(best.x[0]);
-  EXPECT_GT(speed, 0.010);
+  EXPECT_GT(speed, 0.020);
   EXPECT_LT(b.median_time, s0.median_time);
   EXPECT_NEAR(b.median_time, 0.012 / speed, 0.25 * 0.012 / speed);
   for (const EvaluationRecord& e : r.evaluations) {  // the best is the fastest feasible one
@@ -117,7 +117,7 @@ TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccessAndWritesItAsASkillFile) {
       << best_text;
   // Everything else byte for byte: the same text with the old value back in.
   std::string back = best_text;
-  back.replace(back.find(value), value.size(), "10 mm/s");
+  back.replace(back.find(value), value.size(), "20 mm/s");
   EXPECT_EQ(back, own);
   const std::string csv = read(one_ / "tune.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),

@@ -1,7 +1,7 @@
 # A fast skill for the tuner's tests (tests/montecarlo/tune_run_test.cc): a guarded move
 # straight down a round hole from on its axis. The tip goes goal_travel (12 mm: 2 mm to the
 # face, 10 mm down the hole, untouched) in goal_travel / approach_speed, so the fastest skill in
-# a range of speeds up to 100 mm/s is its top (measured: 3.02 s at 4 mm/s, 1.21 s at 10 mm/s,
+# a range of speeds up to 100 mm/s is its top (measured: 1.21 s at 10 mm/s, 0.61 s at 20 mm/s,
 # 0.41 s at 30 mm/s, 0.135 s at 100 mm/s, each seated, the goal on reaching the floor).
 skill: fast_peg
 description: >
@@ -13,7 +13,7 @@ settings:
   bumpless_time: 50 ms
 
 parameters:
-  approach_speed: 10 mm/s  # down the hole's axis
+  approach_speed: 20 mm/s  # down the hole's axis
   press_speed: 1 mm/s      # the push once the tip is on the floor
   goal_travel: 12 mm       # down from the start, 2 mm above the face: the tip on the floor
 

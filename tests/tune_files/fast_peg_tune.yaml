@@ -6,7 +6,7 @@ description: the fastest guarded move down a round hole that still seats
 skill: fast_peg.yaml
 world: fast_peg_world.yaml
 search:
-  approach_speed: {low: 5 mm/s, high: 100 mm/s, scale: log}
+  approach_speed: {low: 10 mm/s, high: 100 mm/s, scale: log}
 training:
   trials: 2
   seed: 100

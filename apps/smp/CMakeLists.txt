@@ -25,6 +25,8 @@ if(SMP_BUILD_TESTS)
                 FLAG=--world-markdown DOC=${PROJECT_SOURCE_DIR}/docs/world-files.md)
   smp_cli_check(sweep_reference_up_to_date check_fields_reference.cmake
                 FLAG=--sweep-markdown DOC=${PROJECT_SOURCE_DIR}/docs/sweeps.md)
+  smp_cli_check(tune_reference_up_to_date check_fields_reference.cmake
+                FLAG=--tune-markdown DOC=${PROJECT_SOURCE_DIR}/docs/tuning.md)
   # Every skill, world, sweep and tune file the project ships validates, each by its own loader (no
   # warning either: a shipped file has none).
   file(GLOB SMP_SHIPPED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/skills/*.yaml

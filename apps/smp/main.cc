@@ -25,11 +25,13 @@ int main(int argc, char** argv) {
   CLI::App* describe = app.add_subcommand("describe", "list primitive types, their parameters and events");
   describe->add_option("type", types, "primitive types to describe (default: all)");
   describe->add_flag("--markdown", markdown, "print Markdown (docs/primitives.md)");
-  bool world_markdown = false, sweep_markdown = false;
+  bool world_markdown = false, sweep_markdown = false, tune_markdown = false;
   describe->add_flag("--world-markdown", world_markdown,
                      "print the world file reference (docs/world-files.md)");
   describe->add_flag("--sweep-markdown", sweep_markdown,
                      "print the sweep file reference (docs/sweeps.md)");
+  describe->add_flag("--tune-markdown", tune_markdown,
+                     "print the tune file reference (docs/tuning.md)");
 
   std::vector<std::string> files, sets;
   CLI::App* validate = app.add_subcommand(
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
   }
   if (describe->parsed() && world_markdown) return smp::cli::describe_world_markdown();
   if (describe->parsed() && sweep_markdown) return smp::cli::describe_sweep_markdown();
+  if (describe->parsed() && tune_markdown) return smp::cli::describe_tune_markdown();
   if (describe->parsed()) return smp::cli::describe(types, markdown);
   if (plot->parsed()) return smp::cli::plot(plot_args);
   // A command's unexpected error (not a bad file: those are exit 2 with their place) is one line.

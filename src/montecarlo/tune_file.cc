@@ -44,13 +44,19 @@ const std::array<ParamSpec<SweepDefinition>, 3>& training_fields() {
   return t;
 }
 
+template <class P>
+ParamSpec<P> required(ParamSpec<P> s) {
+  s.info.required = true;
+  return s;
+}
+
 // Read into a sweep's trials and seed (the held-out sweep's).
 const std::array<ParamSpec<SweepDefinition>, 2>& held_out_fields() {
   using P = SweepDefinition;
   static const std::array<ParamSpec<P>, 2> t{
       integer("trials", &P::trials, Range::closed(1, kInf),
               "trials the best candidate runs at the end", true),
-      uint64("seed", &P::seed, "base seed, its seeds disjoint from the training seeds"),
+      required(uint64("seed", &P::seed, "base seed, its seeds disjoint from the training seeds")),
   };
   return t;
 }
@@ -199,10 +205,10 @@ class TuneReader {
     SweepDefinition h;
     config::FieldReadOptions o;
     o.prefix = "held_out";
-    const auto missing = config::read_fields(r_, e.value, held_out_fields(), h, o);
-    if (!missing.empty()) r_.error(e.key_node, "held_out: missing 'trials: N'");
-    if (e.value.IsMap() && !e.value["seed"].IsDefined())
-      r_.error(e.key_node, "held_out: missing 'seed: S' (seeds disjoint from the training's)");
+    for (const std::string_view key : config::read_fields(r_, e.value, held_out_fields(), h, o))
+      r_.error(e.key_node, key == "trials" ? "held_out: missing 'trials: N'"
+                                           : "held_out: missing 'seed: S' (seeds disjoint from "
+                                             "the training's)");
     return h;
   }
 
@@ -455,6 +461,22 @@ TuneLoad load_tune_text(const std::string& text, const std::string& file) {
     s.world = out.tune->world;
   }
   return out;
+}
+
+std::vector<TuneFieldSection> tune_field_sections() {
+  return {
+      {"", "beside search, training, held_out, objective, constraint, budget and optimizer",
+       config::field_infos(top_fields())},
+      {"training", "the trials every candidate runs (and `parameters:`, as a sweep file's)",
+       config::field_infos(training_fields())},
+      {"held_out", "the trials the best candidate runs at the end, from the same distribution",
+       config::field_infos(held_out_fields())},
+      {"constraint", "what a candidate must do on the training trials",
+       config::field_infos(constraint_fields())},
+      {"budget", "when the search stops: whichever comes first",
+       config::field_infos(budget_fields())},
+      {"optimizer", "pagmo2's CMA-ES", config::field_infos(optimizer_fields())},
+  };
 }
 
 TuneLoad load_tune_file(const std::string& path) {

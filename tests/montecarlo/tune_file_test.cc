@@ -189,6 +189,11 @@ TEST(TuneFile, RefusesABudgetSmallerThanOneGeneration) {
             "the population's 6 (at least 7)");
 }
 
+TEST(TuneFile, RefusesAHeldOutSetWithoutItsOwnSeed) {
+  EXPECT_EQ(only_error(with_line(13, "held_out: {trials: 8}")),
+            ":13:1: error: held_out: missing 'seed: S' (seeds disjoint from the training's)");
+}
+
 TEST(TuneFile, RefusesAMissingHeldOutSet) {
   EXPECT_EQ(only_error(with_line(13, "")), ": error: missing 'held_out: {trials: N, seed: S}'");
 }

@@ -100,4 +100,14 @@ struct TuneLoad {
 TuneLoad load_tune_text(const std::string& text, const std::string& file);
 TuneLoad load_tune_file(const std::string& path);
 
+// The tune file's field tables for its reference (docs/tuning.md): the top level ("") and the
+// sections training, held_out, constraint, budget and optimizer, each with a line about it.
+// `search:` and `objective:` have no table (their own forms).
+struct TuneFieldSection {
+  std::string_view name;  // "" for the top level
+  std::string_view doc;
+  std::vector<ParamInfo> fields;
+};
+std::vector<TuneFieldSection> tune_field_sections();
+
 }  // namespace smp::montecarlo

@@ -248,15 +248,17 @@ std::string write_convergence_plot(const TuneDefinition& tune,
                                    const std::string& out_dir, const std::string& program) {
   const fs::path out(out_dir);
   const gnuplot::Terminal terminal = gnuplot::find_terminal(program);
-  std::string data = "# evaluation best_fitness_s best_feasible_objective_s\n";
+  std::string data =
+      "# evaluation best_fitness_s best_feasible_objective_s objective_s_if_feasible\n";
   double best = INFINITY, feasible = INFINITY;
   for (std::size_t i = 0; i < records.size(); ++i) {
     const EvaluationRecord& r = records[i];
     best = std::min(best, r.result.fitness);
     const CandidateScore c = CandidateScore::from(r.result.measures, r.result.fitness);
     if (c.feasible) feasible = std::min(feasible, c.objective);
-    data += fmt::format("{} {:.9g} {}\n", i + 1, best,
-                        std::isfinite(feasible) ? fmt::format("{:.9g}", feasible) : "NaN");
+    data += fmt::format("{} {:.9g} {} {}\n", i + 1, best,
+                        std::isfinite(feasible) ? fmt::format("{:.9g}", feasible) : "NaN",
+                        c.feasible ? fmt::format("{:.9g}", c.objective) : "NaN");
   }
   std::ofstream(out / "convergence.dat") << data;
   std::string script = fmt::format("set terminal {} size 900,540 {}\n", terminal.name,
@@ -270,7 +272,9 @@ std::string write_convergence_plot(const TuneDefinition& tune,
   script += fmt::format(
       "plot 'convergence.dat' using 1:2 with steps lw 4 lc rgb '#1f77b4' title 'best fitness "
       "(a penalty while infeasible)', \\\n     'convergence.dat' using 1:3 with "
-      "steps lw 2 dt 2 lc rgb '#2ca02c' title 'best feasible objective ({} time)'\n",
+      "steps lw 2 dt 2 lc rgb '#2ca02c' title 'best feasible objective ({} time)', \\\n"
+      "     'convergence.dat' using 1:4 with points pt 7 ps 0.8 lc rgb '#505050' title 'each "
+      "feasible candidate'\n",
       time_statistic_name(tune.objective.time));
   std::ofstream(out / "convergence.gp") << script;
   gnuplot::draw(program, out, "convergence.gp", out / "convergence.png");

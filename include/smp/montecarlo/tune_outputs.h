@@ -66,8 +66,9 @@ struct TuneSummary {
 std::string tune_summary_json(const TuneDefinition& tune,
                               const std::vector<EvaluationRecord>& records, const TuneSummary& s);
 
-// convergence.png (and .dat, .gp): the best fitness so far and the best feasible objective so
-// far against the evaluation. @throw GnuplotError, std::runtime_error.
+// convergence.png (and .dat, .gp): the best fitness so far, the best feasible objective so far
+// and each feasible candidate's objective against the evaluation.
+// @throw GnuplotError, std::runtime_error.
 std::string write_convergence_plot(const TuneDefinition& tune,
                                    const std::vector<EvaluationRecord>& records,
                                    const std::string& out_dir,

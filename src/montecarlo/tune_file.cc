@@ -9,7 +9,7 @@
 #include "smp/config/field_reader.h"
 #include "smp/config/units.h"
 #include "smp/config/yaml_text.h"
-#include "smp/skill/loader.h"
+#include "tune_skill_check.h"
 
 namespace smp::montecarlo {
 namespace {
@@ -100,11 +100,6 @@ std::string resolved(const std::string& tune_file, const std::string& path) {
   return (fs::path(tune_file).parent_path() / p).lexically_normal().string();
 }
 
-// A value with its unit as the file wrote the searched range: "5 mm/s".
-std::string shown(const SearchedParameter& s, double si) {
-  return fmt::format("{:g}{}{}", si / s.unit_scale, s.unit.empty() ? "" : " ", s.unit);
-}
-
 class TuneReader {
  public:
   TuneReader(const std::string& file, Diagnostics& d) : file_(file), d_(d), r_(file, d) {}
@@ -151,7 +146,7 @@ class TuneReader {
     t.held_out_trials = h.trials;
     t.held_out_seed = h.seed;
     check_seeds(held_out->value, t);
-    check_against_skill(t);
+    check_search_against_skill(t, d_);
     if (d_.has_errors()) return std::nullopt;
     return t;
   }
@@ -319,12 +314,12 @@ class TuneReader {
       s.quantity = low->quantity;
       if (!(s.low < s.high)) {
         r_.error(p.key_node, fmt::format("{}: low ({}) must be below high ({})", what,
-                                         shown(s, s.low), shown(s, s.high)));
+                                         s.text(s.low), s.text(s.high)));
         continue;
       }
       if (s.scale == SearchScale::kLog && !(s.low > 0.0)) {
         r_.error(p.key_node,
-                 fmt::format("{}: a log scale needs low > 0 (low is {})", what, shown(s, s.low)));
+                 fmt::format("{}: a log scale needs low > 0 (low is {})", what, s.text(s.low)));
         continue;
       }
       if (std::any_of(t.training.parameters.begin(), t.training.parameters.end(),
@@ -349,78 +344,16 @@ class TuneReader {
                            b, b + m - 1, a, a + n - 1));
   }
 
-  // Every searched name a numeric parameter of the skill file, of the range's quantity, its
-  // value inside the range and written as a plain scalar (best.yaml replaces its text); the skill
-  // loads with each bound.
-  void check_against_skill(TuneDefinition& t) {
-    const auto text = config::read_config_file(t.skill, d_, "a skill file");
-    if (!text) return;
-    const auto root = config::parse_yaml(*text, t.skill, d_, "a skill file");
-    if (!root) return;
-    const YAML::Node params = root->IsMap() ? (*root)["parameters"] : YAML::Node();
-    std::vector<std::string> names;
-    if (params.IsMap())
-      for (const auto& kv : params) names.push_back(kv.first.Scalar());
-    for (SearchedParameter& s : t.search) {
-      const std::string what = fmt::format("search '{}'", s.name);
-      const YAML::Node v = params.IsMap() ? params[s.name] : YAML::Node();
-      if (!v.IsDefined()) {
-        d_.error(s.where, fmt::format("{}: {} has no parameter '{}'{}", what, t.skill, s.name,
-                                      did_you_mean(s.name, names)));
-        continue;
-      }
-      const Location at = config::at(t.skill, v);
-      const auto current = v.IsScalar() ? written_number(v.Scalar()) : std::nullopt;
-      if (!current) {
-        d_.error(s.where, fmt::format("{}: the skill's value at {}:{}:{} is not a number: it "
-                                      "cannot be searched",
-                                      what, at.file, at.line, at.column));
-        continue;
-      }
-      if (current->quantity != s.quantity) {
-        d_.error(s.where,
-                 fmt::format("{}: the range is {}, the skill's value '{}' {}", what,
-                             a_quantity(s.quantity), v.Scalar(), a_quantity(current->quantity)));
-        continue;
-      }
-      s.current = current->si;
-      s.current_text = v.Scalar();
-      s.current_at = at;
-      s.current_offset = static_cast<std::size_t>(v.Mark().pos);
-      if (s.current_offset > text->size() ||
-          text->compare(s.current_offset, s.current_text.size(), s.current_text) != 0) {
-        d_.error(s.where, fmt::format("{}: the skill's value at {}:{}:{} is not a plain scalar "
-                                      "(best.yaml replaces its text): write it unquoted",
-                                      what, at.file, at.line, at.column));
-        continue;
-      }
-      if (s.current < s.low || s.current > s.high) {
-        d_.error(s.where, fmt::format("{}: the range {}..{} excludes the skill's own value {} "
-                                      "({}:{}:{}): the search starts there",
-                                      what, shown(s, s.low), shown(s, s.high), s.current_text,
-                                      at.file, at.line, at.column));
-        continue;
-      }
-      for (const auto& [side, value] : {std::pair{"low", s.low}, std::pair{"high", s.high}}) {
-        const SkillLoad load =
-            load_skill_text(*text, t.skill, {Override{s.name, fmt::format("{:.17g}", value)}});
-        if (load.skill) continue;
-        std::string first;
-        for (const Diagnostic& m : load.diagnostics.all())
-          if (m.severity == Severity::kError && first.empty()) first = m.text();
-        d_.error(s.where, fmt::format("{}: the skill refuses {} = {}: {}", what, side,
-                                      shown(s, value), first));
-        break;
-      }
-    }
-  }
-
   std::string file_;
   Diagnostics& d_;
   ValueReader r_;
 };
 
 }  // namespace
+
+std::string SearchedParameter::text(double si) const {
+  return fmt::format("{:g}{}{}", si / unit_scale, unit.empty() ? "" : " ", unit);
+}
 
 double SearchedParameter::to_unit(double si) const {
   const double u = scale == SearchScale::kLog

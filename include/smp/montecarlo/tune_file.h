@@ -35,7 +35,8 @@ struct SearchedParameter {
   Location current_at;             // where the skill file writes it
   std::size_t current_offset = 0;  // its first character's offset in the skill file's text
 
-  double to_unit(double si) const;   // SI to [0, 1] (by the scale; clamped)
+  std::string text(double si) const;  // in the tune file's unit: "5 mm/s"
+  double to_unit(double si) const;    // SI to [0, 1] (by the scale; clamped)
   double from_unit(double u) const;  // [0, 1] to SI
 };
 

@@ -1,8 +1,8 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
-// trials of one, with sampled parameters), `smp replay` (a run's cycle again on its recorded
-// sensing), `smp validate` (skill, world and sweep files), `smp plot` (the
-// paper's figures from a trace), `smp draw` (a world's part and fixture), `smp graph` (a skill's
-// state machine), `smp describe` (the primitive reference).
+// trials of one, with sampled parameters), `smp tune` (a skill's parameters searched), `smp replay`
+// (a run's cycle again on its recorded sensing), `smp validate` (skill, world, sweep, tune files),
+// `smp plot` (the paper's figures from a trace), `smp draw` (a world's part and fixture),
+// `smp graph` (a skill's state machine), `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
@@ -14,6 +14,7 @@
 #include "run.h"
 #include "smp/files/write_file.h"
 #include "sweep.h"
+#include "tune.h"
 #include "validate.h"
 
 int main(int argc, char** argv) {
@@ -25,18 +26,20 @@ int main(int argc, char** argv) {
   CLI::App* describe = app.add_subcommand("describe", "list primitive types, their parameters and events");
   describe->add_option("type", types, "primitive types to describe (default: all)");
   describe->add_flag("--markdown", markdown, "print Markdown (docs/primitives.md)");
-  bool world_markdown = false, sweep_markdown = false;
+  bool world_markdown = false, sweep_markdown = false, tune_markdown = false;
   describe->add_flag("--world-markdown", world_markdown,
                      "print the world file reference (docs/world-files.md)");
   describe->add_flag("--sweep-markdown", sweep_markdown,
                      "print the sweep file reference (docs/sweeps.md)");
+  describe->add_flag("--tune-markdown", tune_markdown,
+                     "print the tune file reference (docs/tuning.md)");
 
   std::vector<std::string> files, sets;
   CLI::App* validate = app.add_subcommand(
-      "validate", "check skill, world and sweep files; errors as FILE:LINE:COLUMN");
+      "validate", "check skill, world, sweep and tune files; errors as FILE:LINE:COLUMN");
   validate
       ->add_option("files", files,
-                   "skill, world or sweep files (told apart by their top-level key)")
+                   "skill, world, sweep or tune files (told apart by their top-level key)")
       ->required();
   validate->add_option(
       "--set", sets,
@@ -47,6 +50,9 @@ int main(int argc, char** argv) {
 
   smp::cli::SweepArgs sweep_args;
   CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
+
+  smp::cli::TuneArgs tune_args;
+  CLI::App* tune = smp::cli::add_tune(app, tune_args);
 
   smp::cli::ReplayArgs replay_args;
   CLI::App* replay = smp::cli::add_replay(app, replay_args);
@@ -67,6 +73,7 @@ int main(int argc, char** argv) {
   }
   if (describe->parsed() && world_markdown) return smp::cli::describe_world_markdown();
   if (describe->parsed() && sweep_markdown) return smp::cli::describe_sweep_markdown();
+  if (describe->parsed() && tune_markdown) return smp::cli::describe_tune_markdown();
   if (describe->parsed()) return smp::cli::describe(types, markdown);
   if (plot->parsed()) return smp::cli::plot(plot_args);
   // A command's unexpected error (not a bad file: those are exit 2 with their place) is one line.
@@ -87,6 +94,7 @@ int main(int argc, char** argv) {
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
   if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
+  if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);
   if (draw->parsed()) return guarded("draw", [&] { return smp::cli::draw(draw_args); });
   if (graph->parsed()) return guarded("graph", [&] { return smp::cli::graph(graph_args); });

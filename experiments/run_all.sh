@@ -1,7 +1,9 @@
 #!/bin/sh
 # Every measurement of docs/results.md, into OUT (default runs/experiments/): the paper's Figures
 # 5 and 6 (section 5.2), its "approximately twenty" insertions, the robustness claims of section
-# 6.1 and the 500-trial goal sweeps. About 30 minutes on 2 cores; `J=N` sets the trials run at
+# 6.1 and the 500-trial goal sweeps; then issue 14's parts: every D-sub shell by one skill file,
+# the round and square pegs, the user's own part from MJCF and the physics-varied sweeps (about
+# 1.5 hours more: PARTS=0 skips them). The first part takes about 30 minutes on 2 cores; `J=N` sets the trials run at
 # once (default: every core), `SMP=path` the smp binary. Run from anywhere.
 set -eu
 cd "$(dirname "$0")/.."
@@ -19,3 +21,13 @@ for sweep in experiments/twenty_insertions_9pin experiments/twenty_insertions_25
              experiments/robustness_bias sweeps/dconnector_9pin sweeps/dconnector_25pin; do
   "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
 done
+
+if [ "${PARTS:-1}" != 0 ]; then
+  for sweep in sweeps/dsub_A sweeps/dsub_C sweeps/dsub_D sweeps/peg_in_hole sweeps/rect_peg \
+               sweeps/hex_peg experiments/physics_dsub_A experiments/physics_peg_in_hole; do
+    "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
+  done
+  for shell in E B; do  # the 100-trial rows of docs/results.md
+    "$SMP" sweep "sweeps/dsub_$shell.yaml" -j "$J" --trials 100 --out "$OUT/dsub_$shell"
+  done
+fi

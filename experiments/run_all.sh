@@ -1,9 +1,9 @@
 #!/bin/sh
 # Every measurement of docs/results.md, into OUT (default runs/experiments/): the paper's Figures
 # 5 and 6 (section 5.2), its "approximately twenty" insertions, the robustness claims of section
-# 6.1 and the 500-trial goal sweeps; then issue 14's parts: every D-sub shell by one skill file,
-# the round and square pegs, the user's own part from MJCF and the physics-varied sweeps (about
-# 1.5 hours more: PARTS=0 skips them). The first part takes about 30 minutes on 2 cores; `J=N` sets the trials run at
+# 6.1 and the 500-trial goal sweeps (about 30 minutes on 2 cores); then issue 14's parts: every
+# D-sub shell by one skill file, the round and square pegs, the user's own part from MJCF and the
+# physics-varied sweeps (about 1.5 hours more; PARTS=0 skips them). `J=N` sets the trials run at
 # once (default: every core), `SMP=path` the smp binary. Run from anywhere.
 set -eu
 cd "$(dirname "$0")/.."

@@ -228,6 +228,84 @@ std::string correlation_plot(const Context& c, double x0, double x1) {
   return s;
 }
 
+
+// The part's true motion (a simulated run's truth.* columns): its depth in the hole with the
+// spans ground truth calls seated shaded, its lateral offset from the hole's axis and its tilt,
+// and the sensed force beside them; the states marked on every panel. Data: t, depth (mm),
+// offset (mm), tilt (deg), |f| (N), seated (0/1), the tip below the mating face (mm, signed).
+bool has_truth(const Trace& trace) {
+  for (const char* n :
+       {"truth.depth", "truth.x", "truth.y", "truth.z", "truth.tilt", "truth.seated"})
+    if (!trace.has(n)) return false;
+  return true;
+}
+
+std::string truth_data(const Trace& trace) {
+  const auto& t = trace.column("t");
+  const auto &depth = trace.column("truth.depth"), &x = trace.column("truth.x"),
+             &y = trace.column("truth.y"), &z = trace.column("truth.z"),
+             &tilt = trace.column("truth.tilt"),
+             &seated = trace.column("truth.seated"), &fx = trace.column("fx"),
+             &fy = trace.column("fy"), &fz = trace.column("fz");
+  std::string out =
+      "# t (s), depth (mm), lateral offset (mm), tilt (deg), |f| (N), seated, tip below the "
+      "mating face (mm)\n";
+  for (std::size_t i = 0; i < trace.rows(); ++i)
+    out += fmt::format("{:.9g} {:.6g} {:.6g} {:.6g} {:.6g} {:g} {:.6g}\n", t[i], depth[i] * kMm,
+                       std::hypot(x[i], y[i]) * kMm, tilt[i] * kDeg,
+                       std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]), seated[i],
+                       -z[i] * kMm);
+  return out;
+}
+
+// Shaded spans of the time axis where ground truth says seated.
+std::string seated_spans(const Trace& trace) {
+  const auto& t = trace.column("t");
+  const auto& seated = trace.column("truth.seated");
+  std::string s = "unset object\n";
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (seated[i] != 1.0 || (i > 0 && seated[i - 1] == 1.0)) continue;
+    std::size_t j = i;
+    while (j + 1 < trace.rows() && seated[j + 1] == 1.0) ++j;
+    s += fmt::format(
+        "set object rect from {:.9g}, graph 0 to {:.9g}, graph 1 behind fc rgb '#c7e9c0' fs "
+        "solid 0.6 noborder\n",
+        t[i], t[j] > t[i] ? t[j] : t[i] + 1e-3);
+  }
+  return s;
+}
+
+std::string truth_script(const Context& c, const std::string& data) {
+  const std::string range = fmt::format("set xrange [{:.9g}:{:.9g}]\n", c.t0, padded(c.t0, c.t1));
+  std::string s = fmt::format("set multiplot layout 3,1 title {} font ',13'\n",
+                              gq(fmt::format("the part's true motion, ground truth ({})", c.source)));
+  s += range + "set key default\nset key inside right top box lc rgb '#bbbbbb' samplen 2.5\n";
+  s += seated_spans(c.trace);
+  // The states named on the top panel, their lines on all three.
+  const auto panel = [&](const char* ylabel, int index, const std::string& plot) {
+    const bool last = index == 2;
+    std::string p = state_lines(c, c.t0, padded(c.t0, c.t1), index == 0);
+    p += fmt::format("set ylabel {}\n", gq(ylabel));
+    p += last ? "set xlabel 'time (s)'\nset tmargin 1\nset bmargin 4\n"
+              : "unset xlabel\nset tmargin 2\nset bmargin 1\n";
+    return p + "plot " + plot + "\n";
+  };
+  s += panel("depth in the hole (mm)", 0,
+             fmt::format("{0} using 1:2 with lines lw 1.8 lc rgb '#1f77b4' title 'depth in the hole "
+                         "(shaded: seated)', \\\n     {0} using 1:7 with lines lw 1.2 dt 2 lc rgb "
+                         "'#505050' title 'tip below the mating face (negative: above it)'",
+                         gq(data)));
+  s += panel("offset (mm), tilt (deg)", 1,
+             fmt::format("{0} using 1:3 with lines lw 1.6 lc rgb '#ff7f0e' title 'lateral offset "
+                         "from the axis (mm)', \\\n     {0} using 1:4 with lines lw 1.6 lc rgb "
+                         "'#9467bd' title 'tilt from the axis (deg)'",
+                         gq(data)));
+  s += panel("sensed force |f| (N)", 2,
+             fmt::format("{} using 1:5 with lines lw 1.4 lc rgb '#d62728' title '|f|, conditioned "
+                         "(N)'",
+                         gq(data)));
+  return s + "unset multiplot\n";
+}
 }  // namespace
 
 
@@ -404,6 +482,12 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
                            fmt::format("Fig. 5b: goal detection with correlation ({})", c.source));
     s += correlation_plot(c, c.t0, c.t1);
     draw("fig5b_correlation", s);
+  }
+
+  // The part's true motion, for a run in the simulated cell.
+  if (has_truth(trace)) {
+    write_text(c.work / "truth.dat", truth_data(trace));
+    draw("truth", header(c, in_dir("truth"), options.height * 2, "") + truth_script(c, "truth.dat"));
   }
 
   if (options.dither_figures) {

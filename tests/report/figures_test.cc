@@ -95,6 +95,43 @@ TEST(Figures, DrawsFigures5And6AsPngFromAScriptedRun) {
   EXPECT_EQ(entries, names.size()) << "only the PNGs stay without keep_scripts";
 }
 
+// A trace with the cell's ground truth columns also gets truth.png: the depth with the seated
+// spans shaded, the offset and tilt, the force. The scripted cell's plug is "seated" below 5 mm.
+TEST(Figures, DrawsThePartsTrueMotionWhenTheTraceHasGroundTruth) {
+  ASSERT_TRUE(gnuplot_installed());
+  TempDir dir("truth");
+  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) +
+                                "/tests/skill_files/good/dconnector_scripted.yaml");
+  ASSERT_TRUE(r.skill) << r.diagnostics.text();
+  SensingChain sensing(r.skill->sensing);
+  SkillMachine skill(std::move(*r.skill));
+  test::ScriptedRobot robot;
+  ControlCycle cycle(robot, sensing, skill);
+  const fs::path path = dir.path / "trace.csv";
+  double depth = 0, x = 0, y = 0, z = 0, tilt = 0.01, seated = 0;
+  TraceRecorder trace(path.string(), skill,
+                      {{"truth.depth", &depth}, {"truth.seated", &seated}, {"truth.x", &x},
+                       {"truth.y", &y}, {"truth.z", &z}, {"truth.tilt", &tilt}});
+  run_lockstep(cycle, robot, 60.0, [&](const ControlCycle& c) {
+    z = robot.cell.p.z(), x = robot.cell.p.x(), y = robot.cell.p.y();
+    depth = std::max(0.0, -z);
+    seated = depth > 5e-3 ? 1.0 : 0.0;
+    trace.record(c);
+  });
+  trace.stop();
+  FigureOptions options;
+  options.keep_scripts = true;
+  const fs::path out = dir.path / "figures";
+  const std::vector<std::string> files = write_figures(read_trace(path.string()), out.string(), options);
+  EXPECT_NE(std::find(files.begin(), files.end(), (out / "truth.png").string()), files.end());
+  expect_png(out / "truth.png");
+  std::ifstream gp(out / "truth.gp");
+  std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("set object rect from"), std::string::npos) << "the seated span shaded";
+  EXPECT_NE(script.find("using 1:3"), std::string::npos) << "the lateral offset";
+  EXPECT_NE(script.find("using 1:5"), std::string::npos) << "the force";
+}
+
 TEST(Figures, KeepsTheScriptsAndDataWhenAskedAndPlotsARunWithoutGoalDetection) {
   ASSERT_TRUE(gnuplot_installed())
       << "gnuplot is not installed: it is a project dependency (Debian: gnuplot-nox)";

@@ -6,6 +6,8 @@
 //   fig6a_correlation.png        the correlation over the dithering (Fig. 6: no goal detection)
 //   fig6b_cmd_ref.png            v_cmd and v_ref along the dither axis (mm/s)
 //   fig6c_force.png              the force feedback fx, fy, fz (N)
+//   truth.png                    ground truth (a simulated run's truth.* columns): the part's
+//                                depth (seated spans shaded), lateral offset and tilt, and |f|
 // Morrow & Khosla 1995, section 5.2, Figures 5 and 6. gnuplot is a run-time dependency.
 #include <cstddef>
 #include <stdexcept>

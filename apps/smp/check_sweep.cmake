@@ -1,7 +1,7 @@
 # `smp sweep` must give the same results.csv whatever -j is, and a summary with every trial;
 # `--traces failed` (with -j 2) must run each failed trial again into trials/<trial>/, ending as
 # it did in the sweep (every smoke trial fails: 3 s is short of any goal).
-file(REMOVE_RECURSE ${OUT}/j1 ${OUT}/j2)
+file(REMOVE_RECURSE ${OUT}/j1 ${OUT}/j2 ${OUT}/nj)
 foreach(jobs 1 2)
   set(traces "")
   if(jobs EQUAL 2)
@@ -30,6 +30,13 @@ string(JSON jobs GET "${summary}" jobs)
 string(JSON errors GET "${summary}" errors)
 if(NOT trials EQUAL 6 OR NOT jobs EQUAL 2 OR NOT errors EQUAL 0)
   message(FATAL_ERROR "summary.json lacks the trial count or the jobs:\n${summary}")
+endif()
+# Without -j: as many jobs as the machine has cores (at most one per trial), and the first line
+# says so.
+execute_process(COMMAND ${SMP} sweep ${SWEEP} --trials 1 --out ${OUT}/nj --no-figures
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^sweep [^\n]*1 at once \\(no -j: the machine's [0-9]+ cores?")
+  message(FATAL_ERROR "without -j the first line must say where the jobs came from (exit ${rc}):\n${out}${err}")
 endif()
 # The state graph's text (drawn as states.png with the figures): each trial's transitions counted.
 file(READ ${OUT}/j1/states.dot states)

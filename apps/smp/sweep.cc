@@ -104,16 +104,21 @@ int sweep(const SweepArgs& a) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int asked = a.jobs > 0 ? a.jobs : cores;
   const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), total));
-  if (!a.quiet && jobs < asked)
+  if (!a.quiet && a.jobs > 0 && jobs < asked)
     fmt::print("sweep: -j {}: {} job{}, one per trial\n", asked, jobs, jobs == 1 ? "" : "s");
   if (!a.quiet && jobs > cores)
     print_warning("sweep", fmt::format("{} jobs on {} cores: the trials take turns", jobs, cores));
   const std::string out = a.out.empty() ? default_out_folder(s.name) : a.out;
   fs::create_directories(out);
   if (!a.quiet) {
+    // Without -j, say where the number of jobs came from.
+    const std::string why =
+        a.jobs > 0 ? ""
+                   : fmt::format(" (no -j: the machine's {} core{}{})", cores, cores == 1 ? "" : "s",
+                                 jobs < cores ? ", at most one per trial" : "");
     fmt::print(
-        "sweep {}: {} trials of {} ({} grid points), seeds {}..{}, {} at once, output in {}\n",
-        s.name, total, s.skill, s.grid_points(), s.seed, s.seed + total - 1, jobs, out);
+        "sweep {}: {} trials of {} ({} grid points), seeds {}..{}, {} at once{}, output in {}\n",
+        s.name, total, s.skill, s.grid_points(), s.seed, s.seed + total - 1, jobs, why, out);
     std::fflush(stdout);
   }
 

@@ -31,11 +31,11 @@ string(JSON errors GET "${summary}" errors)
 if(NOT trials EQUAL 6 OR NOT jobs EQUAL 2 OR NOT errors EQUAL 0)
   message(FATAL_ERROR "summary.json lacks the trial count or the jobs:\n${summary}")
 endif()
-# Without -j: as many jobs as the machine has cores (at most one per trial), and the first line
-# says so.
+# Without -j: as many jobs as the machine has cores (at most one per trial: the smoke sweep has
+# 2), and the first line says so.
 execute_process(COMMAND ${SMP} sweep ${SWEEP} --trials 1 --out ${OUT}/nj --no-figures
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "^sweep [^\n]*1 at once \\(no -j: the machine's [0-9]+ cores?")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^sweep [^\n]* at once \\(no -j: the machine's [0-9]+ cores?")
   message(FATAL_ERROR "without -j the first line must say where the jobs came from (exit ${rc}):\n${out}${err}")
 endif()
 # The state graph's text (drawn as states.png with the figures): each trial's transitions counted.

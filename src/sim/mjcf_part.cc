@@ -55,21 +55,14 @@ struct LoadedModel {
       if (b == root) return true;
     return body == root;
   }
-  Pose site_pose(int site) const {
+  Pose site_pose(int site) const { return pose(d->site_xpos + 3 * site, d->site_xmat + 9 * site); }
+  Pose geom_pose(int geom) const { return pose(d->geom_xpos + 3 * geom, d->geom_xmat + 9 * geom); }
+
+ private:
+  static Pose pose(const double* position, const double* xmat) {  // MuJoCo's row-major 3x3
     Mat3 r;
-    const double* x = d->site_xmat + 9 * site;
-    r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
-    return Pose(
-        Vec3(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]),
-        Quat(r));
-  }
-  Pose geom_pose(int geom) const {
-    Mat3 r;
-    const double* x = d->geom_xmat + 9 * geom;
-    r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
-    return Pose(
-        Vec3(d->geom_xpos[3 * geom], d->geom_xpos[3 * geom + 1], d->geom_xpos[3 * geom + 2]),
-        Quat(r));
+    r << xmat[0], xmat[1], xmat[2], xmat[3], xmat[4], xmat[5], xmat[6], xmat[7], xmat[8];
+    return Pose(Vec3(position[0], position[1], position[2]), Quat(r));
   }
 };
 

@@ -316,9 +316,11 @@ TEST(PegPhysics, TightRoundPegPushedSidewaysAndDownNeverLeavesTheHole) {
   }
 }
 
+enum class Part { kRound, kRect, kHex };  // the hex: the user's MJCF part, blind only
+
 struct Insertion {
   const char* name;
-  bool rect;  // else round (or the hex, below)
+  Part part;
   bool through;
   Vec2 offset;  // m, of the start (and of the lateral actuators' target) from the hole's axis
 };
@@ -329,16 +331,18 @@ class StraightInsertion : public ::testing::TestWithParam<Insertion> {};
 // 45 deg chamfer takes a 0.3 mm offset in; the tip reaches the seated depth.
 TEST_P(StraightInsertion, ReachesTheSeatedDepth) {
   const Insertion& in = GetParam();
+  const double clearance = 0.05e-3;  // every part here: total, across a face or a flat
   PartGeometry g;
-  double clearance = 0.05e-3;
-  if (in.rect) {
+  if (in.part == Part::kRect) {
     RectPegConfig c;
     c.through = in.through;
     g = make_rect_peg_geometry(PartConfig{}, c);
-  } else {
+  } else if (in.part == Part::kRound) {
     RoundPegConfig c = round_peg(clearance);
     c.through = in.through;
     g = make_round_peg_geometry(PartConfig{}, c);
+  } else {
+    g = hex_part();
   }
   Drive drive;
   drive.u = drive.v = {1000.0, 20.0, 11.0};
@@ -369,41 +373,19 @@ TEST_P(StraightInsertion, ReachesTheSeatedDepth) {
 
 INSTANTIATE_TEST_SUITE_P(
     Pegs, StraightInsertion,
-    ::testing::Values(Insertion{"round_on_axis", false, false, Vec2(0, 0)},
-                      Insertion{"round_off_axis", false, false, Vec2(0.3e-3, 0)},
-                      Insertion{"round_off_axis_diagonal", false, false, Vec2(-0.2e-3, 0.22e-3)},
-                      Insertion{"round_through", false, true, Vec2(0, 0.3e-3)},
-                      Insertion{"rect_on_axis", true, false, Vec2(0, 0)},
-                      Insertion{"rect_off_axis", true, false, Vec2(0, -0.3e-3)},
-                      Insertion{"rect_off_axis_corner", true, false, Vec2(0.25e-3, 0.25e-3)}),
+    ::testing::Values(
+        Insertion{"round_on_axis", Part::kRound, false, Vec2(0, 0)},
+        Insertion{"round_off_axis", Part::kRound, false, Vec2(0.3e-3, 0)},
+        Insertion{"round_off_axis_diagonal", Part::kRound, false, Vec2(-0.2e-3, 0.22e-3)},
+        Insertion{"round_through", Part::kRound, true, Vec2(0, 0.3e-3)},
+        Insertion{"rect_on_axis", Part::kRect, false, Vec2(0, 0)},
+        Insertion{"rect_off_axis", Part::kRect, false, Vec2(0, -0.3e-3)},
+        Insertion{"rect_off_axis_corner", Part::kRect, false, Vec2(0.25e-3, 0.25e-3)},
+        // The user's own part from MJCF, across a flat and toward a corner.
+        Insertion{"hex_mjcf_on_axis", Part::kHex, false, Vec2(0, 0)},
+        Insertion{"hex_mjcf_off_axis", Part::kHex, false, Vec2(0.3e-3, 0)},
+        Insertion{"hex_mjcf_off_axis_corner", Part::kHex, false, Vec2(0.15e-3, 0.26e-3)}),
     [](const ::testing::TestParamInfo<Insertion>& i) { return std::string(i.param.name); });
-
-// The hex shaft from the user's MJCF file, on the axis and 0.3 mm off it across a flat and
-// toward a corner, driven as the pegs above: the bore's chamfer takes it in to its floor.
-TEST(MjcfPartPhysics, HexStraightInsertionReachesTheFloor) {
-  const PartGeometry g = hex_part();
-  for (const Vec2 offset : {Vec2(0, 0), Vec2(0.3e-3, 0), Vec2(0.15e-3, 0.26e-3)}) {
-    Drive drive;
-    drive.u = drive.v = {1000.0, 20.0, 11.0};
-    drive.z = {2e4, 20.0, 50.0};
-    const Vec3 start(offset.x(), offset.y(), 1e-3);
-    PegSim sim(g, start, drive);
-    ASSERT_TRUE(sim.loaded()) << sim.error();
-    const double end = g.depth + 1e-3;  // 1 mm into the floor: 20 N on it
-    double deepest = 0.0;
-    for (int k = 0; k < 5200; ++k) {  // 1.3 s
-      const double t = k * kTimestep;
-      sim.hold(start - std::min(10e-3 * t, start.z() + end) * Vec3::UnitZ());
-      sim.step();
-      deepest = std::max(deepest, -sim.tip().z());
-    }
-    const Vec3 tip = sim.tip();
-    EXPECT_TRUE(g.outline.contains(Vec2(tip.x(), tip.y()))) << offset.transpose();
-    EXPECT_NEAR(-tip.z(), g.depth, 0.05e-3) << "on the floor, from " << offset.transpose();
-    EXPECT_LT(deepest, g.depth + 0.05e-3);
-    EXPECT_LT(Vec2(tip.x(), tip.y()).norm(), 0.05e-3) << "in the bore: the chamfer moved it";
-  }
-}
 
 // The cost: physics steps per second of wall time, the round peg inside its hole pressed on the
 // wall (every sector a collision pair to test).

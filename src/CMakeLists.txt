@@ -41,5 +41,10 @@ smp_library(report report PUBLIC smp::smp PRIVATE fmt::fmt)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
-find_package(Pagmo REQUIRED)  # libpagmo-dev: CMA-ES for `smp tune` (montecarlo/tuner.cc)
+find_package(Pagmo REQUIRED)  # libpagmo-dev: CMA-ES for `smp tune` (montecarlo/cmaes_search.cc)
 smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt Pagmo::pagmo)
+# pagmo's cmaes holds Eigen vectors that libpagmo allocates and our inline destructor frees: both
+# must agree that malloc is aligned, as Debian's libpagmo was built (glibc, x86_64). Eigen assumes
+# the opposite under -fsanitize=address, and ASan then reports the free as an overflow.
+set_source_files_properties(montecarlo/cmaes_search.cc PROPERTIES COMPILE_DEFINITIONS
+                            EIGEN_MALLOC_ALREADY_ALIGNED=1)

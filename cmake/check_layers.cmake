@@ -20,11 +20,12 @@ endforeach()
 set(allowed_report ${core_modules})
 set(allowed_sim ${core_modules})
 set(allowed_montecarlo ${core_modules} report sim)
-set(modules ${core_modules} report sim montecarlo)
+set(allowed_render ${core_modules} sim)
+set(modules ${core_modules} report sim montecarlo render)
 
 # Headers outside the smp tree that only some modules may include (regex on the include line).
 set(foreign_mujoco "#include <mujoco")
-set(foreign_mujoco_modules sim)
+set(foreign_mujoco_modules sim render)
 set(foreign_shell "popen|gnuplot\\.h")
 set(foreign_shell_modules report montecarlo)
 

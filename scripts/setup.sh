@@ -18,6 +18,8 @@ packages=(
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
   # plots, and the state graphs
   gnuplot-nox graphviz
+  # videos of runs: MuJoCo's renderer offscreen through EGL on Mesa's software renderer, ffmpeg
+  libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg
   # second compiler with its sanitizer runtimes, formatting and static analysis
   clang-14 libclang-rt-14-dev clang-format clang-tidy
 )

@@ -1,8 +1,9 @@
-# Four libraries (docs/architecture.md; cmake/check_layers.cmake checks their layering):
+# Five libraries (docs/architecture.md; cmake/check_layers.cmake checks their layering):
 #   smp::smp         the real-time core: every module but the three below (Eigen, fmt,
 #                    yaml-cpp, nlohmann-json; no simulator, gnuplot or shell)
 #   smp::report      report/: the figures through gnuplot, the live printing of a run's states
 #   smp::sim         sim/: the MuJoCo cell (src/sim/CMakeLists.txt)
+#   smp::render      render/: videos of runs, from their traces (MuJoCo's renderer, EGL, ffmpeg)
 #   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
 #                    statistics and reports, and the tuner of skill parameters (pagmo2's
 #                    CMA-ES, private)
@@ -41,6 +42,11 @@ smp_library(report report PUBLIC smp::smp PRIVATE fmt::fmt)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
+# smp::render: a run's video from its trace, by MuJoCo's renderer in a headless EGL context
+# (Mesa), encoded by ffmpeg (a child process).
+find_package(mujoco 2.2.2 REQUIRED CONFIG)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+smp_library(render render PUBLIC smp::sim smp::smp PRIVATE mujoco::mujoco OpenGL::EGL fmt::fmt)
 find_package(Pagmo REQUIRED)  # libpagmo-dev: CMA-ES for `smp tune` (montecarlo/cmaes_search.cc)
 smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt Pagmo::pagmo)
 # pagmo's cmaes holds Eigen vectors that libpagmo allocates and our inline destructor frees: both

@@ -1,11 +1,11 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc replay.cc run.cc
+add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc render.cc replay.cc run.cc
                        sweep.cc tune.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
-target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo smp::render CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(smp_cli PRIVATE -Wall -Wextra)
 install(TARGETS smp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(SMP_BUILD_TESTS)

@@ -2,7 +2,8 @@
 // trials of one, with sampled parameters), `smp tune` (a skill's parameters searched), `smp replay`
 // (a run's cycle again on its recorded sensing), `smp validate` (skill, world, sweep, tune files),
 // `smp plot` (the paper's figures from a trace), `smp draw` (a world's part and fixture),
-// `smp graph` (a skill's state machine), `smp describe` (the primitive reference).
+// `smp graph` (a skill's state machine), `smp render` (a run's video from its trace),
+// `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
@@ -10,6 +11,7 @@
 #include "draw.h"
 #include "graph.h"
 #include "plot.h"
+#include "render.h"
 #include "replay.h"
 #include "run.h"
 #include "smp/files/write_file.h"
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
   smp::cli::GraphArgs graph_args;
   CLI::App* graph = smp::cli::add_graph(app, graph_args);
 
+  smp::cli::RenderArgs render_args;
+  CLI::App* render = smp::cli::add_render(app, render_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
   };
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
   if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
+  if (render->parsed()) return guarded("render", [&] { return smp::cli::render(render_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);

@@ -39,12 +39,17 @@ CLI::App* add_run(CLI::App& app, RunArgs& a) {
   run->add_flag("--realtime", a.realtime,
                 "pace the run in wall-clock time on the real-time runner (SCHED_FIFO, locked "
                 "memory, watchdog); --max-time is then wall-clock time");
+  run->add_flag("--video", a.video,
+                "also write run.mp4: the cell drawn by MuJoCo's renderer, headless (smp render)");
+  add_video_options(*run, a.video_options);
   return run;
 }
 
 int run(const RunArgs& a) {
   const auto sets = parse_sets("run", a.sets);
   if (!sets) return 2;
+  const std::optional<render::VideoOptions> video = video_options("run", a.video_options);
+  if (!video) return kExitBadInput;
   sim::RunFiles files = sim::load_run_files(a.skill, a.world, split_overrides(*sets));
   if (print_diagnostics(files.skill.diagnostics)) return 2;
   if (print_diagnostics(files.world->diagnostics)) return 2;
@@ -118,16 +123,28 @@ int run(const RunArgs& a) {
   }
   write_summary((fs::path(out) / "summary.json").string(), summary);
   signals.reset();
-  if (a.figures) {
+  std::optional<Trace> recorded;  // read back for the figures and the video
+  if (a.figures || a.video) {
+    try {
+      recorded = read_trace(trace_path);
+    } catch (const std::exception& e) {
+      print_warning("run", fmt::format("no figures or video: {}", e.what()));
+    }
+  }
+  if (a.figures && recorded) {
     try {
       FigureOptions options;
-      write_figures(read_trace(trace_path), out, options);
+      write_figures(*recorded, out, options);
     } catch (const FiguresIncomplete& e) {
       print_warning("run", fmt::format("figures: {}", e.what()));
     } catch (const std::exception& e) {
       print_warning("run", fmt::format("no figures: {}", e.what()));
     }
   }
+  // The video from the trace just written: the same frames `smp render` makes of it.
+  const bool video_failed =
+      a.video && (!recorded || render_video("run", *recorded, (fs::path(out) / "run.mp4").string(),
+                                            *video, a.quiet) != kExitSuccess);
   if (summary.realtime && !a.quiet) {
     const RealtimeResult& r = *summary.realtime;
     fmt::print(
@@ -150,7 +167,7 @@ int run(const RunArgs& a) {
         "part is not seated, depth {:.2f} mm; peak force {:.1f} N, {:.1f}x real time\n",
         summary.skill, summary.final_state, summary.sim_time_s, summary.reason,
         *summary.insertion_depth_m * 1e3, summary.peak_force_n, speed);
-    return kExitFailure;
+    return video_failed ? kExitWriteFailed : kExitFailure;
   }
   fmt::print(
       "{}: {} in '{}' after {:.3f} s ({}); seated {}, depth {:.2f} mm, peak force {:.1f} N, "
@@ -158,6 +175,7 @@ int run(const RunArgs& a) {
       summary.skill, summary.result, summary.final_state, summary.sim_time_s, summary.reason,
       *summary.seated ? "yes" : "no", *summary.insertion_depth_m * 1e3, summary.peak_force_n,
       speed);
+  if (video_failed) return kExitWriteFailed;
   return summary.result == "success" ? 0 : 1;
 }
 

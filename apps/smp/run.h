@@ -8,10 +8,14 @@
 // state or the time limit, 2 for bad input. --realtime paces the run in wall-clock time on the
 // real-time runner (docs/realtime.md): its setup warnings first, the states, then its
 // overruns, missed periods and longest cycle, also in summary.json's `realtime` object; --max-time is then wall-clock time.
+// --video [--camera overview|closeup] [--size WxH] [--fps N] then renders DIR/run.mp4 from the
+// trace, as `smp render` does (render.h); a video that cannot be made is exit 3.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "render.h"
 
 namespace smp::cli {
 
@@ -25,6 +29,8 @@ struct RunArgs {
   bool figures = true;
   bool quiet = false;
   bool realtime = false;  // on the real-time runner, in wall-clock time
+  bool video = false;     // also DIR/run.mp4
+  VideoArgs video_options;
 };
 
 CLI::App* add_run(CLI::App& app, RunArgs& args);

@@ -11,29 +11,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "mujoco_load.h"
 #include "site_wrench.h"
 #include "smp/sim/friction_hold.h"
+#include "smp/sim/mujoco_model.h"
 
 namespace smp::sim {
 namespace {
-
-mjModel* load_model(const std::string& xml) {
-  // A virtual file system is about 2 MB: on the heap, for the load only.
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "smp_cell.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot make the model's virtual file");
-  const int file = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
-  char error[1024] = "";
-  mjModel* m = load_xml_serialized(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr)
-    throw std::runtime_error(std::string("MuJoCo refused the cell's model: ") + error);
-  return m;
-}
 
 int id_of(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);
@@ -56,12 +39,10 @@ Cell::Cell(const WorldConfig& config)
       servo_(config.servo, layout_.task_T_tool_start),
       sensor_(config.sensor, config.seed),
       pin_(pin_force_limit(config, layout_.geometry), config.dsub.pin_friction_stiffness) {
-  m_ = load_model(make_mjcf(config_, layout_));
-  d_ = mj_makeData(m_);
-  if (d_ == nullptr) {
-    mj_deleteModel(m_);
-    throw std::runtime_error("MuJoCo: cannot allocate the cell's data");
-  }
+  MjModelPtr model = compile_mjcf(make_mjcf(config_, layout_));
+  MjDataPtr data = make_data(model.get());
+  m_ = model.release();
+  d_ = data.release();
   try {
     flange_body_ = id_of(m_, mjOBJ_BODY, mjcf_names::kFlange);
     tool_body_ = id_of(m_, mjOBJ_BODY, mjcf_names::kTool);

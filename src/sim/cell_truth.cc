@@ -67,6 +67,7 @@ CellTruth Cell::truth() const noexcept {
       layout_.task_T_receptacle.orientation.conjugate() * (part.orientation * Vec3::UnitX());
   t.yaw = std::atan2(x_axis.y(), x_axis.x());
   t.tilt = tilt_of(part);
+  t.orientation = layout_.task_T_receptacle.orientation.conjugate() * part.orientation;
   t.seated = seated_at(t.depth, t.tilt);
   return t;
 }

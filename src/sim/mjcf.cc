@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -36,6 +37,76 @@ Vec3 box_inertia(double mass, const Vec3& size) {
   return mass / 12.0 * Vec3(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
 }
 
+// ---- what only a camera sees (MjcfPurpose::kRendering) ----
+
+// The renderer's settings, a gridded table's texture, and the colours of the cell's parts.
+std::string render_head() {
+  return "  <visual>\n    <quality shadowsize=\"2048\" offsamples=\"4\"/>\n"
+         "    <map znear=\"0.002\" zfar=\"20\" shadowclip=\"0.6\"/>\n"
+         "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.45 0.45 0.45\" "
+         "specular=\"0.1 0.1 0.1\"/>\n  </visual>\n"
+         "  <asset>\n    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" "
+         "rgb1=\"0.80 0.82 0.84\" rgb2=\"0.70 0.72 0.75\" width=\"256\" height=\"256\" "
+         "mark=\"edge\" markrgb=\"0.55 0.57 0.6\"/>\n"
+         "    <material name=\"table\" texture=\"grid\" texrepeat=\"100 100\" "
+         "reflectance=\"0\"/>\n  </asset>\n";
+}
+
+// Two lights above the fixture, one casting shadows.
+std::string render_lights(const CellLayout& l) {
+  const Vec3 r = l.task_T_receptacle.position;
+  return fmt::format(
+      "    <light name=\"key\" pos=\"{}\" dir=\"-0.3 0.4 -1\" castshadow=\"true\" "
+      "diffuse=\"0.55 0.55 0.55\"/>\n    <light name=\"fill\" pos=\"{}\" dir=\"0.4 -0.3 -1\" "
+      "castshadow=\"false\" diffuse=\"0.3 0.3 0.3\"/>\n",
+      vec(r + Vec3(0.15, -0.2, 0.5)), vec(r + Vec3(-0.2, 0.15, 0.4)));
+}
+
+// The flange's disc and the sensor's body (flange frame), then the gripper (tool body's frame:
+// origin at the sensor's measuring point, the jaws' centre `reach` below): a wrist, a palm and
+// two jaws closing on the plug along y, the palm and jaws translucent (the part shows through).
+std::string flange_visuals(const WorldConfig& c) {
+  const double gap = c.servo.flange_to_sensor;  // m, flange face to the measuring point
+  return fmt::format(
+      "      <geom name=\"flange_disc\" type=\"cylinder\" size=\"0.04 0.004\" pos=\"0 0 0.004\" "
+      "group=\"1\" rgba=\"0.45 0.47 0.5 1\"/>\n      <geom name=\"sensor_body\" "
+      "type=\"cylinder\" size=\"0.035 {}\" pos=\"0 0 {}\" group=\"1\" rgba=\"0.2 0.22 0.25 1\"/>\n",
+      0.5 * gap, -0.5 * gap);
+}
+
+std::string gripper_visuals(const WorldConfig& c, const CellLayout& l) {
+  const PartGeometry& g = l.geometry;
+  const double reach = c.grasp.sensor_to_grasp;  // m
+  // m: the plug's half width across the jaws and along them, about the grasp point.
+  const double half_y = std::max(support(g.plug, Vec3::UnitY()), support(g.plug, -Vec3::UnitY())) -
+                        std::abs(g.grasp_point.y());
+  const double half_x = std::min(
+      0.012, std::max(support(g.plug, Vec3::UnitX()), support(g.plug, -Vec3::UnitX())));
+  const double jaw = 0.004;                                  // m, a jaw's thickness
+  const double jaw_half_height = std::max(g.grip_reach, 0.004);  // m
+  const double palm_z = -reach + jaw_half_height + 0.003;   // m, the palm's centre
+  const double wrist = std::max(0.0, -palm_z - 0.003);      // m, the palm's top to the sensor
+  std::string x;
+  for (const int side : {-1, 1}) {
+    fmt::format_to(std::back_inserter(x),
+                   "        <geom name=\"jaw_{}\" type=\"box\" size=\"{} {} {}\" pos=\"0 {} {}\" "
+                   "group=\"1\" rgba=\"0.25 0.27 0.3 0.35\"/>\n",
+                   side < 0 ? "left" : "right", half_x, 0.5 * jaw, jaw_half_height,
+                   side * (half_y + 0.5 * jaw), -reach);
+  }
+  fmt::format_to(std::back_inserter(x),
+                 "        <geom name=\"palm\" type=\"box\" size=\"{} {} 0.003\" pos=\"0 0 {}\" "
+                 "group=\"1\" rgba=\"0.25 0.27 0.3 0.35\"/>\n",
+                 half_x, half_y + jaw, palm_z);
+  if (wrist > 0.0) {
+    fmt::format_to(std::back_inserter(x),
+                   "        <geom name=\"wrist\" type=\"cylinder\" size=\"0.012 {}\" "
+                   "pos=\"0 0 {}\" group=\"1\" rgba=\"0.55 0.57 0.6 1\"/>\n",
+                   0.5 * wrist, -0.5 * wrist);
+  }
+  return x;
+}
+
 }  // namespace
 
 PartGeometry make_part_geometry(const WorldConfig& c) {
@@ -66,7 +137,8 @@ CellLayout make_layout(const WorldConfig& c) {
   return l;
 }
 
-std::string make_mjcf(const WorldConfig& c, const CellLayout& l) {
+std::string make_mjcf(const WorldConfig& c, const CellLayout& l, MjcfPurpose purpose) {
+  const bool rendering = purpose == MjcfPurpose::kRendering;
   const PartGeometry& g = l.geometry;
   const PhysicsConfig& p = c.physics;
   std::string x;
@@ -93,12 +165,14 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l) {
   for (const Shape& s : g.fixture) meshes += mjcf_mesh_asset(s, "fixture_");
   for (const Shape& s : g.plug) meshes += mjcf_mesh_asset(s, "plug_");
   if (!meshes.empty()) fmt::format_to(out, "  <asset>\n    {}\n  </asset>\n", meshes);
+  if (rendering) x += render_head();
 
   fmt::format_to(out, "  <worldbody>\n");
   fmt::format_to(out,
                  "    <geom name=\"table\" type=\"plane\" size=\"1 1 0.01\" contype=\"{}\" "
-                 "conaffinity=\"{}\"/>\n",
-                 kWorldType, kWorldAffinity);
+                 "conaffinity=\"{}\"{}/>\n",
+                 kWorldType, kWorldAffinity, rendering ? " material=\"table\"" : "");
+  if (rendering) x += render_lights(l);
   // The receptacle: fixed (a body without joints is part of the world).
   fmt::format_to(out, "    <body name=\"receptacle\" pos=\"{}\" quat=\"{}\">\n",
                  vec(l.task_T_receptacle.position), quat(l.task_T_receptacle.orientation));
@@ -115,6 +189,7 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l) {
   fmt::format_to(out, "      <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{}\"/>\n",
                  c.servo.flange_mass,
                  vec(box_inertia(c.servo.flange_mass, Vec3(0.08, 0.08, 0.03))));
+  if (rendering) x += flange_visuals(c);
 
   // Below the sensor: the gripper, its centre of mass half-way down to the jaws.
   const double reach = c.grasp.sensor_to_grasp;
@@ -124,6 +199,7 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l) {
                  -0.5 * reach, c.grasp.gripper_mass,
                  vec(box_inertia(c.grasp.gripper_mass, Vec3(0.06, 0.04, reach))));
   fmt::format_to(out, "        <site name=\"{}\" pos=\"0 0 0\"/>\n", mjcf_names::kSensorSite);
+  if (rendering) x += gripper_visuals(c, l);
 
   // The part, origin at the jaws' centre = the housing's centre, its centre of mass.
   const Vec3& grasp = g.grasp_point;

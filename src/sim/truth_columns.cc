@@ -9,12 +9,14 @@ void TruthColumns::update(const Cell& cell) noexcept {
   tip_ = t.tip;
   yaw_ = t.yaw;
   tilt_ = t.tilt;
+  q_ = t.orientation.coeffs();  // x, y, z, w
 }
 
 std::vector<std::pair<std::string, const double*>> TruthColumns::columns() const {
   return {{"truth.depth", &depth_}, {"truth.seated", &seated_}, {"truth.x", &tip_.x()},
           {"truth.y", &tip_.y()},   {"truth.z", &tip_.z()},     {"truth.yaw", &yaw_},
-          {"truth.tilt", &tilt_}};
+          {"truth.tilt", &tilt_},   {"truth.qw", &q_.w()},      {"truth.qx", &q_.x()},
+          {"truth.qy", &q_.y()},    {"truth.qz", &q_.z()}};
 }
 
 }  // namespace smp::sim

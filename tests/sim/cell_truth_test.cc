@@ -3,6 +3,7 @@
 // run's observer calls them after every cycle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cell_support.h"
@@ -23,6 +24,10 @@ void expect_truth_of(const Cell& cell) {
   EXPECT_EQ(t.tip, tip);
   const Vec3 x_axis = receptacle.orientation.conjugate() * (part.orientation * Vec3::UnitX());
   EXPECT_EQ(t.yaw, std::atan2(x_axis.y(), x_axis.x()));
+  // The orientation turns the receptacle's frame into the part's: its x axis is x_axis.
+  EXPECT_LT((t.orientation * Vec3::UnitX() - x_axis).norm(), 1e-12);
+  EXPECT_NEAR(std::acos(std::clamp((t.orientation * Vec3::UnitZ()).z(), -1.0, 1.0)), t.tilt,
+              1e-9);
 }
 
 TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {
@@ -34,9 +39,11 @@ TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {
   const double stop_z = test::face_z(cell) - c.dsub.depth - 1e-3;
   TruthColumns columns;
   const auto named = columns.columns();
-  ASSERT_EQ(named.size(), 7u);
+  ASSERT_EQ(named.size(), 11u);
   EXPECT_EQ(named[0].first, "truth.depth");
   EXPECT_EQ(named[6].first, "truth.tilt");
+  EXPECT_EQ(named[7].first, "truth.qw");
+  EXPECT_EQ(named[10].first, "truth.qz");
   expect_truth_of(cell);
   std::size_t allocations = 0;
   bool was_seated = false;
@@ -61,6 +68,8 @@ TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {
   EXPECT_EQ(*named[2].second, t.tip.x());
   EXPECT_EQ(*named[4].second, t.tip.z());
   EXPECT_EQ(*named[5].second, t.yaw);
+  EXPECT_EQ(*named[7].second, t.orientation.w());
+  EXPECT_EQ(*named[10].second, t.orientation.z());
   EXPECT_TRUE(was_seated);
   EXPECT_TRUE(t.seated);
   EXPECT_GT(t.depth, 0.0);

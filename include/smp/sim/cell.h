@@ -42,6 +42,7 @@ struct CellTruth {
   Vec3 tip = Vec3::Zero();  // m, the plug's tip in the receptacle's frame
   double yaw = 0.0;         // rad, the plug's x axis about the receptacle's z, from its x
   double tilt = 0.0;        // rad, tilt()
+  Quat orientation = Quat::Identity();  // receptacle_R_part: the plug's tip frame's orientation
 };
 
 class Cell final : public SimulatedRobot, public Haltable {

@@ -50,7 +50,14 @@ struct CellLayout {
 // Throws std::invalid_argument for an invalid config (see validate()).
 CellLayout make_layout(const WorldConfig& c);
 
+// What the model is for: the physics, or pictures of it. kRendering adds what only a camera
+// sees: lights, a gridded table, the flange, the sensor and the gripper's jaws as visual geoms
+// (group 1, colliding with nothing, weighing nothing: every body's inertia is explicit). Its
+// bodies, joints and collision geoms are the physics model's.
+enum class MjcfPurpose { kPhysics, kRendering };
+
 // MJCF text of the cell (loads with mj_loadXML through a virtual file).
-std::string make_mjcf(const WorldConfig& c, const CellLayout& layout);
+std::string make_mjcf(const WorldConfig& c, const CellLayout& layout,
+                      MjcfPurpose purpose = MjcfPurpose::kPhysics);
 
 }  // namespace smp::sim

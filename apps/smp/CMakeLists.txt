@@ -53,6 +53,7 @@ if(SMP_BUILD_TESTS)
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
   smp_cli_check(smp_graph_draws_the_states check_graph.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dsub.yaml OUT=${CMAKE_CURRENT_BINARY_DIR}/graph)
+  smp_cli_check(smp_run_video check_video.cmake SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/video)
   smp_cli_check(smp_run_false_goal_says_so check_false_goal.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_false_goal)
   # `smp run --realtime` for 3 s of wall-clock time: the runner's counts on screen and in

@@ -11,7 +11,7 @@
 set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 file(GLOB_RECURSE SMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo)/")
+list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo|render)/")
 add_library(smp ${SMP_SOURCES})
 add_library(smp::smp ALIAS smp)
 target_include_directories(smp PUBLIC

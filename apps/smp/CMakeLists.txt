@@ -2,7 +2,7 @@
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
 add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc replay.cc run.cc
-                       sweep.cc tune.cc validate.cc)
+                       sweep.cc sweep_rerun.cc tune.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo CLI11::CLI11 fmt::fmt Threads::Threads)

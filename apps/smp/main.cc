@@ -1,8 +1,9 @@
 // smp: the command-line tool: `smp run` (a skill in the simulated cell), `smp sweep` (many
-// trials of one, with sampled parameters), `smp tune` (a skill's parameters searched), `smp replay`
-// (a run's cycle again on its recorded sensing), `smp validate` (skill, world, sweep, tune files),
-// `smp plot` (the paper's figures from a trace), `smp draw` (a world's part and fixture),
-// `smp graph` (a skill's state machine), `smp describe` (the primitive reference).
+// trials of one, with sampled parameters; `smp sweep rerun` one of them again), `smp tune` (a
+// skill's parameters searched), `smp replay` (a run's cycle again on its recorded sensing),
+// `smp validate` (skill, world, sweep, tune files), `smp plot` (the paper's figures from a
+// trace), `smp draw` (a world's part and fixture), `smp graph` (a skill's state machine),
+// `smp describe` (the primitive reference).
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
@@ -14,6 +15,7 @@
 #include "run.h"
 #include "smp/files/write_file.h"
 #include "sweep.h"
+#include "sweep_rerun.h"
 #include "tune.h"
 #include "validate.h"
 
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
 
   smp::cli::SweepArgs sweep_args;
   CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
+  smp::cli::SweepRerunArgs sweep_rerun_args;
+  CLI::App* sweep_rerun = smp::cli::add_sweep_rerun(*sweep, sweep_rerun_args);
 
   smp::cli::TuneArgs tune_args;
   CLI::App* tune = smp::cli::add_tune(app, tune_args);
@@ -93,6 +97,8 @@ int main(int argc, char** argv) {
   };
   if (run->parsed()) return guarded("run", [&] { return smp::cli::run(run_args); });
   if (replay->parsed()) return guarded("replay", [&] { return smp::cli::replay(replay_args); });
+  if (sweep_rerun->parsed())
+    return guarded("sweep rerun", [&] { return smp::cli::sweep_rerun(sweep_rerun_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);

@@ -16,11 +16,13 @@ CLI::App* add_plot(CLI::App& app, PlotArgs& args) {
   plot->add_option("trace", args.trace, "the run's trace (CSV)")->required();
   plot->add_option("--out", args.out, "folder for the figures (default: the trace's folder)");
   plot->add_option("--threshold", args.threshold,
-                   "goal threshold drawn on the correlation (default 0.95)");
-  plot->add_option(
-      "--correlation", args.correlation,
-      "the correlation column INSTANCE.value (default: mated.value, else a *.value column)");
-  plot->add_option("--axis", args.axis, "the dither axis of Fig. 6b (default x)")
+                   "goal threshold drawn on the correlation (default: the skill's, else 0.95)")
+      ->each([&args](const std::string&) { args.threshold_given = true; });
+  plot->add_option("--correlation", args.correlation,
+                   "the correlation column INSTANCE.value (default: each of the skill's "
+                   "correlations, else mated.value, else a *.value column)");
+  plot->add_option("--axis", args.axis,
+                   "the dither axis of Fig. 6b (default: the correlated dither's, else x)")
       ->check(CLI::IsMember({"x", "y", "z"}));
   plot->add_flag("--keep-scripts", args.keep_scripts,
                  "leave the gnuplot scripts and data beside the figures");
@@ -29,9 +31,9 @@ CLI::App* add_plot(CLI::App& app, PlotArgs& args) {
 
 int plot(const PlotArgs& args) {
   FigureOptions options;
-  options.threshold = args.threshold;
+  if (args.threshold_given) options.threshold = args.threshold;
   options.correlation = args.correlation;
-  options.axis = args.axis.empty() ? 'x' : args.axis[0];
+  if (!args.axis.empty()) options.axis = args.axis[0];
   options.keep_scripts = args.keep_scripts;
   std::string out = args.out;
   if (out.empty()) {

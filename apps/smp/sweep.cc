@@ -62,7 +62,8 @@ bool write_traces(const montecarlo::SweepDefinition& s, const std::string& world
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
   CLI::App* s = app.add_subcommand("sweep", "run a sweep file's trials in the simulated cell");
-  s->add_option("file", a.file, "sweep file (sweeps/*.yaml, experiments/*.yaml)")->required();
+  CLI::Option* file =
+      s->add_option("file", a.file, "sweep file (sweeps/*.yaml, experiments/*.yaml)");
   s->add_option("-j,--jobs", a.jobs, "trials run at once (default: every core; at most the trials)")
       ->check(whole_number(1, kMaxJobs));
   s->add_option("--trials", a.trials, "trials (per grid point), instead of the file's")
@@ -74,6 +75,11 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
                 "afterwards, run these trials again with their trace and figures into "
                 "OUT/trials/<trial>/: none, failed or all")
       ->check(CLI::IsMember({"none", "failed", "all"}));
+  // The file is required unless `smp sweep rerun` is what was asked (as ->required() says it).
+  s->parse_complete_callback([s, file] {
+    if (file->count() == 0 && s->get_subcommands().empty())
+      throw CLI::RequiredError(file->get_name());
+  });
   return s;
 }
 
@@ -140,7 +146,8 @@ int sweep(const SweepArgs& a) {
 
   const std::vector<TrialResult>& done = ran.results;
   const bool interrupted = done.size() < total;
-  write_file((fs::path(out) / "results.csv").string(), montecarlo::results_csv(s, done));
+  write_file((fs::path(out) / "results.csv").string(),
+             montecarlo::results_csv(s, done, world_path));
   write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
   // The state machine with how many trials took each transition: where the skill fails.
   const TransitionCounts counts = montecarlo::transition_counts(done);

@@ -16,6 +16,7 @@
 
 #include "smp/report/gnuplot.h"
 #include "smp/trace/json.h"
+#include "smp/trace/trace_header.h"
 
 namespace smp::montecarlo {
 namespace {
@@ -136,10 +137,18 @@ TransitionCounts transition_counts(const std::vector<TrialResult>& results) {
   return c;
 }
 
-std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results) {
+std::string trial_rerun_command(const SweepDefinition& sweep, const TrialValues& values,
+                                const std::string& world_path) {
+  return rerun_command(
+      {sweep.skill, world_path, values.seed, override_texts(sweep, values), sweep.max_time});
+}
+
+std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
+                        const std::string& world_path) {
+  const std::string& world = world_path.empty() ? sweep.world : world_path;
   std::string out = "trial,seed";
   for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
-  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error\n";
+  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun\n";
   for (const TrialResult& r : results) {
     out += fmt::format("{},{}", r.values.index, r.values.seed);
     for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
@@ -149,12 +158,13 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
     const RunSummary& s = r.summary;
     // The state the run left for its final state (where a timeout or a fault happened).
     const std::string from = s.transitions.empty() ? "" : s.transitions.back().from;
-    out += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
+    out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
                        csv_field(s.final_state), csv_field(from), outcome_name(goal_outcome(r)),
                        s.seated ? (*s.seated ? "1" : "0") : "",
                        s.insertion_depth_m ? csv_number(*s.insertion_depth_m) : "",
                        s.goal_time_s ? csv_number(*s.goal_time_s) : "", csv_number(s.sim_time_s),
-                       csv_number(s.peak_force_n), csv_field(r.error));
+                       csv_number(s.peak_force_n), csv_field(r.error),
+                       csv_field(trial_rerun_command(sweep, r.values, world)));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <stdlib.h>    // mkdtemp (POSIX)
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include <memory>
 #include <stdexcept>
 #include <utility>
+
+#include "smp/report/skill_correlations.h"
 
 namespace smp {
 namespace {
@@ -94,7 +97,6 @@ struct Context {
   std::string source;     // the trace's file name, for titles
   double t0 = 0, t1 = 0;  // the run's time span
   std::vector<StateMark> marks;
-  std::string corr;  // the correlation column ("" = none)
 };
 
 // Data file columns (1-based, as gnuplot counts).
@@ -103,7 +105,7 @@ constexpr int kColCmdV = 2;    // 2..4 mm/s
 constexpr int kColCmdW = 5;    // 5..7 deg/s
 constexpr int kColRefV = 8;    // 8..10 mm/s
 constexpr int kColForce = 11;  // 11..13 N
-constexpr int kColCorr = 14;
+constexpr int kColCorr = 14;  // 14.. the goal figures' correlations, in their order
 
 const char* const kAxisColor[3] = {"#1f77b4", "#2ca02c", "#d62728"};
 const char* const kAngularColor[3] = {"#9467bd", "#8c564b", "#ff7f0e"};
@@ -177,15 +179,16 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-// The correlation's plot (Fig. 5b and 6a): values, threshold, pi^2/8, where it first fell
-// below the threshold.
-std::string correlation_plot(const Context& c, double x0, double x1) {
+// A correlation's plot (Fig. 5b and 6a), from data column `col`: values, threshold, pi^2/8,
+// where it first crossed the threshold the way the goal does.
+std::string correlation_plot(const Context& c, const GoalFigure& g, int col, double x0,
+                             double x1) {
   const std::vector<double>& t = c.trace.column("t");
-  const std::vector<double>& v = c.trace.column(c.corr);
+  const std::vector<double>& v = c.trace.column(g.column);
   Range r;
   r.add(0.0);
   r.add(1.4);
-  r.add(c.options.threshold);
+  r.add(g.threshold);
   std::size_t valued = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (t[i] >= x0 - 1e-9 && t[i] <= x1 + 1e-9 && std::isfinite(v[i])) r.add(v[i]), ++valued;
@@ -195,34 +198,34 @@ std::string correlation_plot(const Context& c, double x0, double x1) {
                               padded(x0, x1), r.lo - pad, r.hi + pad);
   s += fmt::format("set ylabel {}\n", gq("correlation C (dimensionless)"));
   s += state_lines(c, x0, padded(x0, x1), true) + state_at_left_edge(c, x0);
-  // The first value below the threshold (after a value at or above it: a crossing).
+  // The first value past the threshold (after one short of it: a crossing).
   bool armed = false;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i]) || t[i] < x0 - 1e-9 || t[i] > x1 + 1e-9) continue;
-    if (v[i] >= c.options.threshold)
+    if (g.below ? v[i] >= g.threshold : v[i] <= g.threshold)
       armed = true;
     else if (armed) {
       const bool left = t[i] > x0 + 0.7 * (x1 - x0);  // keep the text inside the plot
       s += fmt::format(
           "set label {} at {:.9g},{:.9g} {} point pt 7 ps 1.2 lc rgb '#d62728' offset char {},-1.2 "
           "font ',10' front\n",
-          gq(fmt::format("below {:g} at {:.3f} s", c.options.threshold, t[i])), t[i], v[i],
+          gq(fmt::format("{} {:g} at {:.3f} s", g.below ? "below" : "above", g.threshold, t[i])),
+          t[i], v[i],
           left ? "right" : "left", left ? "-1" : "1");
       break;
     }
   }
   if (valued == 0) {
     s += fmt::format("set label {} at graph 0.5, graph 0.5 center font ',12' front\n",
-                     gq(fmt::format("no value of {} in this time span", c.corr)));
+                     gq(fmt::format("no value of {} in this time span", g.column)));
   }
   s += "plot ";
   if (valued > 0) {
     s += fmt::format("{} using {}:{} with lines lw 1.8 lc rgb '#1f77b4' title {}, \\\n     ",
-                     gq(c.data_ref), kColT, kColCorr, gq(c.corr));
+                     gq(c.data_ref), kColT, col, gq(g.column));
   }
-  s +=
-      fmt::format("{:.9g} with lines lw 1.6 dt 2 lc rgb '#d62728' title {}, \\\n     ",
-                  c.options.threshold, gq(fmt::format("goal threshold {:g}", c.options.threshold)));
+  s += fmt::format("{:.9g} with lines lw 1.6 dt 2 lc rgb '#d62728' title {}, \\\n     ",
+                   g.threshold, gq(fmt::format("goal threshold {:g}", g.threshold)));
   s += fmt::format("{:.9g} with lines lw 1.6 dt 4 lc rgb '#2ca02c' title {}\n", kFreeCorrelation,
                    gq(free_text(c)));
   return s;
@@ -311,9 +314,10 @@ std::string truth_script(const Context& c, const std::string& data) {
 
 // ---- the figures ---------------------------------------------------------------------------
 
-std::string correlation_column(const Trace& trace, const FigureOptions& options) {
-  if (!options.correlation.empty())
-    return trace.has(options.correlation) ? options.correlation : "";
+namespace {
+
+// The column an older smp drew (a trace without its skill): `mated.value`, else a guess.
+std::string guessed_correlation(const Trace& trace) {
   if (trace.has("mated.value")) return "mated.value";
   const auto is_value = [](const std::string& c) {
     return c.size() > 6 && c.compare(c.size() - 6, 6, ".value") == 0;
@@ -327,13 +331,60 @@ std::string correlation_column(const Trace& trace, const FigureOptions& options)
   return "";
 }
 
+// A file name's part from an instance name: letters, digits, '_' and '-' kept, others '_'.
+std::string file_part(const std::string& name) {
+  std::string s = name;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+  return s;
+}
+
+}  // namespace
+
+std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& options) {
+  std::vector<SkillCorrelation> skill;
+  if (const std::optional<SkillDefinition> def = trace_skill(trace)) {
+    for (SkillCorrelation& c : skill_correlations(*def))
+      if (trace.has(c.column)) skill.push_back(std::move(c));
+  }
+  const auto figure = [&](const std::string& column, const SkillCorrelation* c) {
+    GoalFigure g;
+    g.column = column;
+    g.threshold = options.threshold.value_or(c != nullptr ? c->threshold : 0.95);
+    g.below = c != nullptr ? c->below : true;
+    g.axis = options.axis.value_or(c != nullptr && c->axis ? *c->axis : 'x');
+    return g;
+  };
+  std::vector<GoalFigure> out;
+  if (!options.correlation.empty()) {
+    if (!trace.has(options.correlation)) return out;
+    const SkillCorrelation* c = nullptr;
+    for (const SkillCorrelation& k : skill)
+      if (k.column == options.correlation) c = &k;
+    out.push_back(figure(options.correlation, c));
+  } else if (!skill.empty()) {
+    for (const SkillCorrelation& c : skill) {
+      out.push_back(figure(c.column, &c));
+      if (skill.size() > 1) out.back().suffix = "_" + file_part(c.instance);
+    }
+  } else if (const std::string column = guessed_correlation(trace); !column.empty()) {
+    out.push_back(figure(column, nullptr));
+  }
+  return out;
+}
+
+std::string correlation_column(const Trace& trace, const FigureOptions& options) {
+  const std::vector<GoalFigure> g = goal_figures(trace, options);
+  return g.empty() ? "" : g.front().column;
+}
+
 std::vector<std::string> write_figures(const Trace& trace, const std::string& out_dir,
                                        const FigureOptions& options) {
-  if (options.axis != 'x' && options.axis != 'y' && options.axis != 'z') {
+  if (options.axis && *options.axis != 'x' && *options.axis != 'y' && *options.axis != 'z') {
     throw std::runtime_error(
-        fmt::format("the dither axis must be x, y or z, not '{}'", options.axis));
+        fmt::format("the dither axis must be x, y or z, not '{}'", *options.axis));
   }
-  if (!std::isfinite(options.threshold))
+  if (options.threshold && !std::isfinite(*options.threshold))
     throw std::runtime_error("the goal threshold must be a number");
   if (options.width < 100 || options.height < 100)
     throw std::runtime_error("figures need at least 100x100 px");
@@ -349,8 +400,8 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
         fmt::format("{}: not a trace of a run: no column {}", trace.path, list));
   }
   if (trace.rows() == 0) throw std::runtime_error(trace.path + ": the trace has no rows");
-  const std::string corr = correlation_column(trace, options);
-  if (!options.correlation.empty() && corr.empty()) {
+  const std::vector<GoalFigure> goals = goal_figures(trace, options);
+  if (!options.correlation.empty() && goals.empty()) {
     throw std::runtime_error(
         fmt::format("{}: no correlation column '{}'", trace.path, options.correlation));
   }
@@ -363,8 +414,7 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
             fs::path(trace.path).filename().string(),
             0,
             0,
-            {},
-            corr};
+            {}};
   const fs::path out(out_dir.empty() ? "." : out_dir);
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -390,18 +440,24 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
                                            &col("ref_vx"), &col("ref_vy"), &col("ref_vz"),
                                            &col("fx"),     &col("fy"),     &col("fz")};
     const double scale[] = {kMm, kMm, kMm, kDeg, kDeg, kDeg, kMm, kMm, kMm, 1, 1, 1};
-    const std::vector<double>* cv = corr.empty() ? nullptr : &trace.column(corr);
+    std::vector<const std::vector<double>*> cv;  // the goal figures' correlations
+    std::string names;
+    for (const GoalFigure& g : goals) {
+      cv.push_back(&trace.column(g.column));
+      names += (names.empty() ? "" : " ") + g.column;
+    }
     fmt::print(f,
                "# {}: t (s), cmd v (mm/s) x y z, cmd w (deg/s) x y z, ref v (mm/s) x y z, f (N) x "
                "y z, {}\n",
-               c.source, corr.empty() ? "(no correlation)" : corr);
+               c.source, names.empty() ? "(no correlation)" : names);
     const auto number = [](double v) {
       return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("NaN");
     };
     for (std::size_t i = 0; i < trace.rows(); ++i) {
       std::string row = fmt::format("{:.9g}", t[i]);
       for (std::size_t k = 0; k < 12; ++k) row += " " + number((*series[k])[i] * scale[k]);
-      row += " " + (cv != nullptr ? number((*cv)[i]) : std::string("NaN"));
+      for (const std::vector<double>* v : cv) row += " " + number((*v)[i]);
+      if (cv.empty()) row += " NaN";
       row += '\n';
       std::fputs(row.c_str(), f);
     }
@@ -476,12 +532,19 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
     draw("fig5a_velocity_commands", s);
   }
 
-  // Fig. 5b: the goal detection with the correlation, over the whole run.
-  if (!corr.empty()) {
-    std::string s = header(c, in_dir("fig5b_correlation"), options.height,
-                           fmt::format("Fig. 5b: goal detection with correlation ({})", c.source));
-    s += correlation_plot(c, c.t0, c.t1);
-    draw("fig5b_correlation", s);
+  // Fig. 5b: the goal detection with each correlation, over the whole run.
+  // " mated" in the titles when there are several.
+  const auto named = [](const GoalFigure& g) {
+    return g.suffix.empty() ? std::string() : " " + g.column.substr(0, g.column.size() - 6);
+  };
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    const GoalFigure& g = goals[k];
+    const std::string stem = "fig5b_correlation" + g.suffix;
+    std::string s =
+        header(c, in_dir(stem), options.height,
+               fmt::format("Fig. 5b: goal detection with correlation{} ({})", named(g), c.source));
+    s += correlation_plot(c, g, kColCorr + static_cast<int>(k), c.t0, c.t1);
+    draw(stem, s);
   }
 
   // The part's true motion, for a run in the simulated cell.
@@ -493,47 +556,63 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
   if (options.dither_figures) {
     // Fig. 6 shows the dithering: from the start of the state in which the correlation first
     // has a value (its first period, when it has none yet, included) to the end.
-    double x0 = c.t0;
-    if (!corr.empty()) {
-      const std::vector<double>& v = trace.column(corr);
+    const auto dither_start = [&](const GoalFigure& g) {
+      const std::vector<double>& v = trace.column(g.column);
       for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i])) continue;
         std::size_t j = i;
         while (j > 0 && trace.states[j - 1] == trace.states[i]) --j;
-        x0 = t[j];
-        break;
+        return t[j];
       }
-    }
-    const double x1 = c.t1 > x0 ? c.t1 : x0 + 1e-3;
-    const std::string range = fmt::format("set xrange [{:.9g}:{:.9g}]\n", x0, padded(x0, x1));
-    const std::string marks = state_lines(c, x0, padded(x0, x1), true) + state_at_left_edge(c, x0);
-
-    if (!corr.empty()) {
-      std::string s = header(c, in_dir("fig6a_correlation"), options.height,
-                             fmt::format("Fig. 6a: correlation value ({})", c.source));
-      s += correlation_plot(c, x0, x1);
-      draw("fig6a_correlation", s);
-    }
-    {
-      const int k = options.axis - 'x';
-      std::string s = header(c, in_dir("fig6b_cmd_ref"), options.height,
-                             fmt::format("Fig. 6b: commanded and reference velocity along {} ({})",
-                                         options.axis, c.source));
-      s += range + marks;
-      s +=
-          fmt::format("set ylabel {}\n", gq(fmt::format("velocity along {} (mm/s)", options.axis)));
+      return c.t0;
+    };
+    const auto span = [&](double x0) {
+      const double x1 = c.t1 > x0 ? c.t1 : x0 + 1e-3;
+      return std::pair{x0, x1};
+    };
+    const auto range_and_marks = [&](double x0, double x1) {
+      return fmt::format("set xrange [{:.9g}:{:.9g}]\n", x0, padded(x0, x1)) +
+             state_lines(c, x0, padded(x0, x1), true) + state_at_left_edge(c, x0);
+    };
+    // Fig. 6b along one axis from x0: v_cmd and v_ref.
+    const auto cmd_ref = [&](const std::string& stem, char axis, double x0, const std::string& of) {
+      const auto [from, to] = span(x0);
+      const int k = axis - 'x';
+      std::string s =
+          header(c, in_dir(stem), options.height,
+                 fmt::format("Fig. 6b: commanded and reference velocity along {}{} ({})", axis,
+                             of, c.source));
+      s += range_and_marks(from, to);
+      s += fmt::format("set ylabel {}\n", gq(fmt::format("velocity along {} (mm/s)", axis)));
       s += fmt::format("plot {} using {}:{} with lines lw 1.6 lc rgb '#1f77b4' title {}, \\\n     ",
                        gq(c.data_ref), kColT, kColCmdV + k,
-                       gq(fmt::format("v_cmd {} (cmd_v{})", options.axis, options.axis)));
+                       gq(fmt::format("v_cmd {} (cmd_v{})", axis, axis)));
       s += fmt::format("{} using {}:{} with lines lw 1.6 lc rgb '#ff7f0e' title {}\n",
                        gq(c.data_ref), kColT, kColRefV + k,
-                       gq(fmt::format("v_ref {} (ref_v{})", options.axis, options.axis)));
-      draw("fig6b_cmd_ref", s);
+                       gq(fmt::format("v_ref {} (ref_v{})", axis, axis)));
+      draw(stem, s);
+    };
+
+    double force_x0 = goals.empty() ? c.t0 : c.t1;  // Fig. 6c: from the first dithering on
+    for (const GoalFigure& g : goals) force_x0 = std::min(force_x0, dither_start(g));
+    for (std::size_t k = 0; k < goals.size(); ++k) {
+      const GoalFigure& g = goals[k];
+      const auto [x0, x1] = span(dither_start(g));
+      const std::string stem = "fig6a_correlation" + g.suffix;
+      std::string s = header(c, in_dir(stem), options.height,
+                             fmt::format("Fig. 6a: correlation value{} ({})", named(g), c.source));
+      s += correlation_plot(c, g, kColCorr + static_cast<int>(k), x0, x1);
+      draw(stem, s);
     }
+    for (const GoalFigure& g : goals)
+      cmd_ref("fig6b_cmd_ref" + g.suffix, g.axis, dither_start(g),
+              g.suffix.empty() ? "" : fmt::format(", the dither of{}", named(g)));
+    if (goals.empty()) cmd_ref("fig6b_cmd_ref", options.axis.value_or('x'), c.t0, "");
     {
+      const auto [x0, x1] = span(force_x0);
       std::string s = header(c, in_dir("fig6c_force"), options.height,
                              fmt::format("Fig. 6c: force feedback ({})", c.source));
-      s += range + marks;
+      s += range_and_marks(x0, x1);
       s += "set ylabel 'force (N)'\nplot ";
       for (int k = 0; k < 3; ++k) {
         s += fmt::format("{}{} using {}:{} with lines lw 1.4 lc rgb '{}' title {}",

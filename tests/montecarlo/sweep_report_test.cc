@@ -1,12 +1,15 @@
 #include "smp/montecarlo/sweep_report.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "smp/montecarlo/results_table.h"
 #include "smp/report/gnuplot.h"
 
 namespace smp::montecarlo {
@@ -81,13 +84,77 @@ TEST(SweepReport, ResultsCsvHasOneRowPerTrialWithTheExactValues) {
   const std::string csv = results_csv(s, results);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "trial,seed,start.position_error.x,mode,result,final_state,from_state,goal,seated,"
-            "insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error");
+            "insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(results.size()) + 1);
   const std::string row0 = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(row0.substr(0, row0.find(',', 5) + 1), "0,10," + results[0].values.texts[0] + ",");
   EXPECT_NE(csv.find("7,17,"), std::string::npos);
   EXPECT_NE(csv.find(",error,timed_out,,tn,"), std::string::npos);
   EXPECT_NE(csv.find("MuJoCo refused the model"), std::string::npos);
+}
+
+// The rerun column: the trial's `smp run` command line, its drawn number in 17 digits (reads
+// back to the same double), a value with a space quoted for the shell, a cell with a comma
+// quoted for CSV; the world as given, else the sweep's, else none.
+TEST(SweepReport, ResultsCsvRerunColumnIsTheTrialsSmpRunCommand) {
+  const SweepLoad l = load_sweep_text(
+      "sweep: r\nskill: k.yaml\nworld: w.yaml\ntrials: 2\nseed: 7\nmax_time: 2.5 s\n"
+      "parameters:\n  start.position_error.x: {uniform: [-2 mm, 2 mm]}\n"
+      "  approach_speed: {grid: [5 mm/s, 8 mm/s]}\n"
+      "  start.rotation_error: {grid: [\"[0, 1 deg, 0]\"]}\n",
+      "r.yaml");
+  ASSERT_TRUE(l.sweep) << l.diagnostics.text();
+  const SweepDefinition& s = *l.sweep;
+  std::vector<TrialResult> results;
+  for (std::size_t i = 0; i < s.total_trials(); ++i) results.push_back({sample_trial(s, i), {}, {}});
+  const TrialValues& v = results[3].values;
+  const std::string x = v.texts[0];
+  EXPECT_EQ(std::strtod(x.c_str(), nullptr), v.numbers[0]) << x << " does not read back exactly";
+  const std::string command = fmt::format(
+      "smp run k.yaml --world w.yaml --seed 10 --set 'approach_speed=8 mm/s' --set "
+      "start.position_error.x={} --set 'start.rotation_error=[0, 1 deg, 0]' --max-time 2.5",
+      x);
+  EXPECT_EQ(trial_rerun_command(s, v, "w.yaml"), command);
+  const std::string csv = results_csv(s, results);
+  const std::size_t row3 = csv.find("\n3,10,");
+  ASSERT_NE(row3, std::string::npos) << csv;
+  const std::string row = csv.substr(row3 + 1, csv.find('\n', row3 + 1) - row3 - 1);
+  EXPECT_TRUE(row.ends_with(",\"" + command + "\"")) << row;
+  EXPECT_NE(results_csv(s, results, "other.yaml").find("--world other.yaml --seed 10"),
+            std::string::npos);
+
+  // Read back as `smp sweep rerun` reads it: the command is the rerun cell, quoting undone.
+  const ResultsTable table = parse_results_csv(csv, "results.csv");
+  ASSERT_EQ(table.rows.size(), 4u);
+  EXPECT_EQ(table.columns.back(), "rerun");
+  ASSERT_EQ(table.find_trial(3), 3u);
+  EXPECT_EQ(table.rows[3].back(), command);
+  EXPECT_EQ(table.rows[3][static_cast<std::size_t>(table.index("seed"))], "10");
+  EXPECT_FALSE(table.find_trial(4));
+  EXPECT_EQ(table.trial_ranges(), "0-3");
+}
+
+TEST(SweepReport, ResultsTableReadsCsvQuotingAndSaysWhereItIsBroken) {
+  const ResultsTable t =
+      parse_results_csv("trial,note\r\n0,\"a, \"\"b\"\"\nc\"\n2,x\n\n5,\n6,y", "r.csv");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"trial", "note"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[0][1], "a, \"b\"\nc");
+  EXPECT_EQ(t.row_lines, (std::vector<std::size_t>{2, 4, 6, 7}));
+  EXPECT_EQ(t.rows[2][1], "");
+  EXPECT_EQ(t.trial_ranges(), "0, 2, 5-6");
+  EXPECT_EQ(t.find_trial(2), 1u);
+  const auto fails = [](const std::string& text, const std::string& message) {
+    try {
+      parse_results_csv(text, "r.csv");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+  };
+  fails("trial,note\n0,\"open\n", "r.csv:2: a quote is not closed");
+  fails("trial,note\n0,a\n1,b,c\n", "r.csv:3: 3 cells, the header has 2");
+  fails("", "r.csv: empty file, not a sweep's results");
 }
 
 TEST(SweepReport, SummaryCountsSuccessesOutcomesAndTimes) {

@@ -56,8 +56,17 @@ struct SweepTiming {
   int jobs = 1;
 };
 
-// One row per trial, trial order; the same bytes whatever -j was (no wall times in it).
-std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results);
+// One row per trial, trial order; the same bytes whatever -j was (no wall times in it). Its last
+// column, `rerun`, is the `smp run` command line that runs the trial again (rerun_command,
+// trace/trace_header.h) with `world_path` (empty: the sweep's world, else none: the skill's).
+std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
+                        const std::string& world_path = "");
+
+// The `smp run` command line of one trial: the sweep's skill, the world, the trial's seed, every
+// value the sweep's parameters drew for it as a --set (drawn numbers in 17 digits: exact), the
+// sweep's time limit.
+std::string trial_rerun_command(const SweepDefinition& sweep, const TrialValues& values,
+                                const std::string& world_path);
 std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
                          const SweepTiming& timing);
 // success_vs_<parameter>.png (and its .dat) for every parameter that is not fixed, into out_dir.

@@ -4,12 +4,18 @@
 //   fig5a_velocity_commands.png  v_cmd over the run (mm/s and deg/s), the skill states marked
 //   fig5b_correlation.png        the correlation value, the goal threshold and pi^2/8
 //   fig6a_correlation.png        the correlation over the dithering (Fig. 6: no goal detection)
-//   fig6b_cmd_ref.png            v_cmd and v_ref along the dither axis (mm/s)
+//   fig6b_cmd_ref.png            v_cmd and v_ref along the correlated dither's axis (mm/s)
 //   fig6c_force.png              the force feedback fx, fy, fz (N)
+// The goal figures (5b, 6a, 6b) follow the skill the trace was recorded with (its header's
+// skill file, report/skill_correlations.h): one set per correlation instance, with its own
+// threshold and its dither's axis. A skill with several correlation instances gets
+// fig5b_correlation_<instance>.png, fig6a_correlation_<instance>.png and
+// fig6b_cmd_ref_<instance>.png for each; with one, the names above.
 //   truth.png                    ground truth (a simulated run's truth.* columns): the part's
 //                                depth (seated spans shaded), lateral offset and tilt, and |f|
 // Morrow & Khosla 1995, section 5.2, Figures 5 and 6. gnuplot is a run-time dependency.
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -20,10 +26,12 @@
 
 namespace smp {
 
+// Each of correlation, threshold and axis, when given, wins over what the trace's skill says.
 struct FigureOptions {
-  std::string correlation;          // the correlation column; empty: auto (see correlation_column)
-  double threshold = 0.95;          // the goal threshold drawn on the correlation figures
-  char axis = 'x';                  // the dither axis of Fig. 6b: 'x', 'y' or 'z'
+  std::string correlation;          // the correlation column; empty: the skill's (goal_figures)
+  std::optional<double> threshold;  // the goal threshold drawn; none: the skill's, else 0.95
+  std::optional<char> axis;         // the dither axis of Fig. 6b, 'x', 'y' or 'z'; none: the
+                                    // correlated dither's, else 'x'
   bool dither_figures = true;      // also draw Fig. 6a-c (meant for a run with goal detection off)
   bool keep_scripts = false;        // leave the gnuplot scripts and data beside the PNGs
   std::string gnuplot = "gnuplot";  // the program to run
@@ -31,9 +39,27 @@ struct FigureOptions {
   int height = 560;
 };
 
-// The correlation column the figures use: options.correlation when set (empty if the trace has
-// no such column); else `mated.value` if present; else the first `*.value` column whose
-// instance name mentions "corr"; else the first `*.value` column; else empty.
+// One correlation's goal figures (5b, 6a and 6b): what they draw.
+struct GoalFigure {
+  std::string column;      // the correlation column, "mated.value"
+  std::string suffix;      // of the file names: "" or "_<instance>" (several instances)
+  double threshold = 0.95; // 1, the goal threshold line
+  bool below = true;       // the goal is C going below the threshold (else above)
+  char axis = 'x';         // the dither axis of Fig. 6b
+};
+
+// The goal figures of a trace, in the skill's instance order:
+// - options.correlation set: that column alone (none if the trace has no such column), with the
+//   skill's threshold and axis for it when the skill has that instance;
+// - else one per correlation instance of the trace's skill (trace_skill) whose column the
+//   trace has;
+// - else (no skill in the header, or no such instance) the fallback of an older smp: `mated.value`
+//   if present; else the first `*.value` column whose instance name mentions "corr"; else the
+//   first `*.value` column; else none.
+// options.threshold and options.axis, when set, replace every figure's.
+std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& options);
+
+// The first goal figure's column, empty when there is none.
 std::string correlation_column(const Trace& trace, const FigureOptions& options);
 
 // Some figures were drawn and some were not: written() lists the files that were, what() says

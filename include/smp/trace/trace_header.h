@@ -3,6 +3,7 @@
 // version, the command, the skill and world files by path and by their full content, the seed,
 // the --set overrides and the time limit. Each string is one comment line, without its "# ".
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,7 +18,23 @@ struct RerunInfo {
   double max_time = 0.0;          // s, simulated
 };
 
-// "smp-trace: 1", "version: 0.1.0", "rerun: smp run ...", "skill: PATH", "world: PATH",
+// The `smp run` command line that reruns it, each word quoted for a POSIX shell where needed:
+// "smp run SKILL --world WORLD --seed N --set NAME=VALUE... --max-time T", the time as the
+// shortest text that reads back to the same double; no --world when world_path is empty (the
+// skill's default world). What a trace's `rerun:` line and a sweep's `rerun` column hold.
+std::string rerun_command(const RerunInfo& info);
+
+// A word as a POSIX shell reads it back: as it is when it has only letters, digits and
+// @%+=:,./_- (and is not empty); else in single quotes, a ' within as '\''.
+std::string shell_quoted(std::string_view word);
+
+// A command line split into its words as a POSIX shell splits it (no expansion): blanks
+// separate words; '...' keeps everything, "..." everything but a backslash before " $ ` or
+// another backslash (which it drops), a backslash outside quotes keeps the next character.
+// Nothing for an unclosed quote or a trailing backslash. shell_words(shell_quoted(w)) is {w}.
+std::optional<std::vector<std::string>> shell_words(std::string_view line);
+
+// "smp-trace: 1", "version: 0.1.0", "rerun: " + rerun_command(info), "skill: PATH", "world: PATH",
 // "seed: N", "set: NAME=VALUE" (one each), "max-time: T", then every line of the skill file as
 // "skill-file: LINE" and of the world file as "world-file: LINE".
 // @throw std::runtime_error if a file cannot be read.

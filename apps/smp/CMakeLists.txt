@@ -62,6 +62,11 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(smp_sweep_same_results_for_any_jobs check_sweep.cmake
                 SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_smoke)
+  # `smp sweep rerun`: trial 2 of a 3-trial sweep run again from results.csv's rerun column ends
+  # as the sweep's row says.
+  smp_cli_check(smp_sweep_rerun_reproduces_a_trial check_sweep_rerun.cmake
+                SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/rerun.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_rerun)
   # `smp tune` (docs/tuning.md): a tiny tune run whole, stopped by SIGINT and resumed to the same
   # result, an infeasible one (exit 1) and a bad tune file (exit 2).
   add_test(NAME smp_tune_cli

@@ -130,10 +130,7 @@ int sweep_rerun(const SweepRerunArgs& a) {
   }
   r.out = a.out.empty() ? (dir / "trials" / fmt::format("{:03}", a.trial)).string() : a.out;
   r.quiet = a.quiet;
-  if (a.video) {
-    print_error(kCommand, "--video: this smp run cannot write a video yet");
-    return kExitBadInput;
-  }
+  r.video = a.video;
   if (!a.quiet) fmt::print("trial {}: {}\n", a.trial, command);
   std::fflush(stdout);
   const int rc = run(r);

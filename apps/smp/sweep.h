@@ -9,6 +9,7 @@
 // again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran (whatever
 // their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the trials
 // done are written) or a trial run again ended otherwise, 2 for bad input.
+// `smp sweep rerun OUT TRIAL` runs one trial again from results.csv's rerun column (sweep_rerun.h).
 #include <CLI/CLI.hpp>
 #include <string>
 

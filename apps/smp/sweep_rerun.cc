@@ -49,8 +49,7 @@ std::string sweeps_beside(const fs::path& missing) {
   for (const auto& e : fs::directory_iterator(parent, ec))
     if (fs::exists(e.path() / "results.csv")) names.push_back((e.path()).string());
   std::sort(names.begin(), names.end());
-  if (names.empty())
-    return fmt::format("{} holds no sweep output folder", parent.string());
+  if (names.empty()) return fmt::format("{} holds no sweep output folder", parent.string());
   std::string out = "sweep output folders there: ";
   for (std::size_t i = 0; i < names.size() && i < 5; ++i) out += (i ? ", " : "") + names[i];
   if (names.size() > 5) out += fmt::format(" and {} more", names.size() - 5);
@@ -110,7 +109,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
   const std::string& command = cells[static_cast<std::size_t>(rerun)];
   const auto words = shell_words(command);
   if (!words || words->size() < 3 || (*words)[0] != "smp" || (*words)[1] != "run") {
-    print_error(kCommand, fmt::format("{}: the rerun cell is not a smp run command: {}", at, command));
+    print_error(kCommand,
+                fmt::format("{}: the rerun cell is not a smp run command: {}", at, command));
     return kExitBadInput;
   }
 
@@ -148,15 +148,16 @@ int sweep_rerun(const SweepRerunArgs& a) {
     return rc;
   }
   if (!fs::exists(summary_path)) {
-    print_error(kCommand, fmt::format("the rerun wrote no {} (exit {})", summary_path.string(), rc));
+    print_error(kCommand,
+                fmt::format("the rerun wrote no {} (exit {})", summary_path.string(), rc));
     return rc == 0 ? kExitFailure : rc;
   }
   const json::Json s = json::Json::parse(text_of(summary_path));
   const double sim_time = s.value("sim_time_s", -1.0);
   const std::string sweep_time = cell("sim_time_s");
   const bool same = summary_text(s, "result") == cell("result") &&
-                    summary_text(s, "final_state") == cell("final_state") &&
-                    !sweep_time.empty() && std::strtod(sweep_time.c_str(), nullptr) == sim_time;
+                    summary_text(s, "final_state") == cell("final_state") && !sweep_time.empty() &&
+                    std::strtod(sweep_time.c_str(), nullptr) == sim_time;
   if (!same) {
     print_error(kCommand,
                 fmt::format("trial {} not reproduced: {} has {} in '{}' after {} s, the rerun {} "

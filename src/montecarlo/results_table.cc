@@ -46,8 +46,8 @@ std::string ResultsTable::trial_ranges() const {
   for (std::size_t i = 0; i < trials.size();) {
     std::size_t j = i;
     while (j + 1 < trials.size() && trials[j + 1] == trials[j] + 1) ++j;
-    out += (out.empty() ? "" : ", ") + (j == i ? fmt::format("{}", trials[i])
-                                               : fmt::format("{}-{}", trials[i], trials[j]));
+    out += (out.empty() ? "" : ", ") +
+           (j == i ? fmt::format("{}", trials[i]) : fmt::format("{}-{}", trials[i], trials[j]));
     i = j + 1;
   }
   return out;

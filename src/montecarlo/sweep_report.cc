@@ -148,7 +148,8 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
   const std::string& world = world_path.empty() ? sweep.world : world_path;
   std::string out = "trial,seed";
   for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
-  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun\n";
+  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,"
+         "peak_force_n,error,rerun\n";
   for (const TrialResult& r : results) {
     out += fmt::format("{},{}", r.values.index, r.values.seed);
     for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {

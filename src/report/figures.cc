@@ -105,7 +105,7 @@ constexpr int kColCmdV = 2;    // 2..4 mm/s
 constexpr int kColCmdW = 5;    // 5..7 deg/s
 constexpr int kColRefV = 8;    // 8..10 mm/s
 constexpr int kColForce = 11;  // 11..13 N
-constexpr int kColCorr = 14;  // 14.. the goal figures' correlations, in their order
+constexpr int kColCorr = 14;   // 14.. the goal figures' correlations, in their order
 
 const char* const kAxisColor[3] = {"#1f77b4", "#2ca02c", "#d62728"};
 const char* const kAngularColor[3] = {"#9467bd", "#8c564b", "#ff7f0e"};
@@ -181,8 +181,7 @@ void write_text(const fs::path& path, const std::string& text) {
 
 // A correlation's plot (Fig. 5b and 6a), from data column `col`: values, threshold, pi^2/8,
 // where it first crossed the threshold the way the goal does.
-std::string correlation_plot(const Context& c, const GoalFigure& g, int col, double x0,
-                             double x1) {
+std::string correlation_plot(const Context& c, const GoalFigure& g, int col, double x0, double x1) {
   const std::vector<double>& t = c.trace.column("t");
   const std::vector<double>& v = c.trace.column(g.column);
   Range r;
@@ -210,8 +209,7 @@ std::string correlation_plot(const Context& c, const GoalFigure& g, int col, dou
           "set label {} at {:.9g},{:.9g} {} point pt 7 ps 1.2 lc rgb '#d62728' offset char {},-1.2 "
           "font ',10' front\n",
           gq(fmt::format("{} {:g} at {:.3f} s", g.below ? "below" : "above", g.threshold, t[i])),
-          t[i], v[i],
-          left ? "right" : "left", left ? "-1" : "1");
+          t[i], v[i], left ? "right" : "left", left ? "-1" : "1");
       break;
     }
   }
@@ -230,7 +228,6 @@ std::string correlation_plot(const Context& c, const GoalFigure& g, int col, dou
                    gq(free_text(c)));
   return s;
 }
-
 
 // The part's true motion (a simulated run's truth.* columns): its depth in the hole with the
 // spans ground truth calls seated shaded, its lateral offset from the hole's axis and its tilt,
@@ -580,8 +577,8 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
       const int k = axis - 'x';
       std::string s =
           header(c, in_dir(stem), options.height,
-                 fmt::format("Fig. 6b: commanded and reference velocity along {}{} ({})", axis,
-                             of, c.source));
+                 fmt::format("Fig. 6b: commanded and reference velocity along {}{} ({})", axis, of,
+                             c.source));
       s += range_and_marks(from, to);
       s += fmt::format("set ylabel {}\n", gq(fmt::format("velocity along {} (mm/s)", axis)));
       s += fmt::format("plot {} using {}:{} with lines lw 1.6 lc rgb '#1f77b4' title {}, \\\n     ",

@@ -64,7 +64,8 @@ std::vector<SkillCorrelation> skill_correlations(const SkillDefinition& skill) {
     c.column = def.name + ".value";
     if (const ParamValue* t = param(def, "threshold"); t && std::holds_alternative<double>(*t))
       c.threshold = std::get<double>(*t);
-    if (const ParamValue* x = param(def, "crossing"); x && std::holds_alternative<std::string_view>(*x))
+    if (const ParamValue* x = param(def, "crossing");
+        x && std::holds_alternative<std::string_view>(*x))
       c.below = std::get<std::string_view>(*x) != "above";
     if (const InstanceDef* dither = bound(skill, def, "dither")) {
       c.dither = dither->name;
@@ -84,8 +85,8 @@ std::optional<SkillDefinition> trace_skill(const Trace& trace, std::string* why)
     if (why != nullptr) *why = "the recorded --set '" + bad + "' is not name=value";
     return std::nullopt;
   }
-  SkillLoad load =
-      load_skill_text(joined(lines), trace.path + " (skill-file)", split_overrides(*overrides).skill);
+  SkillLoad load = load_skill_text(joined(lines), trace.path + " (skill-file)",
+                                   split_overrides(*overrides).skill);
   if (!load.skill) {
     if (why != nullptr) *why = load.diagnostics.text();
     return std::nullopt;

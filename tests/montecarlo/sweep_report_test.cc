@@ -106,7 +106,8 @@ TEST(SweepReport, ResultsCsvRerunColumnIsTheTrialsSmpRunCommand) {
   ASSERT_TRUE(l.sweep) << l.diagnostics.text();
   const SweepDefinition& s = *l.sweep;
   std::vector<TrialResult> results;
-  for (std::size_t i = 0; i < s.total_trials(); ++i) results.push_back({sample_trial(s, i), {}, {}});
+  for (std::size_t i = 0; i < s.total_trials(); ++i)
+    results.push_back({sample_trial(s, i), {}, {}});
   const TrialValues& v = results[3].values;
   const std::string x = v.texts[0];
   EXPECT_EQ(std::strtod(x.c_str(), nullptr), v.numbers[0]) << x << " does not read back exactly";

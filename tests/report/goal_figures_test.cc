@@ -45,13 +45,16 @@ std::string text_of(const fs::path& path) {
 Trace stored_skill_trace(const std::string& skill, const std::vector<std::string>& sets,
                          const std::vector<std::string>& correlations) {
   std::string text;
-  for (const std::string& line : rerun_header({skill, skill, 1, sets, 60.0})) text += "# " + line + "\n";
-  std::string columns = "t,state,cmd_vx,cmd_vy,cmd_vz,cmd_wx,cmd_wy,cmd_wz,ref_vx,ref_vy,ref_vz,fx,fy,fz";
+  for (const std::string& line : rerun_header({skill, skill, 1, sets, 60.0}))
+    text += "# " + line + "\n";
+  std::string columns =
+      "t,state,cmd_vx,cmd_vy,cmd_vz,cmd_wx,cmd_wy,cmd_wz,ref_vx,ref_vy,ref_vz,fx,fy,fz";
   for (const std::string& c : correlations) columns += "," + c;
   text += columns + "\n";
   for (int row = 0; row < 4; ++row) {
     text += fmt::format("{},seating,1,2,3,0,0,0,1,2,3,0,0,0", 0.001 * row);
-    for (std::size_t k = 0; k < correlations.size(); ++k) text += fmt::format(",{}", 1.2 - 0.3 * row);
+    for (std::size_t k = 0; k < correlations.size(); ++k)
+      text += fmt::format(",{}", 1.2 - 0.3 * row);
     text += "\n";
   }
   return parse_trace(text, "stored.csv");
@@ -143,7 +146,8 @@ TEST(GoalFigures, ExplicitOptionsWinOverTheSkill) {
 // Without a stored skill (an older trace, one made by hand) or with one that does not load, the
 // figures guess the column as before and draw 0.95 along x.
 TEST(GoalFigures, ATraceWithoutItsSkillFallsBackToTheColumnsName) {
-  Trace hand = stored_skill_trace(kSource + "/skills/dsub.yaml", {}, {"corr_a.value", "mated.value"});
+  Trace hand =
+      stored_skill_trace(kSource + "/skills/dsub.yaml", {}, {"corr_a.value", "mated.value"});
   hand.header.clear();
   std::vector<GoalFigure> g = goal_figures(hand, {});
   ASSERT_EQ(g.size(), 1u);
@@ -188,11 +192,11 @@ TEST(GoalFigures, TwoCorrelationInstancesGetAFigureEachWithTheirThresholdAndAxis
   std::vector<std::string> pngs;
   for (const std::string& f : files)
     if (f.ends_with(".png")) pngs.push_back(fs::path(f).filename().string());
-  EXPECT_EQ(pngs, (std::vector<std::string>{
-                      "fig5a_velocity_commands.png", "fig5b_correlation_mated.png",
-                      "fig5b_correlation_swayed.png", "fig6a_correlation_mated.png",
-                      "fig6a_correlation_swayed.png", "fig6b_cmd_ref_mated.png",
-                      "fig6b_cmd_ref_swayed.png", "fig6c_force.png"}));
+  EXPECT_EQ(pngs,
+            (std::vector<std::string>{"fig5a_velocity_commands.png", "fig5b_correlation_mated.png",
+                                      "fig5b_correlation_swayed.png", "fig6a_correlation_mated.png",
+                                      "fig6a_correlation_swayed.png", "fig6b_cmd_ref_mated.png",
+                                      "fig6b_cmd_ref_swayed.png", "fig6c_force.png"}));
   for (const std::string& fig : {std::string("fig5b"), std::string("fig6a")}) {
     const std::string mated = text_of(out / (fig + "_correlation_mated.gp"));
     const std::string swayed = text_of(out / (fig + "_correlation_swayed.gp"));

@@ -42,9 +42,11 @@ TEST(TraceHeader, HeaderValuesReadBackWhatRerunHeaderWrote) {
 // The rerun line is a command a POSIX shell reads back word for word: plain words as they are,
 // others single-quoted; the time limit as the shortest text of its double.
 TEST(TraceHeader, RerunCommandQuotesForTheShellAndSplitsBack) {
-  const RerunInfo info{"my skills/a.yaml", "w.yaml", 3,
-                       {"approach_speed=5 mm/s", "start.position_error=[0, 1 mm, 0]",
-                        "x=it's", "y=0.00012345678901234567"},
+  const RerunInfo info{"my skills/a.yaml",
+                       "w.yaml",
+                       3,
+                       {"approach_speed=5 mm/s", "start.position_error=[0, 1 mm, 0]", "x=it's",
+                        "y=0.00012345678901234567"},
                        12.345678901234567};
   const std::string command = rerun_command(info);
   EXPECT_EQ(command,
@@ -53,12 +55,11 @@ TEST(TraceHeader, RerunCommandQuotesForTheShellAndSplitsBack) {
             "y=0.00012345678901234567 --max-time 12.345678901234567");
   const auto words = shell_words(command);
   ASSERT_TRUE(words);
-  EXPECT_EQ(*words, (std::vector<std::string>{"smp", "run", "my skills/a.yaml", "--world",
-                                               "w.yaml", "--seed", "3", "--set",
-                                               "approach_speed=5 mm/s", "--set",
-                                               "start.position_error=[0, 1 mm, 0]", "--set",
-                                               "x=it's", "--set", "y=0.00012345678901234567",
-                                               "--max-time", "12.345678901234567"}));
+  EXPECT_EQ(*words, (std::vector<std::string>{"smp", "run", "my skills/a.yaml", "--world", "w.yaml",
+                                              "--seed", "3", "--set", "approach_speed=5 mm/s",
+                                              "--set", "start.position_error=[0, 1 mm, 0]", "--set",
+                                              "x=it's", "--set", "y=0.00012345678901234567",
+                                              "--max-time", "12.345678901234567"}));
   EXPECT_EQ(std::stod((*words).back()), info.max_time);
   EXPECT_EQ(rerun_command({"a.yaml", "", 1, {}, 60.0}), "smp run a.yaml --seed 1 --max-time 60");
   for (const std::string w : {"", "a b", "'", "''", "a'b'c", "$HOME", "\\", "tab\there", "é"})
@@ -68,10 +69,19 @@ TEST(TraceHeader, RerunCommandQuotesForTheShellAndSplitsBack) {
   EXPECT_FALSE(shell_words("a 'b"));
   EXPECT_FALSE(shell_words("a \"b"));
   EXPECT_FALSE(shell_words("a \\"));
-  const std::vector<std::string> h = rerun_header(
-      {std::string(SMP_SOURCE_DIR) + "/skills/dsub.yaml", std::string(SMP_SOURCE_DIR) + "/worlds/dsub.yaml", 1, {"a=b c"}, 60});
-  EXPECT_EQ(header_values(h, "rerun"), std::vector<std::string>{rerun_command(
-      {std::string(SMP_SOURCE_DIR) + "/skills/dsub.yaml", std::string(SMP_SOURCE_DIR) + "/worlds/dsub.yaml", 1, {"a=b c"}, 60})});
+  const std::vector<std::string> h =
+      rerun_header({std::string(SMP_SOURCE_DIR) + "/skills/dsub.yaml",
+                    std::string(SMP_SOURCE_DIR) + "/worlds/dsub.yaml",
+                    1,
+                    {"a=b c"},
+                    60});
+  EXPECT_EQ(
+      header_values(h, "rerun"),
+      std::vector<std::string>{rerun_command({std::string(SMP_SOURCE_DIR) + "/skills/dsub.yaml",
+                                              std::string(SMP_SOURCE_DIR) + "/worlds/dsub.yaml",
+                                              1,
+                                              {"a=b c"},
+                                              60})});
   EXPECT_EQ(header_values(h, "max-time"), std::vector<std::string>{"60"});
 }
 

@@ -41,11 +41,11 @@ struct FigureOptions {
 
 // One correlation's goal figures (5b, 6a and 6b): what they draw.
 struct GoalFigure {
-  std::string column;      // the correlation column, "mated.value"
-  std::string suffix;      // of the file names: "" or "_<instance>" (several instances)
-  double threshold = 0.95; // 1, the goal threshold line
-  bool below = true;       // the goal is C going below the threshold (else above)
-  char axis = 'x';         // the dither axis of Fig. 6b
+  std::string column;       // the correlation column, "mated.value"
+  std::string suffix;       // of the file names: "" or "_<instance>" (several instances)
+  double threshold = 0.95;  // 1, the goal threshold line
+  bool below = true;        // the goal is C going below the threshold (else above)
+  char axis = 'x';          // the dither axis of Fig. 6b
 };
 
 // The goal figures of a trace, in the skill's instance order:

@@ -14,13 +14,13 @@
 namespace smp {
 
 struct SkillCorrelation {
-  std::string instance;       // "mated"
-  std::string column;         // its trace column, "mated.value"
-  double threshold = 0.95;    // 1, the value of C that recognises the goal
-  bool below = true;          // goal when C goes below the threshold (crossing: below), else above
-  std::string dither;         // the dither instance whose command it correlates ("wiggle")
-  std::optional<char> axis;   // 'x', 'y' or 'z': the dither's largest linear amplitude component
-                              // (in the dither's frame); none for a purely angular dither
+  std::string instance;      // "mated"
+  std::string column;        // its trace column, "mated.value"
+  double threshold = 0.95;   // 1, the value of C that recognises the goal
+  bool below = true;         // goal when C goes below the threshold (crossing: below), else above
+  std::string dither;        // the dither instance whose command it correlates ("wiggle")
+  std::optional<char> axis;  // 'x', 'y' or 'z': the dither's largest linear amplitude component
+                             // (in the dither's frame); none for a purely angular dither
 };
 
 // Every instance of type `correlation` in `skill`, in the skill's instance order.

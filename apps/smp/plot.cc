@@ -7,6 +7,7 @@
 
 #include "cli_support.h"
 #include "smp/report/figures.h"
+#include "smp/report/skill_correlations.h"
 
 namespace smp::cli {
 
@@ -43,9 +44,9 @@ int plot(const PlotArgs& args) {
   try {
     const Trace trace = read_trace(args.trace);
     if (correlation_column(trace, options).empty() && options.correlation.empty()) {
-      fmt::print(stderr,
-                 "smp plot: note: {} has no correlation column (*.value): no fig5b, fig6a\n",
-                 args.trace);
+      fmt::print(stderr, "smp plot: note: {} {}: no fig5b, fig6a\n", args.trace,
+                 trace_skill(trace) ? "is of a skill without a correlation instance"
+                                    : "has no correlation column (*.value)");
     }
     for (const std::string& f : write_figures(trace, out, options)) fmt::print("{}\n", f);
   } catch (const GnuplotError& e) {

@@ -340,7 +340,8 @@ std::string file_part(const std::string& name) {
 
 std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& options) {
   std::vector<SkillCorrelation> skill;
-  if (const std::optional<SkillDefinition> def = trace_skill(trace)) {
+  const std::optional<SkillDefinition> def = trace_skill(trace);
+  if (def) {
     for (SkillCorrelation& c : skill_correlations(*def))
       if (trace.has(c.column)) skill.push_back(std::move(c));
   }
@@ -364,7 +365,8 @@ std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& op
       out.push_back(figure(c.column, &c));
       if (skill.size() > 1) out.back().suffix = "_" + file_part(c.instance);
     }
-  } else if (const std::string column = guessed_correlation(trace); !column.empty()) {
+  } else if (const std::string column = guessed_correlation(trace); !def && !column.empty()) {
+    // (A skill that has no correlation gets none: its *.value columns are other outputs.)
     out.push_back(figure(column, nullptr));
   }
   return out;

@@ -143,6 +143,18 @@ TEST(GoalFigures, ExplicitOptionsWinOverTheSkill) {
   }
 }
 
+// A skill without a correlation gets no correlation figure, though its trace has `*.value`
+// columns: the peg's `depth` is a distance limit (m), not a correlation.
+TEST(GoalFigures, ASkillWithoutACorrelationGetsNone) {
+  const Trace trace = stored_skill_trace(kSource + "/skills/peg_in_hole.yaml", {}, {"depth.value"});
+  ASSERT_TRUE(trace_skill(trace));
+  EXPECT_TRUE(goal_figures(trace, {}).empty());
+  EXPECT_EQ(correlation_column(trace, {}), "");
+  Trace hand = trace;
+  hand.header.clear();
+  EXPECT_EQ(correlation_column(hand, {}), "depth.value") << "without the skill: a guess";
+}
+
 // Without a stored skill (an older trace, one made by hand) or with one that does not load, the
 // figures guess the column as before and draw 0.95 along x.
 TEST(GoalFigures, ATraceWithoutItsSkillFallsBackToTheColumnsName) {

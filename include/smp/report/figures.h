@@ -52,10 +52,10 @@ struct GoalFigure {
 // - options.correlation set: that column alone (none if the trace has no such column), with the
 //   skill's threshold and axis for it when the skill has that instance;
 // - else one per correlation instance of the trace's skill (trace_skill) whose column the
-//   trace has;
-// - else (no skill in the header, or no such instance) the fallback of an older smp: `mated.value`
-//   if present; else the first `*.value` column whose instance name mentions "corr"; else the
-//   first `*.value` column; else none.
+//   trace has (none for a skill without one: its `*.value` columns are other outputs);
+// - else, for a trace whose header holds no skill that loads, the fallback of an older smp:
+//   `mated.value` if present; else the first `*.value` column whose instance name mentions
+//   "corr"; else the first `*.value` column; else none.
 // options.threshold and options.axis, when set, replace every figure's.
 std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& options);
 
@@ -76,10 +76,10 @@ class FiguresIncomplete : public GnuplotError {
 
 // Writes the figures into out_dir (created when missing) and returns the files written, PNGs
 // first. Each PNG is written whole or not at all; a figure gnuplot fails on does not stop the
-// others. The correlation figures are left out when the trace has no correlation column and
-// none was named. @throw std::runtime_error for a trace without the columns a figure needs, a
-// named correlation column that is absent, a bad axis, an unwritable folder; GnuplotError when
-// gnuplot is missing; FiguresIncomplete when some figures could not be drawn.
+// others. The correlation figures are left out when goal_figures finds none (no correlation
+// column, or a skill without one). @throw std::runtime_error for a trace without the columns a
+// figure needs, a named correlation column that is absent, a bad axis, an unwritable folder;
+// GnuplotError when gnuplot is missing; FiguresIncomplete when some figures could not be drawn.
 std::vector<std::string> write_figures(const Trace& trace, const std::string& out_dir,
                                        const FigureOptions& options = {});
 

@@ -59,7 +59,8 @@ int render_video(const char* command, const Trace& trace, const std::string& pat
     if (quiet) return;
     const std::int64_t percent = 100 * frame / frames;
     if (tty) {
-      if (percent != shown) fmt::print(stderr, "\rvideo: frame {}/{} ({}%)", frame, frames, percent);
+      if (percent != shown)
+        fmt::print(stderr, "\rvideo: frame {}/{} ({}%)", frame, frames, percent);
       if (frame == frames) fmt::print(stderr, "\n");
     } else if (percent / 25 != shown / 25 || frame == frames) {
       fmt::print(stderr, "video: frame {}/{} ({}%)\n", frame, frames, percent);

@@ -1,13 +1,14 @@
 #pragma once
 // `smp run SKILL [--world FILE] [--out DIR] [--seed N] [--set name=value]... [--max-time S]
 // [--realtime]`: runs a skill in the simulated cell, in lockstep, printing the states as they
-// happen (from another thread: report/live_transitions.h) and a one-line result; writes trace.csv, summary.json and the paper's figures into DIR
-// (default runs/<timestamp>/). --set takes skill parameters (`goal_detection=false`) and world
-// fields by their dotted name (`start.position_error=[0, 1 mm, 0]`). The default world of a skill
-// is worlds/<skill name>.yaml beside its skills/ folder. Exit 0 on a success state, 1 on a failure
-// state or the time limit, 2 for bad input. --realtime paces the run in wall-clock time on the
-// real-time runner (docs/realtime.md): its setup warnings first, the states, then its
-// overruns, missed periods and longest cycle, also in summary.json's `realtime` object; --max-time is then wall-clock time.
+// happen (from another thread: report/live_transitions.h) and a one-line result; writes trace.csv,
+// summary.json and the paper's figures into DIR (default runs/<timestamp>/). --set takes skill
+// parameters (`goal_detection=false`) and world fields by their dotted name
+// (`start.position_error=[0, 1 mm, 0]`). The default world of a skill is worlds/<skill name>.yaml
+// beside its skills/ folder. Exit 0 on a success state, 1 on a failure state or the time limit, 2
+// for bad input. --realtime paces the run in wall-clock time on the real-time runner
+// (docs/realtime.md): its setup warnings first, the states, then its overruns, missed periods and
+// longest cycle, also in summary.json's `realtime` object; --max-time is then wall-clock time.
 // --video [--camera overview|closeup] [--size WxH] [--fps N] then renders DIR/run.mp4 from the
 // trace, as `smp render` does (render.h); a video that cannot be made is exit 3.
 #include <CLI/CLI.hpp>

@@ -128,12 +128,10 @@ const std::vector<std::uint8_t>& CellRenderer::draw(const FrameText& text) {
   depth_.push_back(static_cast<float>(text.depth * 1e3));
 
   const std::string left = fmt::format("{:.3f} s\n{}", text.t, text.state);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "time\nstate", left.c_str(),
-              &mj_->context);
-  const std::string right =
-      fmt::format("{:.1f} N\n{:.1f} {:.1f} {:.1f} N\n{:.2f} mm{}", text.force.norm(),
-                  text.force.x(), text.force.y(), text.force.z(), text.depth * 1e3,
-                  text.seated ? ", seated" : "");
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "time\nstate", left.c_str(), &mj_->context);
+  const std::string right = fmt::format(
+      "{:.1f} N\n{:.1f} {:.1f} {:.1f} N\n{:.2f} mm{}", text.force.norm(), text.force.x(),
+      text.force.y(), text.force.z(), text.depth * 1e3, text.seated ? ", seated" : "");
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, "|f|\nf (tool)\ndepth (true)",
               right.c_str(), &mj_->context);
   if (!text.caption.empty()) {

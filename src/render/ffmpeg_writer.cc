@@ -38,11 +38,10 @@ std::string tail_of(const std::string& path, std::size_t lines) {
 FfmpegWriter::FfmpegWriter(const std::string& path, const VideoFormat& format,
                            const std::string& ffmpeg)
     : path_(path), part_path_(path + ".part"), log_path_(path + ".ffmpeg.log"), format_(format) {
-  if (format.width < 16 || format.height < 16 || format.width % 2 != 0 ||
-      format.height % 2 != 0) {
-    throw std::runtime_error(fmt::format(
-        "a video frame must be at least 16x16 px with even sides, not {}x{}", format.width,
-        format.height));
+  if (format.width < 16 || format.height < 16 || format.width % 2 != 0 || format.height % 2 != 0) {
+    throw std::runtime_error(
+        fmt::format("a video frame must be at least 16x16 px with even sides, not {}x{}",
+                    format.width, format.height));
   }
   if (format.fps < 1 || format.fps > 240)
     throw std::runtime_error(fmt::format("frames per second must be 1-240, not {}", format.fps));
@@ -54,9 +53,9 @@ FfmpegWriter::FfmpegWriter(const std::string& path, const VideoFormat& format,
     throw std::runtime_error(fmt::format("cannot make a pipe to ffmpeg: {}", std::strerror(errno)));
   const std::string size = fmt::format("{}x{}", format.width, format.height);
   const std::string rate = std::to_string(format.fps);
-  std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error",
-                                   "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r",
-                                   rate, "-i", "pipe:0"};
+  std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+                                   "-f",   "rawvideo", "-pix_fmt",     "rgb24",     "-s",    size,
+                                   "-r",   rate,       "-i",           "pipe:0"};
   if (format.bottom_up) args.insert(args.end(), {"-vf", "vflip"});
   args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt",
                            "yuv420p", "-movflags", "+faststart", "-f", "mp4", part_path_});
@@ -111,7 +110,8 @@ void FfmpegWriter::write(const std::uint8_t* rgb) {
   if (pipe_ < 0) throw std::logic_error("FfmpegWriter::write after finish");
   const std::size_t bytes = static_cast<std::size_t>(format_.width) * format_.height * 3;
   // A write to a pipe whose reader has gone raises SIGPIPE: ignored here, the write fails.
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   sigaction(SIGPIPE, &ignore, &previous);
   std::size_t done = 0;
@@ -133,9 +133,8 @@ void FfmpegWriter::write(const std::uint8_t* rgb) {
     waitpid(child_, &status, 0);
     child_ = -1;
     std::remove(part_path_.c_str());
-    const std::string message =
-        failure(fmt::format("ffmpeg stopped reading frames at frame {} ({})", frames_ + 1,
-                            std::strerror(error)));
+    const std::string message = failure(fmt::format(
+        "ffmpeg stopped reading frames at frame {} ({})", frames_ + 1, std::strerror(error)));
     std::remove(log_path_.c_str());
     throw std::runtime_error(message);
   }
@@ -152,11 +151,10 @@ void FfmpegWriter::finish() {
   child_ = -1;
   std::string message;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    message = failure(WIFEXITED(status)
-                          ? fmt::format("ffmpeg failed (exit {}) writing {}", WEXITSTATUS(status),
-                                        path_)
-                          : fmt::format("ffmpeg was killed (signal {}) writing {}",
-                                        WTERMSIG(status), path_));
+    message = failure(
+        WIFEXITED(status)
+            ? fmt::format("ffmpeg failed (exit {}) writing {}", WEXITSTATUS(status), path_)
+            : fmt::format("ffmpeg was killed (signal {}) writing {}", WTERMSIG(status), path_));
   } else if (std::rename(part_path_.c_str(), path_.c_str()) != 0) {
     message = fmt::format("cannot rename {} to {}: {}", part_path_, path_, std::strerror(errno));
   }

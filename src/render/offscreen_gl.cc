@@ -31,11 +31,23 @@ OffscreenGl::OffscreenGl() {
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) fail("eglInitialize");
   display_ = display;
   // A surface type is asked for although none is made: the default, a window, has no config here.
-  const EGLint attributes[] = {EGL_RED_SIZE,        8,  EGL_GREEN_SIZE,   8,
-                               EGL_BLUE_SIZE,       8,  EGL_ALPHA_SIZE,   8,
-                               EGL_DEPTH_SIZE,      24, EGL_STENCIL_SIZE, 8,
-                               EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT,
-                               EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,   EGL_NONE};
+  const EGLint attributes[] = {EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_DEPTH_SIZE,
+                               24,
+                               EGL_STENCIL_SIZE,
+                               8,
+                               EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
+                               EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   if (eglChooseConfig(display, attributes, &config, 1, &configs) != EGL_TRUE || configs < 1) {

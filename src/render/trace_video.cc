@@ -13,9 +13,9 @@ namespace smp::render {
 namespace {
 
 constexpr const char* kPoseColumns[] = {
-    "t",        "x",        "y",        "z",        "robot.qw", "robot.qx", "robot.qy",
-    "robot.qz", "truth.x",  "truth.y",  "truth.z",  "truth.qw", "truth.qx", "truth.qy",
-    "truth.qz", "fx",       "fy",       "fz",       "truth.depth", "truth.seated"};
+    "t",        "x",       "y",       "z",       "robot.qw",    "robot.qx",    "robot.qy",
+    "robot.qz", "truth.x", "truth.y", "truth.z", "truth.qw",    "truth.qx",    "truth.qy",
+    "truth.qz", "fx",      "fy",      "fz",      "truth.depth", "truth.seated"};
 
 // The columns read once, by name.
 struct Columns {

@@ -80,12 +80,12 @@ std::string gripper_visuals(const WorldConfig& c, const CellLayout& l) {
   // m: the plug's half width across the jaws and along them, about the grasp point.
   const double half_y = std::max(support(g.plug, Vec3::UnitY()), support(g.plug, -Vec3::UnitY())) -
                         std::abs(g.grasp_point.y());
-  const double half_x = std::min(
-      0.012, std::max(support(g.plug, Vec3::UnitX()), support(g.plug, -Vec3::UnitX())));
-  const double jaw = 0.004;                                  // m, a jaw's thickness
+  const double half_x =
+      std::min(0.012, std::max(support(g.plug, Vec3::UnitX()), support(g.plug, -Vec3::UnitX())));
+  const double jaw = 0.004;                                      // m, a jaw's thickness
   const double jaw_half_height = std::max(g.grip_reach, 0.004);  // m
-  const double palm_z = -reach + jaw_half_height + 0.003;   // m, the palm's centre
-  const double wrist = std::max(0.0, -palm_z - 0.003);      // m, the palm's top to the sensor
+  const double palm_z = -reach + jaw_half_height + 0.003;        // m, the palm's centre
+  const double wrist = std::max(0.0, -palm_z - 0.003);           // m, the palm's top to the sensor
   std::string x;
   for (const int side : {-1, 1}) {
     fmt::format_to(std::back_inserter(x),

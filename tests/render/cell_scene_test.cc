@@ -41,7 +41,7 @@ double expect_scene_follows_cell(const WorldConfig& c) {
       ++compared;
     }
     const Twist v = sim::test::task_velocity(s, Vec3(0.002, 0.0, -0.004));  // m/s
-    return Twist(v.linear(), Vec3(0.02, -0.03, 0.01));                     // rad/s
+    return Twist(v.linear(), Vec3(0.02, -0.03, 0.01));                      // rad/s
   });
   EXPECT_GE(compared, 39);
   return deflection;
@@ -92,8 +92,8 @@ TEST(CellScene, TheRenderingModelIsThePhysicsModelPlusGeomsThatOnlyLook) {
   for (int g = 0; g < a->ngeom; ++g)
     physics_colliding += a->geom_contype[g] != 0 || a->geom_conaffinity[g] != 0;
   EXPECT_EQ(colliding, physics_colliding);
-  EXPECT_EQ(colliding, a->ngeom);  // the physics model has no geom that only looks
-  EXPECT_GE(visual, 5);            // flange, sensor, two jaws, palm (and the wrist)
+  EXPECT_EQ(colliding, a->ngeom);                // the physics model has no geom that only looks
+  EXPECT_GE(visual, 5);                          // flange, sensor, two jaws, palm (and the wrist)
   EXPECT_GT(scene.fixture_half_extent(), 0.01);  // m: a DE-9 receptacle is ~31 mm long
 }
 

@@ -58,10 +58,10 @@ TEST(FfmpegWriter, EveryFrameWrittenIsAFrameOfTheVideoInItsPlace) {
   for (int k = 0; k < kFrames; ++k) {
     const double bar_left = (16.0 * k + 3) / f.width, bar_right = (16.0 * k + 13) / f.width;
     // Flipped: the bar is in the picture's bottom half.
-    const test::PixelStats bar = test::stats(frames[k], f.width, f.height, 0.55, 0.95, bar_left,
-                                             bar_right);
-    const test::PixelStats above = test::stats(frames[k], f.width, f.height, 0.05, 0.45,
-                                               bar_left, bar_right);
+    const test::PixelStats bar =
+        test::stats(frames[k], f.width, f.height, 0.55, 0.95, bar_left, bar_right);
+    const test::PixelStats above =
+        test::stats(frames[k], f.width, f.height, 0.05, 0.45, bar_left, bar_right);
     EXPECT_GT(bar.mean, 200) << "frame " << k;
     EXPECT_LT(above.mean, 50) << "frame " << k;
   }

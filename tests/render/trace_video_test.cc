@@ -94,8 +94,7 @@ TEST_F(TraceVideo, HasAFrameForEveryStepOfTheRunAndEveryFrameIsAPictureOfTheCell
   }
   // The scene (the middle of the frame, away from the text and the inset plot) changes: the
   // skill moves the part in its first second.
-  EXPECT_GT(test::difference(frames.front(), frames.back(), 320, 240, 0.25, 0.55, 0.15, 0.55),
-            1.0);
+  EXPECT_GT(test::difference(frames.front(), frames.back(), 320, 240, 0.25, 0.55, 0.15, 0.55), 1.0);
 }
 
 TEST_F(TraceVideo, ATraceWithoutThePosesIsRefusedSayingWhatIsMissing) {
@@ -114,8 +113,7 @@ TEST_F(TraceVideo, ATraceWithoutThePosesIsRefusedSayingWhatIsMissing) {
   const sim::WorldLoad world = world_of_trace(t);
   EXPECT_FALSE(world.world);
   ASSERT_FALSE(world.diagnostics.all().empty());
-  EXPECT_NE(world.diagnostics.all().front().text().find("stores no world file"),
-            std::string::npos);
+  EXPECT_NE(world.diagnostics.all().front().text().find("stores no world file"), std::string::npos);
 }
 
 TEST_F(TraceVideo, TheWorldOfATraceIsTheRecordedWorldWithItsSets) {

@@ -40,8 +40,7 @@ Probe probe(const std::string& mp4) {
   return p;
 }
 
-std::vector<std::vector<std::uint8_t>> grey_frames(const std::string& mp4, int width,
-                                                   int height) {
+std::vector<std::vector<std::uint8_t>> grey_frames(const std::string& mp4, int width, int height) {
   const std::string raw =
       output_of("ffmpeg -v error -i '" + mp4 + "' -f rawvideo -pix_fmt gray pipe:1");
   const std::size_t size = static_cast<std::size_t>(width) * height;
@@ -71,8 +70,8 @@ PixelStats stats(const std::vector<std::uint8_t>& frame, int width, int height, 
   return s;
 }
 
-double difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                  int width, int height, double top, double bottom, double left, double right) {
+double difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
+                  int height, double top, double bottom, double left, double right) {
   double sum = 0.0;
   std::size_t n = 0;
   for (int r = static_cast<int>(top * height); r < static_cast<int>(bottom * height); ++r) {

@@ -8,7 +8,7 @@
 namespace smp::render::test {
 
 struct Probe {
-  std::int64_t frames = -1;  // decoded frames
+  std::int64_t frames = -1;   // decoded frames
   int width = 0, height = 0;  // px
   double duration = -1.0;     // s, the container's
 };
@@ -24,7 +24,7 @@ struct PixelStats {
 PixelStats stats(const std::vector<std::uint8_t>& frame, int width, int height, double top = 0,
                  double bottom = 1, double left = 0, double right = 1);
 // Mean absolute difference of two frames over the same region.
-double difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                  int width, int height, double top, double bottom, double left, double right);
+double difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int width,
+                  int height, double top, double bottom, double left, double right);
 
 }  // namespace smp::render::test

@@ -26,8 +26,7 @@ void expect_truth_of(const Cell& cell) {
   EXPECT_EQ(t.yaw, std::atan2(x_axis.y(), x_axis.x()));
   // The orientation turns the receptacle's frame into the part's: its x axis is x_axis.
   EXPECT_LT((t.orientation * Vec3::UnitX() - x_axis).norm(), 1e-12);
-  EXPECT_NEAR(std::acos(std::clamp((t.orientation * Vec3::UnitZ()).z(), -1.0, 1.0)), t.tilt,
-              1e-9);
+  EXPECT_NEAR(std::acos(std::clamp((t.orientation * Vec3::UnitZ()).z(), -1.0, 1.0)), t.tilt, 1e-9);
 }
 
 TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {

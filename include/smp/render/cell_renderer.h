@@ -22,12 +22,12 @@ enum class CameraView {
 
 // What the frame says beside the picture.
 struct FrameText {
-  double t = 0.0;                   // s, skill time
-  std::string state;                // the skill's state
-  Vec3 force = Vec3::Zero();        // N, the sensed (conditioned) force, tool frame
-  double depth = 0.0;               // m, true insertion depth
-  bool seated = false;              // true: seated
-  std::string caption;              // bottom line: the skill and the part
+  double t = 0.0;             // s, skill time
+  std::string state;          // the skill's state
+  Vec3 force = Vec3::Zero();  // N, the sensed (conditioned) force, tool frame
+  double depth = 0.0;         // m, true insertion depth
+  bool seated = false;        // true: seated
+  std::string caption;        // bottom line: the skill and the part
 };
 
 class CellRenderer {
@@ -35,8 +35,7 @@ class CellRenderer {
   // Makes the GL context and MuJoCo's render context for frames of format.width x height;
   // duration (s) is the inset plot's time axis.
   // @throw std::runtime_error when there is no headless OpenGL (OffscreenGl).
-  CellRenderer(const CellScene& scene, const VideoFormat& format, CameraView view,
-               double duration);
+  CellRenderer(const CellScene& scene, const VideoFormat& format, CameraView view, double duration);
   ~CellRenderer();
   CellRenderer(const CellRenderer&) = delete;
   CellRenderer& operator=(const CellRenderer&) = delete;

@@ -10,9 +10,9 @@
 namespace smp::render {
 
 struct VideoFormat {
-  int width = 640;   // px, even (H.264 in yuv420p)
-  int height = 480;  // px, even
-  int fps = 30;      // frames per second
+  int width = 640;        // px, even (H.264 in yuv420p)
+  int height = 480;       // px, even
+  int fps = 30;           // frames per second
   bool bottom_up = true;  // rows come bottom first (OpenGL's order): ffmpeg flips them
 };
 

@@ -51,7 +51,6 @@ using VideoProgress = std::function<void(std::int64_t frame, std::int64_t frames
 // ffmpeg missing or failing (its message), an unwritable path.
 VideoReport render_trace_video(const Trace& trace, const sim::WorldConfig& world,
                                const std::string& path, const VideoOptions& options,
-                               const std::string& caption = "",
-                               const VideoProgress& progress = {});
+                               const std::string& caption = "", const VideoProgress& progress = {});
 
 }  // namespace smp::render

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <string>
 
 #include "smp/sim/cell_run.h"
 #include "smp/sim/run_files.h"
@@ -43,7 +46,9 @@ std::string record_run(const fs::path& dir, double seconds) {
 class TraceVideo : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::path(::testing::TempDir()) / "trace_video");
+    // One folder per process: ctest runs each test of the suite in its own, at once.
+    dir_ = new fs::path(fs::path(::testing::TempDir()) /
+                        ("trace_video_" + std::to_string(getpid())));
     fs::remove_all(*dir_);
     trace_ = new Trace(read_trace(record_run(*dir_, 1.5)));
   }

@@ -4,7 +4,6 @@
 #include "smp/render/trace_video.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -47,8 +46,8 @@ class TraceVideo : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // One folder per process: ctest runs each test of the suite in its own, at once.
-    dir_ = new fs::path(fs::path(::testing::TempDir()) /
-                        ("trace_video_" + std::to_string(getpid())));
+    dir_ =
+        new fs::path(fs::path(::testing::TempDir()) / ("trace_video_" + std::to_string(getpid())));
     fs::remove_all(*dir_);
     trace_ = new Trace(read_trace(record_run(*dir_, 1.5)));
   }

@@ -28,10 +28,10 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(tune_reference_up_to_date check_fields_reference.cmake
                 FLAG=--tune-markdown DOC=${PROJECT_SOURCE_DIR}/docs/tuning.md)
   # Every skill, world, sweep and tune file the project ships validates, each by its own loader (no
-  # warning either: a shipped file has none).
+  # warning either: a shipped file has none), the tutorial's steps (docs/tutorial.md) too.
   file(GLOB SMP_SHIPPED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/skills/*.yaml
        ${PROJECT_SOURCE_DIR}/worlds/*.yaml ${PROJECT_SOURCE_DIR}/sweeps/*.yaml
-       ${PROJECT_SOURCE_DIR}/tunes/*.yaml)
+       ${PROJECT_SOURCE_DIR}/tunes/*.yaml ${PROJECT_SOURCE_DIR}/docs/tutorial/*.yaml)
   add_test(NAME smp_validate_shipped_files COMMAND smp_cli validate ${SMP_SHIPPED_FILES})
   set_tests_properties(smp_validate_shipped_files PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")
   smp_cli_check(smp_draw_every_part_kind check_draw.cmake

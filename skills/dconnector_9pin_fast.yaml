@@ -1,0 +1,231 @@
+# DE-9 (9-pin, shell size E) D-connector insertion, fast: the paper's strategy of
+# skills/dconnector_9pin.yaml (Morrow & Khosla 1995, section 3.2, Fig. 2), its states and
+# primitives unchanged, rewritten by hand for speed (issue 15): the same edge search, lift, dithered
+# push and correlation goal, at the speeds the simulated cell takes, then polished by `smp tune
+# tunes/dconnector_9pin_fast.yaml` (its best.yaml: the speeds, the edge's travel, the x dither;
+# the seat travel and goal hold stayed at the hand values). docs/results.md, "Fast skills".
+# Task frame: z up, the receptacle's long axis along x; the plug starts beside the receptacle
+# (biased toward -y) with its tip below the top of the receptacle's shell.
+skill: dconnector_9pin_fast
+description: >
+  Find the long edge of the mating shell with a guarded move along y and keep contact; move up
+  the insertion axis until the guarded move reports contact lost (connector_width of travel
+  along y after contact, leaving the plug above the receptacle's centre); then twist about z and
+  dither along x with a downward offset (a guarded move) under linear accommodation. Once the push
+  has gone entry_depth below where it landed on the mouth (or direct_depth down without landing),
+  the plug is in the shell: the twist stops and a stiffer, faster push (seat_speed through
+  seat_admittance) drives it through the contacts' friction. After seat_travel more, the plug is
+  at least 4.5 mm deep: the correlation of the x dither with the reference velocity, computed from
+  then on, falls below 0.95 as the shell holds the plug in x, and after goal_hold the skill
+  declares the connector mated, unless a torque about x above jam_torque says the plug is jammed
+  tilted in the shell. What the slow skill spends its 17 s on, and this one not: the lift at
+  1 mm/s over 4 mm (here 7 mm/s, and 47 mm/s along y); 4 s of light pushing through the shell's
+  first 1.5 mm against the x dither (here entry_depth 0.5 mm, then the seat push at 16 mm/s); a
+  dither of 0.7 Hz whose correlation needs a period to fall (here 2.4 Hz) and a 1.5 s goal hold
+  (here 0.2 s).
+
+settings:
+  control_period: 1 ms
+  bumpless_time: 50 ms
+
+parameters:
+  goal_detection: true        # false: the paper's Figure 6 run (the motion goes on after mating)
+  approach_speed: 10 mm/s     # guarded move along y toward the shell
+  contact_force: 2 N          # opposing force that counts as contact
+  edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
+  connector_width: 8.326 mm   # travel along y after contact that means contact lost: the
+                              # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
+                              # the flange goes on at 40 mm/s after the event (measured)
+  lift_speed: 7.03 mm/s       # up the insertion axis while keeping contact
+  edge_stick_speed: 47.02 mm/s  # along y in contact and once over the wall, until contact_lost
+  insert_speed: 5.472 mm/s    # downward offset while dithering over the mouth
+  seat_speed: 16.33 mm/s      # downward offset in the shell
+  twist_rate: 9 deg/s         # peak; 1.1 deg either side of the start yaw at 1.3 Hz
+  twist_frequency: 1.3 Hz
+  wiggle_rate: 18.91 mm/s     # peak; 1.24 mm either side of the start x at 2.424 Hz
+  wiggle_frequency: 2.424 Hz
+  search_admittance: 1 mm/s/N # z, over the mouth: the 5.5 mm/s push stalls at 5.5 N
+  search_x: 0.5 mm/s/N        # x, over the mouth
+  search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
+                              # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
+  seat_admittance: 1 mm/s/N   # z, in the shell: the 16 mm/s push stalls at 16 N (9 contacts rub
+                              # 4.5 N)
+  seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  entry_depth: 0.5 mm         # travel down after landing on the mouth that means "went in"
+  direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
+  seat_travel: 3.6 mm         # travel down in the shell before the correlation starts
+  search_time: 3 s            # in the light search before it widens (3.9 twist, 7.3 wiggle periods)
+  wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
+  wide_wiggle_rate: 37 mm/s   # peak; 2.4 mm either side at 2.424 Hz
+  goal_threshold: 0.95        # correlation below this: constraint acquired
+  goal_hold: 0.2 s            # ... for this long (while the seat push goes on)
+  jam_torque: 0.06 N m        # about x, in seating: a plug jammed tilted in the shell (0.12-0.17)
+
+sensing:
+  tare:
+    window: 0.2 s
+  low_pass:
+    cutoff: 50 Hz
+
+primitives:
+  edge:
+    type: guarded_move
+    direction: [0, 1, 0]
+    frame: task
+    speed: $approach_speed
+    force_threshold: $contact_force
+    debounce: $edge_debounce
+    stick_speed: $edge_stick_speed
+    lost_distance: $connector_width
+    max_force: 30 N
+    max_distance: 30 mm
+  lift:
+    type: velocity
+    linear: [0, 0, $lift_speed]
+    frame: task
+  compliant:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [2 mm/s/N, 2 mm/s/N, 0.25 mm/s/N]
+      angular: [0, 0, 0]
+  search:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [$search_x, $search_y, $search_admittance]
+      angular: [0, 0, 0]
+  seat_compliant:
+    type: accommodation
+    frame: task
+    matrix:
+      linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
+      angular: [0, 0, $seat_yaw_admittance]
+  twist:
+    type: dither
+    angular_amplitude: [0, 0, $twist_rate]
+    frequency: $twist_frequency
+    phase: 90 deg             # the yaw swings either side of where it starts, not to one side
+    frame: task
+  wide_twist:                 # swings about where the twist was when it stopped
+    type: dither
+    angular_amplitude: [0, 0, $wide_twist_rate]
+    frequency: $twist_frequency
+    phase: 90 deg
+    frame: task
+  wide_wiggle:                # ... and about where the wiggle was
+    type: dither
+    linear_amplitude: [$wide_wiggle_rate, 0, 0]
+    frequency: $wiggle_frequency
+    phase: 90 deg
+    frame: task
+  wiggle:
+    type: dither
+    linear_amplitude: [$wiggle_rate, 0, 0]
+    frequency: $wiggle_frequency
+    phase: 90 deg
+    frame: task
+  push:
+    type: guarded_move
+    direction: [0, 0, -1]
+    frame: task
+    speed: $insert_speed
+    force_threshold: 1 N
+    stick_speed: $insert_speed
+    lost_distance: $entry_depth
+    max_force: 40 N
+    max_distance: 20 mm
+  seat:
+    type: guarded_move
+    direction: [0, 0, -1]
+    frame: task
+    speed: $seat_speed
+    force_threshold: 1.5 N
+    stick_speed: $seat_speed
+    lost_distance: 10 mm
+    max_force: 40 N
+    max_distance: 5 mm
+  mated:
+    type: correlation
+    command: wiggle
+    threshold: $goal_threshold
+    hold: $goal_hold
+  # A plug jammed tilted about x in the shell holds x as a seated one does, so the correlation
+  # cannot tell them apart; the 8 N push on it leaves a torque about x that a seated plug's
+  # does not (measured: 0.12-0.17 N m jammed 4.5-4.8 mm deep at 3 deg, at most 0.022 seated).
+  jam_plus:
+    type: torque_limit
+    limit: $jam_torque
+    direction: [1, 0, 0]
+    frame: task
+  jam_minus:
+    type: torque_limit
+    limit: $jam_torque
+    direction: [-1, 0, 0]
+    frame: task
+  # The same correlation from the start of the dither, watched only (no transition uses it):
+  # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
+  watch:
+    type: correlation
+    command: wiggle
+    threshold: $goal_threshold
+
+states:
+  find_edge:
+    run: [edge, compliant]
+    on:
+      edge.contact: lift_clear
+      edge.no_contact: no_edge
+      edge.over_force: over_force
+    timeout: {after: 10 s, to: timed_out}
+  lift_clear:
+    run: [edge, lift, compliant]
+    on:
+      edge.contact_lost: insert
+      edge.over_force: over_force
+    timeout: {after: 10 s, to: timed_out}
+  insert:
+    run: [twist, wiggle, push, search, watch]
+    on:
+      push.contact_lost: enter
+      push.over_force: over_force
+    distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
+    timeout: {after: $search_time, to: insert_wide}
+  insert_wide:                # watch stops here: it reads wiggle
+    run: [wide_twist, wide_wiggle, push, search]
+    on:
+      push.contact_lost: enter
+      push.over_force: over_force
+    distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
+    timeout: {after: 15 s, to: timed_out}
+  enter:
+    run: [wiggle, seat, seat_compliant, watch]
+    on:
+      seat.over_force: over_force
+    distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
+    timeout: {after: 15 s, to: timed_out}
+  seating:
+    run: [wiggle, seat, mated, seat_compliant, watch, jam_plus, jam_minus]
+    on:
+      mated.goal: {to: mated, when: $goal_detection}
+      jam_plus.limit: jammed
+      jam_minus.limit: jammed
+      seat.over_force: over_force
+    timeout: {after: 20 s, to: timed_out}
+  mated:
+    final: success
+    reason: connector mated (correlation of the x dither below the threshold)
+  jammed:
+    final: failure
+    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating)
+  no_edge:
+    final: failure
+    reason: no contact with the mating shell within 30 mm along y
+  over_force:
+    final: failure
+    reason: contact force above the guarded move's maximum
+  timed_out:
+    final: failure
+    reason: the state's time limit ran out
+
+initial: find_edge

@@ -1,0 +1,22 @@
+# The fast DE-9 skill (skills/dconnector_9pin_fast.yaml, found by `smp tune
+# tunes/dconnector_9pin_fast.yaml`) on the start error of sweeps/dconnector_9pin.yaml: these are
+# the tune's 1000 held-out trials (seeds 72000-72999), which neither the tuner nor a person
+# tuned on; `smp sweep` of this file gives the tune's held-out check again.
+sweep: dconnector_9pin_fast
+description: >
+  Fast DE-9 insertion with the start error drawn per trial: position error normal about the
+  world's default with 0.5 mm (x, y) and 0.3 mm (z) standard deviation, rotation error normal
+  about the default with 0.3 deg standard deviation about each axis.
+skill: ../skills/dconnector_9pin_fast.yaml
+world: ../worlds/dconnector_9pin.yaml
+trials: 1000
+seed: 72000
+max_time: 30 s
+parameters:
+  dsub.clearance: 0.2 mm
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}

@@ -8,21 +8,6 @@
 #include <string>
 
 namespace smp::render {
-namespace {
-
-int id_of(const mjModel* m, int type, const char* name) {
-  const int id = mj_name2id(m, type, name);
-  if (id < 0) throw std::runtime_error(std::string("the cell's model has no ") + name);
-  return id;
-}
-
-Quat from_xmat(const double* m) {  // MuJoCo's row-major 3x3
-  Mat3 R;
-  R << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-  return Quat(R);
-}
-
-}  // namespace
 
 CellScene::CellScene(const sim::WorldConfig& world)
     : world_(world),
@@ -30,14 +15,14 @@ CellScene::CellScene(const sim::WorldConfig& world)
       model_(sim::compile_mjcf(sim::make_mjcf(world_, layout_, sim::MjcfPurpose::kRendering))),
       data_(sim::make_data(model_.get())) {
   const mjModel* m = model_.get();
-  flange_qpos_ = m->jnt_qposadr[id_of(m, mjOBJ_JOINT, sim::mjcf_names::kFlange)];
+  flange_qpos_ = m->jnt_qposadr[sim::id_of(m, mjOBJ_JOINT, sim::mjcf_names::kFlange)];
   if (world_.grasp.kind == sim::GraspKind::kCompliant) {
     for (int i = 0; i < 6; ++i)
-      grasp_qpos_[i] = m->jnt_qposadr[id_of(m, mjOBJ_JOINT, sim::mjcf_names::kGraspJoints[i])];
+      grasp_qpos_[i] = m->jnt_qposadr[sim::id_of(m, mjOBJ_JOINT, sim::mjcf_names::kGraspJoints[i])];
   }
-  plug_body_ = id_of(m, mjOBJ_BODY, sim::mjcf_names::kPlug);
-  receptacle_body_ = id_of(m, mjOBJ_BODY, "receptacle");
-  tip_site_ = id_of(m, mjOBJ_SITE, sim::mjcf_names::kPlugTip);
+  plug_body_ = sim::id_of(m, mjOBJ_BODY, sim::mjcf_names::kPlug);
+  receptacle_body_ = sim::id_of(m, mjOBJ_BODY, "receptacle");
+  tip_site_ = sim::id_of(m, mjOBJ_SITE, sim::mjcf_names::kPlugTip);
   for (int axis = 0; axis < 2; ++axis) {
     const Vec3 d = Vec3::Unit(axis);
     half_extent_ = std::max({half_extent_, sim::support(layout_.geometry.fixture, d),
@@ -78,7 +63,7 @@ void CellScene::set_pose(const Pose& task_T_tool, const Pose& receptacle_T_part)
 
 Pose CellScene::part_pose() const noexcept {
   const mjData* d = data_.get();
-  return Pose(Vec3(d->site_xpos + 3 * tip_site_), from_xmat(d->site_xmat + 9 * tip_site_));
+  return Pose(Vec3(d->site_xpos + 3 * tip_site_), sim::quat_from_xmat(d->site_xmat + 9 * tip_site_));
 }
 
 }  // namespace smp::render

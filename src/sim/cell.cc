@@ -18,12 +18,6 @@
 namespace smp::sim {
 namespace {
 
-int id_of(const mjModel* m, int type, const char* name) {
-  const int id = mj_name2id(m, type, name);
-  if (id < 0) throw std::runtime_error(std::string("MuJoCo model has no ") + name);
-  return id;
-}
-
 // N, the contacts' friction over the last stroke (a D-sub's pins; none for other parts).
 double pin_force_limit(const WorldConfig& c, const PartGeometry& g) {
   return c.part.kind == PartKind::kDsub ? c.dsub.pin_force_per_contact * g.contacts : 0.0;

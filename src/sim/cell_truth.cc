@@ -5,17 +5,9 @@
 #include <cmath>
 
 #include "smp/sim/cell.h"
+#include "smp/sim/mujoco_model.h"
 
 namespace smp::sim {
-namespace {
-
-Quat from_xmat(const double* m) {  // MuJoCo's row-major 3x3
-  Mat3 R;
-  R << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-  return Quat(R);
-}
-
-}  // namespace
 
 void Cell::refresh_kinematics() const noexcept {
   // After a step the positions are those of the step's start; recompute them for the state now.
@@ -27,7 +19,7 @@ void Cell::refresh_kinematics() const noexcept {
 
 Pose Cell::part_pose() const noexcept {
   refresh_kinematics();
-  return Pose(Vec3(d_->site_xpos + 3 * tip_site_), from_xmat(d_->site_xmat + 9 * tip_site_));
+  return Pose(Vec3(d_->site_xpos + 3 * tip_site_), quat_from_xmat(d_->site_xmat + 9 * tip_site_));
 }
 
 Vec3 Cell::tip_in_receptacle(const Pose& part) const noexcept {

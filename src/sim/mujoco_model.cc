@@ -35,4 +35,16 @@ MjDataPtr make_data(const mjModel_* m) {
   return MjDataPtr(d);
 }
 
+int id_of(const mjModel_* m, int type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(std::string("MuJoCo model has no ") + name);
+  return id;
+}
+
+Quat quat_from_xmat(const double* x) noexcept {
+  Mat3 R;
+  R << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
+  return Quat(R);
+}
+
 }  // namespace smp::sim

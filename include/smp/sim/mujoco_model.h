@@ -4,6 +4,8 @@
 #include <memory>
 #include <string>
 
+#include "smp/spatial/types.h"
+
 struct mjModel_;
 struct mjData_;
 
@@ -23,5 +25,12 @@ using MjDataPtr = std::unique_ptr<mjData_, MjDataDelete>;
 MjModelPtr compile_mjcf(const std::string& xml);
 // @throw std::runtime_error when MuJoCo cannot allocate it.
 MjDataPtr make_data(const mjModel_* m);
+
+// The id of the model's element of that type (mjOBJ_BODY, ...) and name.
+// @throw std::runtime_error "MuJoCo model has no NAME".
+int id_of(const mjModel_* m, int type, const char* name);
+
+// The rotation of MuJoCo's row-major 3x3 matrix (xmat, site_xmat, ...).
+Quat quat_from_xmat(const double* xmat) noexcept;
 
 }  // namespace smp::sim

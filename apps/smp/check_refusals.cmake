@@ -3,16 +3,7 @@
 # -DOUT=<folder>.
 cmake_minimum_required(VERSION 3.25)
 file(MAKE_DIRECTORY ${OUT})
-# refused(MESSAGE ARG...): `smp ARG...` exits 2 and its output holds MESSAGE.
-function(refused message)
-  execute_process(COMMAND ${SMP} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out
-                  TIMEOUT 60)
-  string(FIND "${out}" "${message}" at)
-  if(NOT rc EQUAL 2 OR at EQUAL -1)
-    message(FATAL_ERROR "smp ${ARGN}: exit ${rc}, expected 2 with '${message}'; it printed:\n${out}")
-  endif()
-  message(STATUS "refused: smp ${ARGN}: ${message}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/refused.cmake)
 
 refused("--seed: '-1' is not a whole number from 0 to 9223372036854775807" run ${SKILL} --seed -1)
 refused("--seed: '99999999999999999999999' is not a whole number" run ${SKILL} --seed 99999999999999999999999)

@@ -78,15 +78,7 @@ if(NOT trace_rerun STREQUAL csv_rerun)
   message(FATAL_ERROR "the trace's rerun line differs from results.csv's:\n${trace_rerun}\n${csv_rerun}")
 endif()
 
-# refused(MESSAGE ARG...): `smp ARG...` exits 2 and its output holds MESSAGE.
-function(refused message)
-  execute_process(COMMAND ${SMP} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  string(FIND "${out}" "${message}" at)
-  if(NOT rc EQUAL 2 OR at EQUAL -1)
-    message(FATAL_ERROR "smp ${ARGN}: exit ${rc}, expected 2 with '${message}'; it printed:\n${out}")
-  endif()
-  message(STATUS "refused: smp ${ARGN}: ${message}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/refused.cmake)
 refused("trial 812 is not in ${OUT}/sweep/results.csv (trials 0-2)" sweep rerun ${OUT}/sweep 812)
 refused("${OUT}/sweep/trials has no results.csv, not a sweep's output folder (it holds 002/)"
         sweep rerun ${OUT}/sweep/trials 0)

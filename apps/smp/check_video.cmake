@@ -47,24 +47,16 @@ if(NOT rc EQUAL 0 OR NOT got EQUAL want)
   message(FATAL_ERROR "smp render: exit ${rc}, ${got} frames where ${want} were due")
 endif()
 
-# expect_refused(PATTERN ARGS...): exit 2, the pattern in what it printed, no video written.
-function(expect_refused pattern)
-  execute_process(COMMAND ${SMP} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err)
-  message("${out}${err}")
-  if(NOT rc EQUAL 2 OR NOT "${out}${err}" MATCHES "${pattern}")
-    message(FATAL_ERROR "smp ${ARGN}: expected exit 2 and '${pattern}', got exit ${rc}")
-  endif()
-endfunction()
-expect_refused("--size: '641x480' is not WxH" run ${SKILL} --out ${OUT}/odd --video
+include(${CMAKE_CURRENT_LIST_DIR}/refused.cmake)
+refused("--size: '641x480' is not WxH" run ${SKILL} --out ${OUT}/odd --video
                --size 641x480)
 if(EXISTS ${OUT}/odd/trace.csv)
   message(FATAL_ERROR "a bad --size was refused only after the run")
 endif()
-expect_refused("no-such.csv" render ${OUT}/no-such.csv)
+refused("no-such.csv" render ${OUT}/no-such.csv)
 execute_process(COMMAND ${SMP} replay ${OUT}/trace.csv --out ${OUT}/replay.csv --quiet
                 RESULT_VARIABLE rc)
-expect_refused("a replay's trace has no ground truth" render ${OUT}/replay.csv
+refused("a replay's trace has no ground truth" render ${OUT}/replay.csv
                --out ${OUT}/replay.mp4)
 if(EXISTS ${OUT}/replay.mp4)
   message(FATAL_ERROR "a refused render left a video")

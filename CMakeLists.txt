@@ -15,6 +15,18 @@ option(SMP_BUILD_BENCH "Build the Google Benchmark binary smp_bench" ON)
 option(SMP_BUILD_EXAMPLES "Build the numbered examples" ON)
 option(SMP_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(SMP_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+# The Python module `smp` (docs/python.md): on where Python, numpy and pybind11 are found, off
+# under sanitizers (a module loaded by python would need their runtime preloaded).
+include(python/find_python.cmake)
+if(SMP_PYTHON_FOUND AND NOT SMP_SANITIZE)
+  set(smp_python_default ON)
+else()
+  set(smp_python_default OFF)
+endif()
+option(SMP_BUILD_PYTHON "Build the Python module smp (pybind11) into build/python" ${smp_python_default})
+if(SMP_BUILD_PYTHON AND NOT SMP_PYTHON_FOUND)
+  message(FATAL_ERROR "SMP_BUILD_PYTHON needs Python 3 with numpy and pybind11: scripts/setup.sh")
+endif()
 
 # Binaries land in build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -40,6 +52,9 @@ if(SMP_BUILD_TESTS)
 endif()
 add_subdirectory(src)
 add_subdirectory(apps)
+if(SMP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SMP_BUILD_TESTS)
   add_subdirectory(tests)

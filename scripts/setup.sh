@@ -20,6 +20,8 @@ packages=(
   gnuplot-nox graphviz
   # videos of runs: MuJoCo's renderer offscreen through EGL on Mesa's software renderer, ffmpeg
   libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg
+  # the Python module smp (pybind11), its tests (pytest) and its example's plot (matplotlib)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   # second compiler with its sanitizer runtimes, formatting and static analysis
   clang-14 libclang-rt-14-dev clang-format clang-tidy
 )

@@ -1,14 +1,14 @@
 #include "smp/trace/trace_recorder.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <pthread.h>
-
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <limits>
 #include <stdexcept>
 
 #include "smp/files/write_file.h"
@@ -19,29 +19,131 @@ namespace {
 constexpr const char* kAxes[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
 constexpr const char* kWrenchAxes[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 
-std::string header_line(const std::vector<std::pair<std::string, const double*>>& columns) {
-  std::string h = "seq,t,state,phase,events,supervisor";
+// The trace's column names, in the order of the header and of every row.
+std::vector<std::string> column_names(
+    const std::vector<std::pair<std::string, const double*>>& columns) {
+  std::vector<std::string> names = {"seq", "t", "state", "phase", "events", "supervisor"};
   for (const char* group : {"cmd", "ref", "out"}) {
-    for (const char* axis : kAxes) h += fmt::format(",{}_{}", group, axis);
+    for (const char* axis : kAxes) names.push_back(fmt::format("{}_{}", group, axis));
   }
-  for (const char* axis : kWrenchAxes) h += fmt::format(",{}", axis);
-  h += ",x,y,z";
-  for (const auto& [name, _] : columns) h += "," + name;
-  for (const std::string_view name : kRobotColumns) h += fmt::format(",{}", name);
+  for (const char* axis : kWrenchAxes) names.emplace_back(axis);
+  for (const char* axis : {"x", "y", "z"}) names.emplace_back(axis);
+  for (const auto& [name, _] : columns) names.push_back(name);
+  for (const std::string_view name : kRobotColumns) names.emplace_back(name);
+  return names;
+}
+
+std::string header_line(const std::vector<std::pair<std::string, const double*>>& columns) {
+  std::string h;
+  for (const std::string& name : column_names(columns)) h += (h.empty() ? "" : ",") + name;
   return h + "\n";
 }
 
-// A double as the shortest text that reads back to the same bits (NaN: an empty cell).
-void put(std::back_insert_iterator<std::string> to, double v) {
-  if (std::isnan(v))
-    *to = ',';
-  else
-    fmt::format_to(to, ",{}", v);
+// Visits one record's cells in column_names' order: integer() for seq and robot.seq, time() for
+// t (not while settling), text() for the text columns (state, phase, events, supervisor),
+// number() for the others. `events` is a buffer for the events cell.
+template <class Cells>
+void visit_cells(const TraceRecord& r, const std::vector<std::string>& state_names,
+                 const std::vector<std::string>& instance_names, std::string& events,
+                 Cells& cells) {
+  const auto phase = static_cast<CyclePhase>(r.phase);
+  const bool settling = phase == CyclePhase::kSettling;
+  cells.integer(r.seq);
+  cells.time(r.t, settling);
+  cells.text(settling ? std::string_view() : std::string_view(state_names[r.state]));
+  cells.text(phase_name(phase));
+  events.clear();
+  for (std::uint8_t k = 0; k < r.event_count; ++k) {
+    for (unsigned e = 0; e < static_cast<unsigned>(Event::kCount); ++e) {
+      if ((r.event_bits[k] >> e) & 1u) {
+        if (!events.empty()) events.push_back(' ');
+        fmt::format_to(std::back_inserter(events), "{}.{}", instance_names[r.event_instance[k]],
+                       event_name(static_cast<Event>(e)));
+      }
+    }
+  }
+  if (r.events_overflow) events += " ...";
+  cells.text(events);
+  const auto fault = static_cast<FaultKind>(r.fault);
+  cells.text(fault != FaultKind::kNone ? fault_name(fault) : (r.holding ? "hold" : "ok"));
+  for (const double* v : {r.v_cmd, r.v_ref, r.v_out, r.wrench}) {
+    for (int i = 0; i < 6; ++i) cells.number(v[i]);
+  }
+  for (int i = 0; i < 3; ++i) cells.number(r.position[i]);
+  for (std::uint32_t i = 0; i < r.columns; ++i) cells.number(r.extra[i]);
+  cells.number(r.robot_t);
+  for (int i = 0; i < 4; ++i) cells.number(r.orientation[i]);
+  for (int i = 0; i < 6; ++i) cells.number(r.twist[i]);
+  for (int i = 0; i < 6; ++i) cells.number(r.raw[i]);
+  cells.number(r.stamp);
+  cells.integer(r.sample_seq);
 }
+
+// The cells as one CSV row, appended to `out` with its newline.
+class CsvCells {
+ public:
+  explicit CsvCells(std::string& out) : out_(out), to_(std::back_inserter(out)) {}
+  ~CsvCells() { out_.push_back('\n'); }
+  void integer(std::uint64_t v) { fmt::format_to(to_, "{}{}", comma(), v); }
+  void time(double t, bool settling) {
+    out_ += comma();
+    if (!settling) fmt::format_to(to_, "{:.6f}", t);
+  }
+  void text(std::string_view s) { (out_ += comma()) += s; }
+  void number(double v) { put(to_, v, comma()); }
+
+ private:
+  std::string_view comma() {
+    const bool first = first_;
+    first_ = false;
+    return first ? "" : ",";
+  }
+  // A double as the shortest text that reads back to the same bits (NaN: an empty cell).
+  static void put(std::back_insert_iterator<std::string> to, double v, std::string_view comma) {
+    if (std::isnan(v))
+      fmt::format_to(to, "{}", comma);
+    else
+      fmt::format_to(to, "{}{}", comma, v);
+  }
+  std::string& out_;
+  std::back_insert_iterator<std::string> to_;
+  bool first_ = true;
+};
+
+// The cells appended to a Trace's columns, as read_trace reads them back.
+class TraceCells {
+ public:
+  explicit TraceCells(Trace& trace) : trace_(trace) {}
+  void integer(std::uint64_t v) { trace_.values[i_++].push_back(static_cast<double>(v)); }
+  void time(double t, bool settling) {
+    trace_.values[i_++].push_back(settling ? std::numeric_limits<double>::quiet_NaN() : t);
+  }
+  void text(std::string_view s) {
+    if (i_ == kStateColumn) trace_.states.emplace_back(s);
+    trace_.text[i_].emplace_back(s);
+    trace_.values[i_++].push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  void number(double v) { trace_.values[i_++].push_back(v); }
+
+ private:
+  static constexpr std::size_t kStateColumn = 2;  // seq, t, state
+  Trace& trace_;
+  std::size_t i_ = 0;
+};
 
 }  // namespace
 
 TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
+                             std::vector<std::pair<std::string, const double*>> extra,
+                             Options options)
+    : TraceRecorder(&path, skill, std::move(extra), std::move(options)) {}
+
+TraceRecorder::TraceRecorder(const SkillMachine& skill,
+                             std::vector<std::pair<std::string, const double*>> extra,
+                             Options options)
+    : TraceRecorder(nullptr, skill, std::move(extra), std::move(options)) {}
+
+TraceRecorder::TraceRecorder(const std::string* path, const SkillMachine& skill,
                              std::vector<std::pair<std::string, const double*>> extra,
                              Options options)
     : options_(std::move(options)), ring_(options_.capacity) {
@@ -55,12 +157,21 @@ TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
   for (const auto& [_, value] : columns) columns_.push_back(value);
   for (const StateDef& s : skill.definition().states) state_names_.push_back(s.name);
   for (const InstanceDef& i : skill.definition().instances) instance_names_.push_back(i.name);
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw files::WriteError(files::write_error_text(path, errno));
-  std::string head;
-  for (const std::string& line : options_.header) head += "# " + line + "\n";
-  head += header_line(columns);
-  write_whole(head);
+  if (path == nullptr) {
+    in_memory_ = true;
+    memory_.path = "<memory>";
+    memory_.columns = column_names(columns);
+    memory_.values.resize(memory_.columns.size());
+    memory_.text.resize(memory_.columns.size());
+    memory_.header = options_.header;
+  } else {
+    fd_ = ::open(path->c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw files::WriteError(files::write_error_text(*path, errno));
+    std::string head;
+    for (const std::string& line : options_.header) head += "# " + line + "\n";
+    head += header_line(columns);
+    write_whole(head);
+  }
   writer_ = std::thread([this] { drain(); });
 }
 
@@ -116,41 +227,23 @@ void TraceRecorder::stop() noexcept {
   stopped_ = true;
   stop_.store(true, std::memory_order_release);
   if (writer_.joinable()) writer_.join();
-  ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
 }
 
-void TraceRecorder::format(const TraceRecord& r, std::string& out) const {
-  auto to = std::back_inserter(out);
-  const auto phase = static_cast<CyclePhase>(r.phase);
-  const bool settling = phase == CyclePhase::kSettling;
-  fmt::format_to(to, "{},", r.seq);
-  if (!settling) fmt::format_to(to, "{:.6f}", r.t);
-  fmt::format_to(to, ",{},{},", settling ? "" : state_names_[r.state], phase_name(phase));
-  for (std::uint8_t k = 0; k < r.event_count; ++k) {
-    for (unsigned e = 0; e < static_cast<unsigned>(Event::kCount); ++e) {
-      if ((r.event_bits[k] >> e) & 1u) {
-        if (out.back() != ',') out.push_back(' ');
-        fmt::format_to(to, "{}.{}", instance_names_[r.event_instance[k]],
-                       event_name(static_cast<Event>(e)));
-      }
-    }
-  }
-  if (r.events_overflow) out += " ...";
-  const auto fault = static_cast<FaultKind>(r.fault);
-  fmt::format_to(to, ",{}",
-                 fault != FaultKind::kNone ? fault_name(fault) : (r.holding ? "hold" : "ok"));
-  for (const double* v : {r.v_cmd, r.v_ref, r.v_out, r.wrench}) {
-    for (int i = 0; i < 6; ++i) put(to, v[i]);
-  }
-  for (int i = 0; i < 3; ++i) put(to, r.position[i]);
-  for (std::uint32_t i = 0; i < r.columns; ++i) put(to, r.extra[i]);
-  put(to, r.robot_t);
-  for (int i = 0; i < 4; ++i) put(to, r.orientation[i]);
-  for (int i = 0; i < 6; ++i) put(to, r.twist[i]);
-  for (int i = 0; i < 6; ++i) put(to, r.raw[i]);
-  put(to, r.stamp);
-  fmt::format_to(to, ",{}\n", r.sample_seq);
+Trace TraceRecorder::take_trace() { return std::move(memory_); }
+
+void TraceRecorder::format(const TraceRecord& r, std::string& out) {
+  CsvCells cells(out);
+  visit_cells(r, state_names_, instance_names_, events_, cells);
+}
+
+void TraceRecorder::keep(const TraceRecord& r) {
+  if (options_.memory_rows == TraceRows::kSkill &&
+      static_cast<CyclePhase>(r.phase) == CyclePhase::kSettling)
+    return;
+  TraceCells cells(memory_);
+  visit_cells(r, state_names_, instance_names_, events_, cells);
 }
 
 // One write of whole rows, or none: a write that fails part way (a full disk) is cut back to
@@ -194,7 +287,10 @@ void TraceRecorder::drain() {
     const bool stopping = stop_.load(std::memory_order_acquire);  // before the last look
     bool any = false;
     while (waiting < options_.flush_records && ring_.try_pop(r)) {
-      format(r, rows);
+      if (in_memory_)
+        keep(r);
+      else
+        format(r, rows);
       ++waiting;
       any = true;
     }

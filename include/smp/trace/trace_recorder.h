@@ -6,7 +6,9 @@
 // at least every flush_period or flush_records records, so a run killed outright leaves a trace
 // that reads back complete up to its last flush. Records the ring had no room for are dropped,
 // counted (dropped()), and visible as a gap in `seq`. A write that fails (a full disk) leaves the
-// file cut back to its last whole row; written() says how many rows it holds.
+// file cut back to its last whole row; written() says how many rows it holds. Without a file,
+// the writer thread keeps the rows in memory instead, as read_trace would give them back
+// (take_trace()): the same columns and values, `t` unrounded.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -20,6 +22,7 @@
 
 #include "smp/control/cycle.h"
 #include "smp/trace/record_ring.h"
+#include "smp/trace/trace_reader.h"
 
 namespace smp {
 
@@ -35,6 +38,7 @@ struct TraceRecorderOptions {
   std::chrono::milliseconds flush_period{100};  // the longest a written row waits in memory
   std::size_t flush_records = 1000;             // or this many rows, whichever comes first
   std::vector<std::string> header;              // comment lines, written as "# LINE"
+  TraceRows memory_rows = TraceRows::kSkill;    // the rows a recorder without a file keeps
 };
 
 class TraceRecorder {
@@ -48,6 +52,11 @@ class TraceRecorder {
   TraceRecorder(const std::string& path, const SkillMachine& skill,
                 std::vector<std::pair<std::string, const double*>> extra = {},
                 Options options = Options());
+  // The same without a file: the rows are kept in memory (take_trace()), options.header as the
+  // trace's header; the flush options do not apply.
+  explicit TraceRecorder(const SkillMachine& skill,
+                         std::vector<std::pair<std::string, const double*>> extra = {},
+                         Options options = Options());
   ~TraceRecorder();  // stop()
   TraceRecorder(const TraceRecorder&) = delete;
   TraceRecorder& operator=(const TraceRecorder&) = delete;
@@ -68,9 +77,16 @@ class TraceRecorder {
   // The errno of the failed write (ENOSPC for a full disk); 0 while writing succeeds.
   int write_error() const noexcept { return write_failed() ? error_ : 0; }
 
+  // Setup, after stop(): the rows a recorder without a file kept (options.memory_rows of them),
+  // path "<memory>", no row_lines; empty for a recorder with a file. Moves them out.
+  Trace take_trace();
+
  private:
   void drain();  // the writer thread
-  void format(const TraceRecord& r, std::string& out) const;
+  TraceRecorder(const std::string* path, const SkillMachine& skill,
+                std::vector<std::pair<std::string, const double*>> extra, Options options);
+  void format(const TraceRecord& r, std::string& out);
+  void keep(const TraceRecord& r);                   // the writer thread, without a file
   bool write_whole(std::string_view text) noexcept;  // the writer thread (and the constructor)
 
   int fd_ = -1;
@@ -79,6 +95,9 @@ class TraceRecorder {
   std::vector<const double*> columns_;  // sensing outputs, then extra (the cycle's thread)
   std::vector<std::string> state_names_;
   std::vector<std::string> instance_names_;
+  std::string events_;  // the writer thread's: one record's events cell
+  bool in_memory_ = false;
+  Trace memory_;  // the rows kept without a file (the writer thread's until stop())
   Options options_;
   RecordRing ring_;
   std::uint64_t seq_ = 0;

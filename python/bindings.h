@@ -1,0 +1,52 @@
+#pragma once
+// What the Python module's files share (docs/python.md): each topic's bind_* function, the
+// conversions from the library's results to Python objects, and the wait that lets Ctrl-C stop
+// a run or a sweep. No logic of its own: everything goes through the library the CLI uses.
+#include <pybind11/pybind11.h>
+
+#include <csignal>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "smp/diagnostics/diagnostics.h"
+#include "smp/skill/loader.h"
+
+namespace smp::python {
+
+namespace py = pybind11;
+
+void bind_errors(py::module_& m);    // smp.SkillError, smp.SkillWarning
+void bind_skill(py::module_& m);     // smp.Skill, smp.load_skill
+void bind_describe(py::module_& m);  // smp.describe, smp.primitives
+void bind_trace(py::module_& m);     // smp.read_trace
+void bind_run(py::module_& m);       // smp.run
+void bind_sweep(py::module_& m);     // smp.sweep
+
+// Raises smp.SkillError for the first error of `d` (file, line, column, message as attributes;
+// str() every message, one a line, as the CLI prints them) when it has one; else issues each of
+// its warnings as an smp.SkillWarning. @throw py::error_already_set
+void raise_if_errors(const Diagnostics& d);
+[[noreturn]] void raise_error(const Diagnostic& error);
+
+// {"name": value} as the CLI's --set name=value texts: a bool as true/false, a number as the
+// shortest text that reads back to it, a str as it is, a sequence as [a, b, c].
+std::vector<std::string> set_texts(const py::handle& overrides);
+std::vector<Override> parse_set_texts(const std::vector<std::string>& sets);  // @throw ValueError
+
+// A path from a str or an os.PathLike.
+std::string path_text(const py::handle& path);
+
+// JSON text (summary.json's) as Python objects, through Python's json module.
+py::object json_object(const std::string& text);
+
+// A column as a 1-D NumPy array: float64 numbers, or str for text.
+py::object number_array(const std::vector<double>& values);
+py::object text_array(const std::vector<std::string>& values);
+
+// Runs `work` on another thread with the GIL released, checking Python's signals every 20 ms
+// from this one: on Ctrl-C, *stop is set to SIGINT, the work is waited for and KeyboardInterrupt
+// raised. What `work` throws is thrown here.
+void run_interruptible(const std::function<void()>& work, volatile std::sig_atomic_t* stop);
+
+}  // namespace smp::python

@@ -1,0 +1,113 @@
+// smp.sweep: a sweep file's trials on several threads, as `smp sweep` runs them, with its
+// results.csv by column and its summary.json as a dict.
+#include <pybind11/numpy.h>
+
+#include <charconv>
+#include <chrono>
+#include <limits>
+#include <set>
+#include <thread>
+
+#include "bindings.h"
+#include "smp/montecarlo/results_table.h"
+#include "smp/montecarlo/sweep_report.h"
+#include "smp/montecarlo/trial_runner.h"
+
+namespace smp::python {
+namespace {
+
+// results.csv's columns that are text whatever their cells (the others are numbers, or text
+// when a cell is not one: a grid of words).
+const std::set<std::string> kTextColumns = {"result", "final_state", "from_state",
+                                            "goal",   "error",       "rerun"};
+
+// One column of results.csv: trial and seed as integers, numbers as float64 (an empty cell
+// NaN), else str.
+py::object results_column(const montecarlo::ResultsTable& table, std::size_t c) {
+  const std::string& name = table.columns[c];
+  std::vector<std::string> cells;
+  for (const auto& row : table.rows) cells.push_back(row[c]);
+  if (name == "trial" || name == "seed") {
+    py::array_t<std::uint64_t> out(static_cast<py::ssize_t>(cells.size()));
+    auto to = out.mutable_unchecked<1>();
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      std::from_chars(cells[r].data(), cells[r].data() + cells[r].size(), to(r));
+    return out;
+  }
+  if (kTextColumns.count(name) == 0) {
+    std::vector<double> numbers;
+    for (const std::string& cell : cells) {
+      double v = std::numeric_limits<double>::quiet_NaN();
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (!cell.empty() && (ec != std::errc() || end != cell.data() + cell.size())) break;
+      numbers.push_back(v);
+    }
+    if (numbers.size() == cells.size()) return number_array(numbers);
+  }
+  return text_array(cells);
+}
+
+py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::object& trials) {
+  const std::string path = path_text(file);
+  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(path);
+  raise_if_errors(loaded.diagnostics);
+  montecarlo::SweepDefinition& s = *loaded.sweep;
+  if (!trials.is_none()) {
+    const long long n = trials.cast<long long>();
+    if (n < 1 || static_cast<std::size_t>(n) > montecarlo::kMaxTrials)
+      throw py::value_error("trials: " + std::to_string(n) + " is not a whole number from 1 to " +
+                            std::to_string(montecarlo::kMaxTrials));
+    s.trials = static_cast<std::size_t>(n);
+  }
+  const std::size_t total = s.total_trials();
+  if (total > montecarlo::kMaxTrials)
+    throw py::value_error("trials: " + std::to_string(total) + " trials with the " +
+                          std::to_string(s.grid_points()) + " grid points, more than " +
+                          std::to_string(montecarlo::kMaxTrials));
+  // The first trial's values are checked before any runs, as `smp sweep` does.
+  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
+  if (first.error) raise_error(*first.error);
+  const std::string world_path = first.trial->world_path;
+  // Jobs: as asked (or every core), but no more than there are trials to run at once.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const long long asked = jobs_arg.is_none() ? cores : jobs_arg.cast<long long>();
+  if (asked < 1) throw py::value_error("jobs: must be 1 or more");
+  const int jobs = static_cast<int>(std::min<long long>(asked, static_cast<long long>(total)));
+
+  volatile std::sig_atomic_t stop = 0;
+  montecarlo::TrialRunOptions options;
+  options.jobs = jobs;
+  options.stop = &stop;
+  montecarlo::TrialRun ran;
+  double wall = 0.0;  // s
+  run_interruptible(
+      [&] {
+        const auto start = std::chrono::steady_clock::now();
+        ran = montecarlo::run_trials(s, options);
+        wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      },
+      &stop);
+  if (ran.refused) raise_error(*ran.refused);
+  const montecarlo::ResultsTable table = montecarlo::parse_results_csv(
+      montecarlo::results_csv(s, ran.results, world_path), "results.csv");
+  py::dict results;  // in results.csv's column order
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    results[py::str(table.columns[c])] = results_column(table, c);
+  const std::string summary = montecarlo::summary_json(s, ran.results, {wall, jobs});
+  return py::make_tuple(results, json_object(summary));
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+  m.def("sweep", &sweep, py::arg("file"), py::kw_only(), py::arg("jobs") = py::none(),
+        py::arg("trials") = py::none(),
+        "Runs a sweep file's trials (docs/sweeps.md) on `jobs` threads (default: every core, at "
+        "most one per trial), `trials` per grid point instead of the file's, as `smp sweep` "
+        "does. Returns (results, summary): results.csv's columns as {name: 1-D array} (trial "
+        "and seed uint64, numbers float64 with NaN for an empty cell, text str) and "
+        "summary.json's content as a dict. The GIL is released while it runs; Ctrl-C lets the "
+        "running trials finish, starts no other, and raises KeyboardInterrupt.");
+}
+
+}  // namespace smp::python

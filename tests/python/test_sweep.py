@@ -1,0 +1,55 @@
+"""smp.sweep against `smp sweep` for a small sweep: the same results.csv by column and the same
+summary.json but for the wall-clock numbers."""
+import csv
+import json
+import math
+
+import numpy as np
+
+import smp
+
+SWEEP = "sweeps/dconnector_9pin_fast.yaml"
+TRIALS = 4
+
+
+def test_a_sweep_gives_the_cli_results_and_summary(cli, tmp_path):
+    out = tmp_path / "sweep"
+    cli("sweep", SWEEP, "--trials", TRIALS, "-j", 2, "--out", out, "--no-figures", "--quiet")
+    results, summary = smp.sweep(SWEEP, jobs=2, trials=TRIALS)
+    with open(out / "results.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    header, rows = rows[0], rows[1:]
+    assert list(results) == header
+    assert len(rows) == TRIALS
+    for i, name in enumerate(header):
+        cells = [r[i] for r in rows]
+        column = results[name]
+        assert len(column) == TRIALS, name
+        if name in ("trial", "seed"):
+            assert column.dtype == np.uint64 and list(column) == [int(c) for c in cells]
+        elif column.dtype.kind == "U":
+            assert list(column) == cells, name
+        else:
+            expected = np.array([float(c) if c else math.nan for c in cells])
+            assert np.array_equal(column, expected, equal_nan=True), name
+    assert list(results["trial"]) == list(range(TRIALS))
+    written = json.loads((out / "summary.json").read_text())
+    for timing in ("wall_time_s", "trials_per_minute"):
+        assert summary.pop(timing) > 0
+        written.pop(timing)
+    assert summary == written
+    assert summary["trials"] == TRIALS and summary["jobs"] == 2
+
+
+def test_a_bad_sweep_file_raises_at_its_place(tmp_path, root):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((root / SWEEP).read_text().replace("trials: 1000", "trials: many"))
+    try:
+        smp.sweep(bad)
+    except smp.SkillError as e:
+        assert e.file == str(bad)
+        assert e.line == next(i + 1 for i, l in enumerate(bad.read_text().splitlines())
+                              if l.startswith("trials:"))
+        assert e.column > 0
+    else:
+        raise AssertionError("a sweep file with 'trials: many' ran")

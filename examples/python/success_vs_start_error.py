@@ -31,23 +31,28 @@ print(f"{summary['successes']}/{summary['trials']} seated and declared, "
 # %% The start error of each trial (mm, task frame) and whether it succeeded.
 x = results["start.position_error.x"] * 1e3
 y = results["start.position_error.y"] * 1e3
-offset = np.hypot(x, y)
 success = results["result"] == "success"
 
-# %% Success against the lateral offset: each trial, and the rate in bins of equal counts.
+
+def binned_rate(values):
+    """The success rate in bins of equal counts (at least 10 trials each), by the bins' medians."""
+    order = np.argsort(values)
+    bins = np.array_split(order, max(1, min(8, len(order) // 10)))
+    return [np.median(values[b]) for b in bins], [success[b].mean() for b in bins]
+
+
+# %% Each trial where it started, and the success rate along x and along y.
 fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
 left.scatter(x[success], y[success], c="tab:green", s=18, label="success")
 left.scatter(x[~success], y[~success], c="tab:red", marker="x", s=24, label="failure")
 left.set(xlabel="start error x [mm]", ylabel="start error y [mm]", aspect="equal",
          title="each trial's start error")
-left.legend(loc="upper right", fontsize=8)
-order = np.argsort(offset)
-bins = np.array_split(order, max(1, min(8, len(order) // 10)))
-centres = [np.median(offset[b]) for b in bins]
-rates = [success[b].mean() for b in bins]
-right.plot(centres, rates, "o-", color="tab:blue")
-right.set(xlabel="lateral start offset |(x, y)| [mm]", ylabel="success rate", ylim=(-0.05, 1.05),
-          title=f"success against the offset ({len(order)} trials)")
+left.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
+for values, label in ((x, "along x"), (y, "along y")):
+    right.plot(*binned_rate(values), "o-", label=label)
+right.set(xlabel="start error [mm]", ylabel="success rate", ylim=(-0.05, 1.05),
+          title=f"success rate in bins of {len(x) // min(8, max(1, len(x) // 10))} trials")
+right.legend(fontsize=8)
 right.grid(alpha=0.3)
 fig.suptitle(f"{summary['sweep']}: {summary['successes']}/{summary['trials']} succeeded")
 fig.tight_layout()

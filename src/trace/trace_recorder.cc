@@ -1,8 +1,9 @@
 #include "smp/trace/trace_recorder.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <pthread.h>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>

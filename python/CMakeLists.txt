@@ -28,7 +28,7 @@ if(SMP_BUILD_TESTS)
                COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
       set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
-        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SMP_CLI=$<TARGET_FILE:smp_cli>;PYTHONDONTWRITEBYTECODE=1")
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SMP_CLI=$<TARGET_FILE:smp_cli>;PYTHONDONTWRITEBYTECODE=1;SMP_BUILD_DIR=${PROJECT_BINARY_DIR};SMP_CMAKE=${CMAKE_COMMAND}")
     endforeach()
   endif()
 endif()

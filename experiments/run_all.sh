@@ -3,8 +3,9 @@
 # 5 and 6 (section 5.2), its "approximately twenty" insertions, the robustness claims of section
 # 6.1 and the 500-trial goal sweeps (about 30 minutes on 2 cores); then issue 14's parts: every
 # D-sub shell by one skill file, the round and square pegs, the user's own part from MJCF and the
-# physics-varied sweeps (about 1.5 hours more; PARTS=0 skips them); then issue 15's fast DE-9. `J=N` sets the trials run at
-# once (default: every core), `SMP=path` the smp binary. Run from anywhere.
+# physics-varied sweeps (about 1.5 hours more; PARTS=0 skips them); then issue 15's fast DE-9 and
+# DB-25. `J=N` sets the trials run at once (default: every core), `SMP=path` the smp binary. Run
+# from anywhere.
 set -eu
 cd "$(dirname "$0")/.."
 SMP=${SMP:-build/bin/smp}
@@ -32,11 +33,18 @@ if [ "${PARTS:-1}" != 0 ]; then
   done
 fi
 
-# Issue 15's fast DE-9 skill: its 1000 held-out trials, the same with the cell's physics drawn
-# per trial (a few minutes), and the trials per minute of the old and the new skill side by side.
-for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics; do
+# Issue 15's fast DE-9 and DB-25 skills: their 1000 held-out trials each, the same with the
+# cell's physics drawn per trial, the section 6.1 grids (a few minutes each), and the trials per
+# minute of the old and the new skills side by side.
+for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics \
+             sweeps/dconnector_25pin_fast sweeps/dconnector_25pin_fast_physics \
+             experiments/robustness_perpendicular_fast experiments/robustness_axis_fast \
+             experiments/robustness_bias_fast; do
   "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
 done
-"$SMP" sweep sweeps/dconnector_9pin.yaml -j "$J" --trials 100 --no-figures --out "$OUT/throughput_9pin"
-"$SMP" sweep sweeps/dconnector_9pin_fast.yaml -j "$J" --trials 100 --no-figures \
-  --out "$OUT/throughput_9pin_fast"
+for skill in 9pin 25pin; do
+  for speed in "" _fast; do
+    "$SMP" sweep "sweeps/dconnector_$skill$speed.yaml" -j "$J" --trials 100 --no-figures \
+      --out "$OUT/throughput_$skill$speed"
+  done
+done

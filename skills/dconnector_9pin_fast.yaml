@@ -1,9 +1,10 @@
 # DE-9 (9-pin, shell size E) D-connector insertion, fast: the paper's strategy of
-# skills/dconnector_9pin.yaml (Morrow & Khosla 1995, section 3.2, Fig. 2), its states and
-# primitives unchanged, rewritten by hand for speed (issue 15): the same edge search, lift, dithered
-# push and correlation goal, at the speeds the simulated cell takes, then polished by `smp tune
-# tunes/dconnector_9pin_fast.yaml` (its best.yaml: the speeds, the edge's travel, the x dither;
-# the seat travel and goal hold stayed at the hand values). docs/results.md, "Fast skills".
+# skills/dconnector_9pin.yaml (Morrow & Khosla 1995, section 3.2, Fig. 2), rewritten by hand for
+# speed and for a cell whose physics is not the simulation's defaults (issue 15): the same edge
+# search, lift, dithered push and correlation goal, with a seat push past the datasheet's mating
+# force and the correlation started only once that push stands on the floor; then polished by
+# `smp tune tunes/dconnector_9pin_fast.yaml`. Its cell: worlds/dconnector_9pin_fast.yaml (a
+# firmer grip). docs/results.md, "Fast skills".
 # Task frame: z up, the receptacle's long axis along x; the plug starts beside the receptacle
 # (biased toward -y) with its tip below the top of the receptacle's shell.
 skill: dconnector_9pin_fast
@@ -11,18 +12,19 @@ description: >
   Find the long edge of the mating shell with a guarded move along y and keep contact; move up
   the insertion axis until the guarded move reports contact lost (connector_width of travel
   along y after contact, leaving the plug above the receptacle's centre); then twist about z and
-  dither along x with a downward offset (a guarded move) under linear accommodation. Once the push
-  has gone entry_depth below where it landed on the mouth (or direct_depth down without landing),
-  the plug is in the shell: the twist stops and a stiffer, faster push (seat_speed through
-  seat_admittance) drives it through the contacts' friction. After seat_travel more, the plug is
-  at least 4.5 mm deep: the correlation of the x dither with the reference velocity, computed from
-  then on, falls below 0.95 as the shell holds the plug in x, and after goal_hold the skill
-  declares the connector mated, unless a torque about x above jam_torque says the plug is jammed
-  tilted in the shell. What the slow skill spends its 17 s on, and this one not: the lift at
-  1 mm/s over 4 mm (here 7 mm/s, and 47 mm/s along y); 4 s of light pushing through the shell's
-  first 1.5 mm against the x dither (here entry_depth 0.5 mm, then the seat push at 16 mm/s); a
-  dither of 0.7 Hz whose correlation needs a period to fall (here 2.4 Hz) and a 1.5 s goal hold
-  (here 0.2 s).
+  dither along x (the search wiggle) with a downward offset (a guarded move) under linear
+  accommodation. Once the push has gone entry_depth below where it landed on the mouth (or
+  direct_depth down without landing), the plug is in the shell: the twist stops, the tilt and
+  yaw comply, and a stiff push (seat_speed through seat_admittance, stalling past the pins'
+  friction) drives it home under a faster x dither (the wiggle). Once the push's force passes
+  floor_force, which the pins' and walls' friction cannot give, the plug is on the floor: the
+  correlation of the wiggle with the reference velocity, computed from then on, falls below 0.95
+  as the shell holds the plug in x, and after goal_hold the skill declares the connector mated,
+  unless a torque about x above jam_torque says the plug is jammed tilted in the shell. What the
+  slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 7 mm/s,
+  and 47 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm against the x
+  dither (here entry_depth 1 mm, then the seat push at 16 mm/s); a dither of 0.7 Hz whose
+  correlation needs a period to fall (here 3 Hz) and a 1.5 s goal hold (here 0.2 s).
 
 settings:
   control_period: 1 ms
@@ -42,24 +44,36 @@ parameters:
   seat_speed: 16.33 mm/s      # downward offset in the shell
   twist_rate: 9 deg/s         # peak; 1.1 deg either side of the start yaw at 1.3 Hz
   twist_frequency: 1.3 Hz
-  wiggle_rate: 18.91 mm/s     # peak; 1.24 mm either side of the start x at 2.424 Hz
-  wiggle_frequency: 2.424 Hz
+  search_wiggle_rate: 21 mm/s # peak; 2.23 mm either side of the start x at 1.5 Hz over the mouth:
+                              # the x start error's 3 sigma (1.24 mm missed 7 of 1000 starts)
+  search_wiggle_frequency: 1.5 Hz  # (at 3 Hz it crosses a 0.1 mm clearance too fast to drop in)
+  wiggle_rate: 30 mm/s        # peak; 1.6 mm either side at 3 Hz, in the shell: the goal's dither
+  wiggle_frequency: 3 Hz
   search_admittance: 1 mm/s/N # z, over the mouth: the 5.5 mm/s push stalls at 5.5 N
   search_x: 0.5 mm/s/N        # x, over the mouth
   search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
                               # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
-  seat_admittance: 1 mm/s/N   # z, in the shell: the 16 mm/s push stalls at 16 N (9 contacts rub
-                              # 4.5 N)
+  seat_admittance: 0.27 mm/s/N  # z, in the shell: the 16 mm/s push stalls at 60 N, past the
+                              # datasheet's 30 N mating force of a 9-way (Harting: 3.3 N a contact)
+  seat_max_force: 110 N       # the seat push's guarded limit (the world's grip holds 120 N)
+  seat_tilt_admittance: 1 rad/s/Nm  # about x and y, in the shell: the walls' torque turns the
+                              # tool until the plug's axis is the cavity's (a 3 deg start tilt
+                              # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
-  entry_depth: 0.5 mm         # travel down after landing on the mouth that means "went in"
+  entry_depth: 1 mm           # travel down after landing on the mouth that means "went in"
+                              # (0.5 mm is taken by a dip into the mouth's chamfer and the grasp's
+                              # give under the 5.5 N push: the hard push then tilts the plug there)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
-  seat_travel: 3.6 mm         # travel down in the shell before the correlation starts
   search_time: 3 s            # in the light search before it widens (3.9 twist, 7.3 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
-  wide_wiggle_rate: 37 mm/s   # peak; 2.4 mm either side at 2.424 Hz
+  wide_wiggle_rate: 30 mm/s   # peak; 3.2 mm either side at 1.5 Hz
+  floor_force: 46 N           # the push's force past which the plug is on the floor: above the
+                              # pins' friction and the walls' (moving: at most 37 N), below the
+                              # push's stall; the correlation starts only then
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 0.2 s            # ... for this long (while the seat push goes on)
-  jam_torque: 0.06 N m        # about x, in seating: a plug jammed tilted in the shell (0.12-0.17)
+  jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
+                              # one, pushed at 49 N with the tilt admittance: at most 0.16 N m)
 
 sensing:
   tare:
@@ -100,7 +114,7 @@ primitives:
     frame: task
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
-      angular: [0, 0, $seat_yaw_admittance]
+      angular: [$seat_tilt_admittance, $seat_tilt_admittance, $seat_yaw_admittance]
   twist:
     type: dither
     angular_amplitude: [0, 0, $twist_rate]
@@ -113,13 +127,19 @@ primitives:
     frequency: $twist_frequency
     phase: 90 deg
     frame: task
-  wide_wiggle:                # ... and about where the wiggle was
+  wide_wiggle:                # ... and about where the search wiggle was
     type: dither
     linear_amplitude: [$wide_wiggle_rate, 0, 0]
-    frequency: $wiggle_frequency
+    frequency: $search_wiggle_frequency
     phase: 90 deg
     frame: task
-  wiggle:
+  search_wiggle:              # over the mouth: finds x
+    type: dither
+    linear_amplitude: [$search_wiggle_rate, 0, 0]
+    frequency: $search_wiggle_frequency
+    phase: 90 deg
+    frame: task
+  wiggle:                     # in the shell: the goal test's dither
     type: dither
     linear_amplitude: [$wiggle_rate, 0, 0]
     frequency: $wiggle_frequency
@@ -142,17 +162,23 @@ primitives:
     speed: $seat_speed
     force_threshold: 1.5 N
     stick_speed: $seat_speed
-    lost_distance: 10 mm
-    max_force: 40 N
-    max_distance: 5 mm
+    lost_distance: 20 mm       # after contact, then it stops: past the plug's travel and the grasp's give
+    max_force: $seat_max_force
+    max_distance: 15 mm
+  floor:                      # the push's force up the insertion axis (the environment's, on
+    type: force_limit         # the tool): the plug is on the floor
+    limit: $floor_force
+    direction: [0, 0, 1]
+    frame: task
   mated:
     type: correlation
     command: wiggle
     threshold: $goal_threshold
     hold: $goal_hold
   # A plug jammed tilted about x in the shell holds x as a seated one does, so the correlation
-  # cannot tell them apart; the 8 N push on it leaves a torque about x that a seated plug's
-  # does not (measured: 0.12-0.17 N m jammed 4.5-4.8 mm deep at 3 deg, at most 0.022 seated).
+  # cannot tell them apart; the push on it leaves a torque about x that a seated plug's does not
+  # (measured with the 49 N push and no tilt admittance: 0.17-0.35 N m 3 deg off the axis, up
+  # to 0.2 N m seated; with the tilt admittance no start of the section 6.1 grid jammed).
   jam_plus:
     type: torque_limit
     limit: $jam_torque
@@ -163,11 +189,11 @@ primitives:
     limit: $jam_torque
     direction: [-1, 0, 0]
     frame: task
-  # The same correlation from the start of the dither, watched only (no transition uses it):
+  # The correlation of the search wiggle over the mouth, watched only (no transition uses it):
   # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
   watch:
     type: correlation
-    command: wiggle
+    command: search_wiggle
     threshold: $goal_threshold
 
 states:
@@ -185,13 +211,13 @@ states:
       edge.over_force: over_force
     timeout: {after: 10 s, to: timed_out}
   insert:
-    run: [twist, wiggle, push, search, watch]
+    run: [twist, search_wiggle, push, search, watch]
     on:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: $search_time, to: insert_wide}
-  insert_wide:                # watch stops here: it reads wiggle
+  insert_wide:                # watch stops here: it reads search_wiggle
     run: [wide_twist, wide_wiggle, push, search]
     on:
       push.contact_lost: enter
@@ -199,13 +225,13 @@ states:
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
   enter:
-    run: [wiggle, seat, seat_compliant, watch]
+    run: [wiggle, seat, seat_compliant, floor]
     on:
       seat.over_force: over_force
-    distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
+      floor.limit: seating
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant, watch, jam_plus, jam_minus]
+    run: [wiggle, seat, mated, seat_compliant, jam_plus, jam_minus]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       jam_plus.limit: jammed

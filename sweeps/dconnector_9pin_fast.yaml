@@ -1,16 +1,17 @@
-# The fast DE-9 skill (skills/dconnector_9pin_fast.yaml, found by `smp tune
-# tunes/dconnector_9pin_fast.yaml`) on the start error of sweeps/dconnector_9pin.yaml: these are
-# the tune's 1000 held-out trials (seeds 72000-72999), which neither the tuner nor a person
-# tuned on; `smp sweep` of this file gives the tune's held-out check again.
+# The fast DE-9 skill (skills/dconnector_9pin_fast.yaml, polished by `smp tune
+# tunes/dconnector_9pin_fast.yaml`) in its cell (worlds/dconnector_9pin_fast.yaml) on the start
+# error of sweeps/dconnector_9pin.yaml: 1000 held-out trials on seeds 74000-74999, which neither
+# the tuner nor a person tuned on (the tune trained on 62000-62059 with the cell's physics drawn,
+# and checked itself on sweeps/dconnector_9pin_fast_physics.yaml's 75000-75499).
 sweep: dconnector_9pin_fast
 description: >
   Fast DE-9 insertion with the start error drawn per trial: position error normal about the
   world's default with 0.5 mm (x, y) and 0.3 mm (z) standard deviation, rotation error normal
   about the default with 0.3 deg standard deviation about each axis.
 skill: ../skills/dconnector_9pin_fast.yaml
-world: ../worlds/dconnector_9pin.yaml
+world: ../worlds/dconnector_9pin_fast.yaml
 trials: 1000
-seed: 72000
+seed: 74000
 max_time: 30 s
 parameters:
   dsub.clearance: 0.2 mm

@@ -49,6 +49,15 @@ if(SMP_BUILD_TESTS)
                 SKILL=${PEG} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_peg_in_hole_off_axis
                 EXPECT_SEATED=ON
                 "SETS=start.position_error=[0.0014,-0.0014,0]|start.rotation_error=[0.0123,0.0123,0]")
+  # The fast skills (issue 15) in the corner of their physics range that stalled the first fast
+  # DE-9 short of the floor: the pins at the datasheet's mating force (3.3 N a contact), the grasp
+  # at half its stiffness and the walls at the highest friction. Each must seat and say so.
+  foreach(pins 9 25)
+    smp_cli_check(smp_run_dconnector_${pins}pin_fast_at_the_datasheet_force check_run.cmake
+                  SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_${pins}pin_fast.yaml
+                  OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_${pins}pin_fast EXPECT_SEATED=ON
+                  "SETS=dsub.pin_force_per_contact=3.3N|grasp.linear_stiffness=10000|part.friction=0.5")
+  endforeach()
   smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
   smp_cli_check(smp_graph_draws_the_states check_graph.cmake

@@ -4,9 +4,9 @@ sweep: dconnector_9pin_fast_wide_error
 description: >
   Fast DE-9 insertion from a lateral start error uniform over -2.5 to 2.5 mm in x and in y.
 skill: ../../skills/dconnector_9pin_fast.yaml
-world: ../../worlds/dconnector_9pin.yaml
+world: ../../worlds/dconnector_9pin_fast.yaml
 trials: 80
-seed: 91000
+seed: 95000
 max_time: 30 s
 parameters:
   dsub.clearance: 0.2 mm

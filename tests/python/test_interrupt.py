@@ -60,7 +60,7 @@ def test_the_gil_is_released_while_a_run_works(root):
 
     def work():
         smp.run(root / "skills" / "dconnector_9pin_fast.yaml",
-                world=root / "worlds" / "dconnector_9pin.yaml", seed=1, max_time=2.0)
+                world=root / "worlds" / "dconnector_9pin_fast.yaml", seed=1, max_time=2.0)
         done.set()
 
     worker = threading.Thread(target=work)

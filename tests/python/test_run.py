@@ -12,7 +12,7 @@ import pytest
 import smp
 
 SKILL = "skills/dconnector_9pin_fast.yaml"  # a trial in about 0.3 s
-WORLD = "worlds/dconnector_9pin.yaml"  # its world (it has no worlds/<name>.yaml)
+WORLD = "worlds/dconnector_9pin_fast.yaml"  # its world (also its default, worlds/<name>.yaml)
 
 
 def read_csv(path):

@@ -1,30 +1,32 @@
 # DB-25 (25-pin, shell size B) D-connector insertion, fast (issue 15): the fast DE-9 skill's
-# strategy (skills/dconnector_9pin_fast.yaml; the paper's, section 3.2, Fig. 2, rewritten for
-# speed and for a cell whose physics is not the simulation's defaults) with what the slow DB-25
-# skill (skills/dconnector_25pin.yaml) adds for the longer shell: the tilt about the tip
-# complies while searching, so that the plug's face settles flat on the mouth, and the widened
-# search pushes firmer; and a bound on that tilt (upright). The seat push stalls past the
-# datasheet's 83 N mating force of a 25-way (Harting's D-sub catalogue, 3.3 N a contact), in the
-# firmer grip of worlds/dconnector_25pin_fast.yaml; polished by `smp tune
+# strategy (skills/dconnector_9pin_fast.yaml; the paper's, section 3.2, Fig. 2, rewritten for speed
+# and for a cell whose physics is not the simulation's defaults) with what the slow DB-25 skill
+# (skills/dconnector_25pin.yaml) adds for the longer shell: the tilt about the tip complies while
+# searching, so that the plug's face settles flat on the mouth; and a bound on that tilt (upright).
+# The slow skill's widened search also pushes firmer; this one's does not (its 18 N push on a plug
+# 3 mm off in x at the wide dither's end took the entry depth in the grasp's give, and the seat push
+# then jammed the plug 10 deg tilted: 4 false goals in the tune's 500 held-out trials). The seat
+# push stalls past the datasheet's 83 N mating force of a 25-way (Harting's D-sub catalogue,
+# 3.3 N a contact), in the firmer grip of worlds/dconnector_25pin_fast.yaml; polished by `smp tune
 # tunes/dconnector_25pin_fast.yaml`. docs/results.md, "Fast skills".
 # Task frame: z up, the receptacle's long axis along x; the plug starts beside the receptacle
 # (biased toward -y) with its tip below the top of the receptacle's shell.
 skill: dconnector_25pin_fast
 description: >
-  Find the long edge of the mating shell with a guarded move along y and keep contact; move up
-  the insertion axis until the guarded move reports contact lost (connector_width of travel
-  along y after contact, leaving the plug above the receptacle's centre); then twist about z and
-  dither along x (the search wiggle) with a downward offset (a guarded move) under linear
-  accommodation, the tilt about the tip complying (tilt_x_admittance, tilt_y_admittance) within
-  upright_slack of where the search began. If the light search has not gone in after
-  search_time, it widens and pushes firmer (firm_admittance). Once the push has gone entry_depth
-  below where it landed on the mouth (or direct_depth down without landing), the plug is in the
-  shell: the twist stops and a stiff push (seat_speed through seat_admittance, stalling past the
-  pins' friction) drives it home under a faster x dither (the wiggle). Once the push's force
-  passes floor_force, which the pins' and walls' friction cannot give, the plug is on the floor:
-  the correlation of the wiggle with the reference velocity falls below 0.95 as the shell holds
-  the plug in x, and after goal_hold the skill declares the connector mated, unless a torque
-  about x above jam_torque says the plug is jammed tilted in the shell.
+  Find the long edge of the mating shell with a guarded move along y and keep contact; move up the
+  insertion axis until the guarded move reports contact lost (connector_width of travel along y
+  after contact, leaving the plug above the receptacle's centre); then twist about z and dither
+  along x (the search wiggle) with a downward offset (a guarded move) under linear accommodation,
+  the tilt about the tip complying (tilt_x_admittance, tilt_y_admittance) within upright_slack of
+  where the search began. If the light search has not gone in after search_time, it widens. Once
+  the push has gone entry_depth below where it landed on the mouth (or direct_depth down without
+  landing), the plug is in the shell: the twist stops and a stiff push (seat_speed through
+  seat_admittance, stalling past the pins' friction) drives it home under a faster x dither (the
+  wiggle). Once the push's force passes floor_force, which the pins' and walls' friction cannot
+  give, the plug is on the floor: the correlation of the wiggle with the reference velocity falls
+  below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
+  connector mated, unless a torque about x above jam_torque says the plug is jammed tilted in the
+  shell.
 
 settings:
   control_period: 1 ms
@@ -35,35 +37,34 @@ parameters:
   approach_speed: 10 mm/s     # guarded move along y toward the shell
   contact_force: 2 N          # opposing force that counts as contact
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.326 mm   # travel along y after contact that means contact lost: the
+  connector_width: 8.414 mm   # travel along y after contact that means contact lost: the
                               # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
                               # the flange goes on at 40 mm/s after the event (measured)
-  lift_speed: 7.03 mm/s       # up the insertion axis while keeping contact
-  edge_stick_speed: 47.02 mm/s  # along y in contact and once over the wall, until contact_lost
-  insert_speed: 5.472 mm/s    # downward offset while dithering over the mouth
-  seat_speed: 16.33 mm/s      # downward offset in the shell
+  lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
+  edge_stick_speed: 47.87 mm/s  # along y in contact and once over the wall, until contact_lost
+  insert_speed: 8.916 mm/s    # downward offset while dithering over the mouth
+  seat_speed: 15.33 mm/s      # downward offset in the shell
   twist_rate: 9 deg/s         # peak; 1.1 deg either side of the start yaw at 1.3 Hz
   twist_frequency: 1.3 Hz
   search_wiggle_rate: 21 mm/s # peak; 2.23 mm either side of the start x at 1.5 Hz over the mouth:
                               # the x start error's 3 sigma (the DE-9's 1.24 mm missed 7 in 1000)
   search_wiggle_frequency: 1.5 Hz  # (at 3 Hz it crosses a 0.1 mm clearance too fast to drop in)
-  wiggle_rate: 30 mm/s        # peak; 1.6 mm either side at 3 Hz, in the shell: the goal's dither
-  wiggle_frequency: 3 Hz
-  search_admittance: 1 mm/s/N # z, over the mouth: the 5.5 mm/s push stalls at 5.5 N
+  wiggle_rate: 23.54 mm/s     # peak; 1.11 mm either side at 3.4 Hz, in the shell: the goal's
+  wiggle_frequency: 3.361 Hz  # dither
+  search_admittance: 1 mm/s/N # z, over the mouth: the 8.9 mm/s push stalls at 8.9 N
   search_x: 0.5 mm/s/N        # x, over the mouth
   search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
                               # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
-  seat_admittance: 0.125 mm/s/N  # z, in the shell: the 16 mm/s push stalls at 130 N, past the
+  seat_admittance: 0.125 mm/s/N  # z, in the shell: the 15.3 mm/s push stalls at 123 N, past the
                               # datasheet's 83 N mating force of a 25-way (3.3 N a contact)
   seat_max_force: 170 N       # the seat push's guarded limit (the world's grip holds 200 N)
-  tilt_x_admittance: 1 rad/s/Nm    # about x and y over the mouth: the plug's face settles flat
+  tilt_x_admittance: 1 rad/s/Nm  # about x and y over the mouth: the plug's face settles flat
   tilt_y_admittance: 0.3 rad/s/Nm  # (as skills/dconnector_25pin.yaml)
-  firm_admittance: 0.5 mm/s/N # z, the widened search: its 5.5 mm/s push stalls at 11 N
   seat_tilt_admittance: 1 rad/s/Nm  # about x and y, in the shell: the walls' torque turns the
                               # tool until the plug's axis is the cavity's (a 3 deg start tilt
                               # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
-  entry_depth: 1.5 mm         # travel down after landing on the mouth that means "went in" (as
+  entry_depth: 1.477 mm       # travel down after landing on the mouth that means "went in" (as
                               # skills/dconnector_25pin.yaml; at 1 mm a plug caught 2.5 mm off in x
                               # by one end on the mouth went on to the seat push, which jammed it)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
@@ -75,7 +76,7 @@ parameters:
                               # push's stall; the correlation starts only then
   upright_slack: 1.5 deg      # the tilt the search and the seat push may take out
   goal_threshold: 0.95        # correlation below this: constraint acquired
-  goal_hold: 0.2 s            # ... for this long (while the seat push goes on)
+  goal_hold: 0.1874 s         # ... for this long (while the seat push goes on)
   jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
                               # one, pushed at 130 N: at most 0.012 N m in 60 pilot trials)
 
@@ -112,12 +113,6 @@ primitives:
     frame: task
     matrix:
       linear: [$search_x, $search_y, $search_admittance]
-      angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
-  firm_search:
-    type: accommodation
-    frame: task
-    matrix:
-      linear: [$search_x, $search_y, $firm_admittance]
       angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
   seat_compliant:
     type: accommodation
@@ -234,7 +229,7 @@ states:
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: $search_time, to: insert_wide}
   insert_wide:                # watch stops here: it reads search_wiggle
-    run: [wide_twist, wide_wiggle, push, firm_search, upright]
+    run: [wide_twist, wide_wiggle, push, search, upright]
     on:
       push.contact_lost: enter
       push.over_force: over_force

@@ -21,10 +21,10 @@ description: >
   correlation of the wiggle with the reference velocity, computed from then on, falls below 0.95
   as the shell holds the plug in x, and after goal_hold the skill declares the connector mated,
   unless a torque about x above jam_torque says the plug is jammed tilted in the shell. What the
-  slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 7 mm/s,
-  and 47 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm against the x
-  dither (here entry_depth 1 mm, then the seat push at 16 mm/s); a dither of 0.7 Hz whose
-  correlation needs a period to fall (here 3 Hz) and a 1.5 s goal hold (here 0.2 s).
+  slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 6.9 mm/s,
+  and 41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm against the x
+  dither (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7 Hz whose
+  correlation needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
 
 settings:
   control_period: 1 ms
@@ -35,34 +35,34 @@ parameters:
   approach_speed: 10 mm/s     # guarded move along y toward the shell
   contact_force: 2 N          # opposing force that counts as contact
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.326 mm   # travel along y after contact that means contact lost: the
+  connector_width: 8.342 mm   # travel along y after contact that means contact lost: the
                               # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
                               # the flange goes on at 40 mm/s after the event (measured)
-  lift_speed: 7.03 mm/s       # up the insertion axis while keeping contact
-  edge_stick_speed: 47.02 mm/s  # along y in contact and once over the wall, until contact_lost
-  insert_speed: 5.472 mm/s    # downward offset while dithering over the mouth
-  seat_speed: 16.33 mm/s      # downward offset in the shell
+  lift_speed: 6.865 mm/s      # up the insertion axis while keeping contact
+  edge_stick_speed: 40.57 mm/s  # along y in contact and once over the wall, until contact_lost
+  insert_speed: 6.553 mm/s    # downward offset while dithering over the mouth
+  seat_speed: 17.8 mm/s       # downward offset in the shell
   twist_rate: 9 deg/s         # peak; 1.1 deg either side of the start yaw at 1.3 Hz
   twist_frequency: 1.3 Hz
   search_wiggle_rate: 21 mm/s # peak; 2.23 mm either side of the start x at 1.5 Hz over the mouth:
                               # the x start error's 3 sigma (1.24 mm missed 7 of 1000 starts)
   search_wiggle_frequency: 1.5 Hz  # (at 3 Hz it crosses a 0.1 mm clearance too fast to drop in)
-  wiggle_rate: 30 mm/s        # peak; 1.6 mm either side at 3 Hz, in the shell: the goal's dither
-  wiggle_frequency: 3 Hz
-  search_admittance: 1 mm/s/N # z, over the mouth: the 5.5 mm/s push stalls at 5.5 N
+  wiggle_rate: 41.37 mm/s     # peak; 1.87 mm either side at 3.5 Hz, in the shell: the goal's
+  wiggle_frequency: 3.521 Hz  # dither
+  search_admittance: 1 mm/s/N # z, over the mouth: the 6.6 mm/s push stalls at 6.6 N
   search_x: 0.5 mm/s/N        # x, over the mouth
   search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
                               # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
-  seat_admittance: 0.27 mm/s/N  # z, in the shell: the 16 mm/s push stalls at 60 N, past the
+  seat_admittance: 0.27 mm/s/N  # z, in the shell: the 17.8 mm/s push stalls at 66 N, past the
                               # datasheet's 30 N mating force of a 9-way (Harting: 3.3 N a contact)
   seat_max_force: 110 N       # the seat push's guarded limit (the world's grip holds 120 N)
   seat_tilt_admittance: 1 rad/s/Nm  # about x and y, in the shell: the walls' torque turns the
                               # tool until the plug's axis is the cavity's (a 3 deg start tilt
                               # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
-  entry_depth: 1 mm           # travel down after landing on the mouth that means "went in"
+  entry_depth: 0.8726 mm      # travel down after landing on the mouth that means "went in"
                               # (0.5 mm is taken by a dip into the mouth's chamfer and the grasp's
-                              # give under the 5.5 N push: the hard push then tilts the plug there)
+                              # give under the 6.6 N push: the hard push then tilts the plug there)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
   search_time: 3 s            # in the light search before it widens (3.9 twist, 7.3 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
@@ -71,7 +71,7 @@ parameters:
                               # pins' friction and the walls' (moving: at most 37 N), below the
                               # push's stall; the correlation starts only then
   goal_threshold: 0.95        # correlation below this: constraint acquired
-  goal_hold: 0.2 s            # ... for this long (while the seat push goes on)
+  goal_hold: 0.1087 s         # ... for this long (while the seat push goes on)
   jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
                               # one, pushed at 49 N with the tilt admittance: at most 0.16 N m)
 

@@ -5,7 +5,11 @@
 # trials whose cell physics is drawn per trial as in sweeps/dconnector_25pin_fast_physics.yaml
 # (seeds 63000-63059), the best checked on 500 held-out trials of that distribution (seeds
 # 77000-77499). The hand rewrite was piloted on seeds 93000-93159; no person or tool tuned on
-# 76000-77499. (tunes/dsub_B_fast.yaml is the tool's first proof run, on skills/dsub.yaml.)
+# 76000-77499. Its held-out check found 4 false goals in 500: all four had gone through the
+# widened search, whose firmer push was then taken out of the skill by hand (the searched values
+# kept), so the skill's own held-out figures are on seeds 76000-76999 and 78000-78499
+# (sweeps/dconnector_25pin_fast*.yaml). (tunes/dsub_B_fast.yaml is the tool's first proof run,
+# on skills/dsub.yaml.)
 tune: dconnector_25pin_fast
 description: >
   The fast DB-25 skill's speeds, edge travel, goal dither, entry depth, seat push, seat travel and

@@ -1,7 +1,7 @@
 # The DB-25 cell of the fast skill (skills/dconnector_25pin_fast.yaml, issue 15): the cell of
 # worlds/dconnector_25pin.yaml with what a cell that pushes a D-sub home past its pins' friction
 # would use. The datasheet's mating force of a 25-way is up to 83 N (Harting's D-sub catalogue,
-# 3.3 N a contact); the skill's seat push stalls at 130 N, so:
+# 3.3 N a contact); the skill's seat push stalls at 123 N, so:
 # - the grip holds 200 N before the plug slides in the jaws (a pneumatic parallel gripper closing
 #   at 250 N on rubber pads, friction 0.4, two jaws: 2 x 0.4 x 250 N) and 1.5 N m before it
 #   turns (the default hold, 30 N and 0.6 N m, is a light two-finger grip);

@@ -1,7 +1,7 @@
 # The DE-9 cell of the fast skill (skills/dconnector_9pin_fast.yaml, issue 15): the cell of
 # worlds/dconnector_9pin.yaml with what a cell that pushes a D-sub home past its pins' friction
 # would use. The datasheet's mating force of a 9-way is up to 30 N (Harting's D-sub catalogue,
-# 3.3 N a contact); the skill's seat push stalls at 60 N, so:
+# 3.3 N a contact); the skill's seat push stalls at 66 N, so:
 # - the grip holds 120 N before the plug slides in the jaws (a pneumatic parallel gripper closing
 #   at 150 N on rubber pads, friction 0.4, two jaws: 2 x 0.4 x 150 N) and 1 N m before it turns
 #   (the default hold, 30 N and 0.6 N m, is a light two-finger grip);

@@ -22,6 +22,8 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg
   # the Python module smp (pybind11), its tests (pytest) and its example's plot (matplotlib)
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  # sweeps on a one-node Slurm cluster (scripts/slurm/local_cluster.sh, its ctest)
+  slurm-wlm munge
   # second compiler with its sanitizer runtimes, formatting and static analysis
   clang-14 libclang-rt-14-dev clang-format clang-tidy
 )

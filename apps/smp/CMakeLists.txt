@@ -99,3 +99,28 @@ if(SMP_BUILD_TESTS)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>
                    ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted ${CMAKE_COMMAND})
 endif()
+
+# Sharded sweeps (issue 17's scale-out, docs/scale-out.md): `smp sweep --shard K/N|slurm|k8s`
+# and `smp sweep merge`, the shard's digests through OpenSSL's libcrypto (libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_sources(smp_cli PRIVATE file_digest.cc sweep_merge.cc sweep_shard.cc)
+target_link_libraries(smp_cli PRIVATE OpenSSL::Crypto)
+if(SMP_BUILD_TESTS)
+  # A sweep run whole and as three shards (K/N, a Slurm array task's and a Kubernetes pod's
+  # environment), merged: the same results.csv, states.dot and summary.json; then what the merge
+  # refuses.
+  smp_cli_check(smp_sweep_shards_merge_to_the_whole check_sweep_shards.cmake
+                SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_shards)
+  # The same on a real one-node Slurm cluster (a 4-task array and its merge): skipped (77) where
+  # the daemons cannot start; not under the sanitizers (nothing of smp's own runs there that the
+  # test above does not run).
+  if(NOT SMP_SANITIZE)
+    add_test(NAME smp_sweep_on_slurm
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_sweep.sh $<TARGET_FILE:smp_cli>
+                     ${PROJECT_SOURCE_DIR}/tests/sweep_files/smoke.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm ${CMAKE_COMMAND})
+    set_tests_properties(smp_sweep_on_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                         RESOURCE_LOCK slurm_ports)
+  endif()
+endif()

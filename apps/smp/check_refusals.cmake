@@ -19,3 +19,25 @@ refused("/dev/zero: is a character device, not a trace" plot /dev/zero)
 refused("${OUT}: error: is a directory, not a skill file" validate ${OUT})
 file(WRITE ${OUT}/escape.yaml "sweep: \"../../escaped\"\nskill: ${SKILL}\ntrials: 1\n")
 refused("escape.yaml:1:8: error: sweep: '../../escaped' names the output folder" sweep ${OUT}/escape.yaml)
+# --shard (docs/scale-out.md): K/N, slurm or k8s, from the environment of a job array's task or
+# an Indexed Job's pod; a shard that would hold no trial (the smoke sweep has 6).
+refused("--shard: '0/3' is not K/N with 1 <= K <= N (e.g. 2/4), slurm or k8s" sweep ${SWEEP} --shard 0/3)
+refused("--shard: '4/3' is not K/N with 1 <= K <= N (e.g. 2/4), slurm or k8s" sweep ${SWEEP} --shard 4/3)
+refused("--shard 7/7 holds no trial: the sweep has 6 trials, at most 6 shards" sweep ${SWEEP} --shard 7/7)
+set(smp_alone ${SMP})
+set(SMP ${CMAKE_COMMAND} -E env --unset=SLURM_ARRAY_TASK_ID --unset=JOB_COMPLETION_INDEX ${smp_alone})
+refused("--shard slurm: SLURM_ARRAY_TASK_ID is not set (not a task of a Slurm job array: submit with sbatch --array=0-<N-1>)"
+        sweep ${SWEEP} --shard slurm)
+refused("--shard k8s: JOB_COMPLETION_INDEX is not set (not a pod of a Kubernetes Indexed Job)"
+        sweep ${SWEEP} --shard k8s)
+set(SMP ${CMAKE_COMMAND} -E env SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=4 SLURM_ARRAY_TASK_STEP=2 ${smp_alone})
+refused("--shard slurm: array task 5 is not one of 4 tasks from 0 in steps of 2" sweep ${SWEEP} --shard slurm)
+set(SMP ${CMAKE_COMMAND} -E env SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=3 ${smp_alone})
+refused("--shard slurm: array task 5 is not one of 3 tasks from 1 in steps of 1: give the array as one range, sbatch --array=0-<N-1>"
+        sweep ${SWEEP} --shard slurm)
+set(SMP ${CMAKE_COMMAND} -E env JOB_COMPLETION_INDEX=4 SMP_SHARD_COUNT=4 ${smp_alone})
+refused("--shard k8s: JOB_COMPLETION_INDEX=4 is not below SMP_SHARD_COUNT=4 (set it to the Job's completions)"
+        sweep ${SWEEP} --shard k8s)
+set(SMP ${CMAKE_COMMAND} -E env JOB_COMPLETION_INDEX=x SMP_SHARD_COUNT=4 ${smp_alone})
+refused("--shard k8s: JOB_COMPLETION_INDEX='x' is not a whole number" sweep ${SWEEP} --shard k8s)
+set(SMP ${smp_alone})

@@ -16,6 +16,7 @@
 #include "run.h"
 #include "smp/files/write_file.h"
 #include "sweep.h"
+#include "sweep_merge.h"
 #include "sweep_rerun.h"
 #include "tune.h"
 #include "validate.h"
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = smp::cli::add_sweep(app, sweep_args);
   smp::cli::SweepRerunArgs sweep_rerun_args;
   CLI::App* sweep_rerun = smp::cli::add_sweep_rerun(*sweep, sweep_rerun_args);
+  smp::cli::SweepMergeArgs sweep_merge_args;
+  CLI::App* sweep_merge = smp::cli::add_sweep_merge(*sweep, sweep_merge_args);
 
   smp::cli::TuneArgs tune_args;
   CLI::App* tune = smp::cli::add_tune(app, tune_args);
@@ -104,6 +107,8 @@ int main(int argc, char** argv) {
   if (render->parsed()) return guarded("render", [&] { return smp::cli::render(render_args); });
   if (sweep_rerun->parsed())
     return guarded("sweep rerun", [&] { return smp::cli::sweep_rerun(sweep_rerun_args); });
+  if (sweep_merge->parsed())
+    return guarded("sweep merge", [&] { return smp::cli::sweep_merge(sweep_merge_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);

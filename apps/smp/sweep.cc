@@ -2,15 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <thread>
 
 #include "cli_support.h"
+#include "file_digest.h"
 #include "progress.h"
 #include "run.h"
-#include "smp/montecarlo/trial_runner.h"
 #include "smp/montecarlo/sweep_report.h"
+#include "smp/montecarlo/trial_runner.h"
+#include "sweep_shard.h"
 
 namespace smp::cli {
 namespace {
@@ -58,6 +63,37 @@ bool write_traces(const montecarlo::SweepDefinition& s, const std::string& world
   return same;
 }
 
+std::string text_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// What `smp sweep merge` checks of this shard (sweep_shard.h), into OUT/shard.json.
+void write_manifest(const montecarlo::SweepDefinition& s, const std::string& file,
+                    const std::string& world_path, const montecarlo::TrialShard& shard,
+                    const std::vector<TrialResult>& done, const montecarlo::SweepTiming& timing,
+                    const fs::path& out) {
+  ShardManifest m;
+  m.file = s.file;
+  m.sweep_text = text_of(file);
+  m.file_sha256 = sha256_hex(m.sweep_text);
+  m.skill = s.skill;
+  m.skill_sha256 = file_sha256(s.skill).value_or("");
+  m.world = world_path;
+  m.world_sha256 = file_sha256(world_path).value_or("");
+  m.seed = s.seed;
+  m.trials = s.trials;
+  m.grid_points = s.grid_points();
+  m.total_trials = s.total_trials();
+  m.build = build_id();
+  m.shard = shard;
+  m.trials_run = done.size();
+  m.jobs = timing.jobs;
+  m.wall_time_s = timing.wall_time_s;
+  m.transitions = montecarlo::transition_counts(done);
+  write_file((out / "shard.json").string(), json::text(manifest_json(m)));
+}
+
 }  // namespace
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
@@ -75,6 +111,10 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
                 "afterwards, run these trials again with their trace and figures into "
                 "OUT/trials/<trial>/: none, failed or all")
       ->check(CLI::IsMember({"none", "failed", "all"}));
+  s->add_option("--shard", a.shard,
+                "run only shard K of N (the trials i with i % N == K - 1) and write shard.json "
+                "for `smp sweep merge`: K/N, slurm (a job array's task) or k8s (an Indexed Job's "
+                "pod)");
   // The file is required unless `smp sweep rerun` is what was asked (as ->required() says it).
   s->parse_complete_callback([s, file] {
     if (file->count() == 0 && s->get_subcommands().empty())
@@ -95,6 +135,19 @@ int sweep(const SweepArgs& a) {
                                      montecarlo::kMaxTrials));
     return kExitBadInput;
   }
+  std::optional<montecarlo::TrialShard> shard;
+  std::string shard_source;
+  if (!a.shard.empty()) {
+    const ShardChoice c =
+        choose_shard(a.shard, total, [](const char* v) { return std::getenv(v); });
+    if (!c.shard) {
+      print_error("sweep", c.error);
+      return kExitBadInput;
+    }
+    shard = c.shard;
+    shard_source = c.source;
+  }
+  const std::size_t share = shard ? shard->trials(total) : total;  // the trials this run runs
   // The first trial's values are checked before anything is written; every later trial's
   // as a worker reaches it.
   const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
@@ -109,14 +162,21 @@ int sweep(const SweepArgs& a) {
   // Jobs: as asked (or every core), but no more than there are trials to run at once.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int asked = a.jobs > 0 ? a.jobs : cores;
-  const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), total));
+  const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), share));
   if (!a.quiet && a.jobs > 0 && jobs < asked)
     fmt::print("sweep: -j {}: {} job{}, one per trial\n", asked, jobs, jobs == 1 ? "" : "s");
   if (!a.quiet && jobs > cores)
     print_warning("sweep", fmt::format("{} jobs on {} cores: the trials take turns", jobs, cores));
   const std::string out = a.out.empty() ? default_out_folder(s.name) : a.out;
   fs::create_directories(out);
-  if (!a.quiet) {
+  if (!a.quiet && shard) {
+    fmt::print(
+        "sweep {} shard {} ({}): {} of {} trials of {} ({} grid points): trials {} (seed "
+        "{} + trial), {} at once, output in {}\n",
+        s.name, shard_name(*shard), shard_source, share, total, s.skill, s.grid_points(),
+        shard_trials_text(*shard, total), s.seed, jobs, out);
+    std::fflush(stdout);
+  } else if (!a.quiet) {
     // Without -j, say where the number of jobs came from.
     const std::string why =
         a.jobs > 0 ? ""
@@ -128,11 +188,12 @@ int sweep(const SweepArgs& a) {
     std::fflush(stdout);
   }
 
-  Progress progress(total, a.quiet);
+  Progress progress(share, a.quiet);
   std::optional<StopSignals> signals(std::in_place);  // Ctrl-C: no further trial starts
   montecarlo::TrialRunOptions options;
   options.jobs = jobs;
   options.stop = StopSignals::flag();
+  if (shard) options.shard = *shard;
   options.on_done = [&](const TrialResult& r) {
     progress.done(r.error.empty() && r.summary.result == "success");
   };
@@ -145,10 +206,11 @@ int sweep(const SweepArgs& a) {
   }
 
   const std::vector<TrialResult>& done = ran.results;
-  const bool interrupted = done.size() < total;
+  const bool interrupted = done.size() < share;
   write_file((fs::path(out) / "results.csv").string(),
              montecarlo::results_csv(s, done, world_path));
   write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
+  if (shard) write_manifest(s, a.file, world_path, *shard, done, {wall, jobs}, out);
   // The state machine with how many trials took each transition: where the skill fails.
   const TransitionCounts counts = montecarlo::transition_counts(done);
   const std::string states_dot = skill_dot(first.trial->skill, &counts);
@@ -184,7 +246,7 @@ int sweep(const SweepArgs& a) {
       100.0 * ci.low, 100.0 * ci.high, false_goals, time_text,
       60.0 * static_cast<double>(done.size()) / std::max(wall, 1e-9), jobs, jobs == 1 ? "" : "s",
       errors ? fmt::format("; {} trials could not run (see results.csv)", errors) : "",
-      interrupted ? fmt::format("; interrupted after {} of {} trials", done.size(), total) : "");
+      interrupted ? fmt::format("; interrupted after {} of {} trials", done.size(), share) : "");
   std::fflush(stdout);
   const bool traced =
       a.traces == "none" || interrupted || write_traces(s, world_path, done, a, out);

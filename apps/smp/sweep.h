@@ -9,6 +9,9 @@
 // again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran (whatever
 // their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the trials
 // done are written) or a trial run again ended otherwise, 2 for bad input.
+// `--shard K/N` (or slurm, k8s) runs only the trials i with i % N == K - 1 and writes shard.json
+// beside them (sweep_shard.h); `smp sweep merge OUT SHARD_OUT...` combines the shards
+// (sweep_merge.h, docs/scale-out.md).
 // `smp sweep rerun OUT TRIAL` runs one trial again from results.csv's rerun column (sweep_rerun.h).
 #include <CLI/CLI.hpp>
 #include <string>
@@ -25,6 +28,7 @@ struct SweepArgs {
   bool figures = true;
   bool quiet = false;
   std::string traces = "none";  // none, failed, all: trials run again with their trace
+  std::string shard;            // empty: every trial; else K/N, slurm or k8s (sweep_shard.h)
 };
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& args);

@@ -59,8 +59,8 @@ TrialLoad load_trial(const SweepDefinition& s, std::size_t index) {
 }
 
 TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
-  const std::size_t total = s.total_trials();
-  std::atomic<std::size_t> next{0};
+  const std::size_t total = options.shard.trials(s.total_trials());  // the shard's
+  std::atomic<std::size_t> next{0};  // the shard's next trial, counted within it
   std::atomic<bool> refused{false};  // a trial did not load: no further trial starts
   std::mutex mutex;                  // guards run and on_done
   TrialRun run;
@@ -69,8 +69,9 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
   };
   const auto worker = [&] {
     while (!stopped()) {
-      const std::size_t i = next++;
-      if (i >= total) return;
+      const std::size_t k = next++;
+      if (k >= total) return;
+      const std::size_t i = options.shard.trial(k);
       TrialLoad load = load_trial(s, i);
       if (!load.trial) {
         const std::lock_guard<std::mutex> lock(mutex);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 
 #include "smp/sim/run_files.h"
@@ -99,6 +100,30 @@ TEST(TrialRunner, TheStopFlagStartsNoFurtherTrial) {
   EXPECT_EQ(r.results[0].values.index, 0u);
   EXPECT_FALSE(r.refused);
   EXPECT_EQ(run_trials(s, options).results.size(), 0u);  // already set: none starts
+}
+
+TEST(TrialRunner, AShardRunsItsTrialsOnlyAsTheWholeRunRanThem) {
+  const SweepDefinition s = sweep_of(kDrawn, 3);  // 2 grid points x 3 trials: 0-5
+  TrialRunOptions whole;
+  whole.jobs = 2;
+  const TrialRun all = run_trials(s, whole);
+  ASSERT_EQ(all.results.size(), 6u);
+  std::vector<TrialResult> merged;
+  for (std::size_t k = 0; k < 4; ++k) {  // shards 1/4 (trials 0, 4) ... 4/4 (trial 3)
+    TrialRunOptions part;
+    part.jobs = 2;
+    part.shard = TrialShard{k, 4};
+    const TrialRun r = run_trials(s, part);
+    EXPECT_FALSE(r.refused);
+    ASSERT_EQ(r.results.size(), k < 2 ? 2u : 1u);
+    for (std::size_t i = 0; i < r.results.size(); ++i)
+      EXPECT_EQ(r.results[i].values.index, k + 4 * i);
+    merged.insert(merged.end(), r.results.begin(), r.results.end());
+  }
+  std::sort(merged.begin(), merged.end(), [](const TrialResult& a, const TrialResult& b) {
+    return a.values.index < b.values.index;
+  });
+  EXPECT_EQ(results_csv(s, merged), results_csv(s, all.results));  // bit for bit
 }
 
 }  // namespace

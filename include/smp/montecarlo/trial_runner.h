@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "smp/montecarlo/sweep_report.h"
+#include "smp/montecarlo/trial_shard.h"
 #include "smp/sim/world_config.h"
 #include "smp/skill/definition.h"
-#include "smp/montecarlo/sweep_report.h"
 
 namespace smp::montecarlo {
 
@@ -43,6 +44,8 @@ struct TrialRunOptions {
   const volatile std::sig_atomic_t* stop = nullptr;
   // Called as each trial ends, one call at a time, on the worker's thread (may be empty).
   std::function<void(const TrialResult&)> on_done;
+  // Only this shard's trials (trial_shard.h); the default: every trial.
+  TrialShard shard;
 };
 
 struct TrialRun {
@@ -51,9 +54,10 @@ struct TrialRun {
   std::size_t refused_trial = 0;      // its index, when refused
 };
 
-// Runs sweep.total_trials() trials of sweep.max_time (s, simulated) each. A trial that loads
-// but cannot run (what CellRun throws) is a result with its error; one that does not load stops
-// the sweep (TrialRun::refused). Trials already running finish in either case.
+// Runs sweep.total_trials() trials (only the shard's, with options.shard) of sweep.max_time (s,
+// simulated) each. A trial that loads but cannot run (what CellRun throws) is a result with its
+// error; one that does not load stops the sweep (TrialRun::refused). Trials already running
+// finish in either case.
 TrialRun run_trials(const SweepDefinition& sweep, const TrialRunOptions& options);
 
 }  // namespace smp::montecarlo

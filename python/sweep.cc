@@ -1,6 +1,7 @@
 // smp.sweep: a sweep file's trials on several threads, as `smp sweep` runs them, with its
 // results.csv by column and its summary.json as a dict.
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include <charconv>
 #include <chrono>
@@ -47,7 +48,23 @@ py::object results_column(const montecarlo::ResultsTable& table, std::size_t c) 
   return text_array(cells);
 }
 
-py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::object& trials) {
+// shard=(K, N): the trials i with i % N == K - 1, as `smp sweep --shard K/N` runs them.
+montecarlo::TrialShard shard_of(const py::object& shard, std::size_t total) {
+  if (shard.is_none()) return {};
+  const auto kn = shard.cast<std::pair<long long, long long>>();
+  if (kn.first < 1 || kn.first > kn.second)
+    throw py::value_error("shard: (" + std::to_string(kn.first) + ", " + std::to_string(kn.second) +
+                          ") is not (K, N) with 1 <= K <= N");
+  const montecarlo::TrialShard s{static_cast<std::size_t>(kn.first - 1),
+                                 static_cast<std::size_t>(kn.second)};
+  if (s.trials(total) == 0)
+    throw py::value_error("shard: " + std::to_string(kn.first) + "/" + std::to_string(kn.second) +
+                          " holds no trial: the sweep has " + std::to_string(total));
+  return s;
+}
+
+py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::object& trials,
+                const py::object& shard_arg) {
   const std::string path = path_text(file);
   montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(path);
   raise_if_errors(loaded.diagnostics);
@@ -64,6 +81,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
     throw py::value_error("trials: " + std::to_string(total) + " trials with the " +
                           std::to_string(s.grid_points()) + " grid points, more than " +
                           std::to_string(montecarlo::kMaxTrials));
+  const montecarlo::TrialShard shard = shard_of(shard_arg, total);
   // The first trial's values are checked before any runs, as `smp sweep` does.
   const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
   if (first.error) raise_error(*first.error);
@@ -72,12 +90,14 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const long long asked = jobs_arg.is_none() ? cores : jobs_arg.cast<long long>();
   if (asked < 1) throw py::value_error("jobs: must be 1 or more");
-  const int jobs = static_cast<int>(std::min<long long>(asked, static_cast<long long>(total)));
+  const int jobs =
+      static_cast<int>(std::min<long long>(asked, static_cast<long long>(shard.trials(total))));
 
   volatile std::sig_atomic_t stop = 0;
   montecarlo::TrialRunOptions options;
   options.jobs = jobs;
   options.stop = &stop;
+  options.shard = shard;
   montecarlo::TrialRun ran;
   double wall = 0.0;  // s
   run_interruptible(
@@ -101,10 +121,11 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
 
 void bind_sweep(py::module_& m) {
   m.def("sweep", &sweep, py::arg("file"), py::kw_only(), py::arg("jobs") = py::none(),
-        py::arg("trials") = py::none(),
+        py::arg("trials") = py::none(), py::arg("shard") = py::none(),
         "Runs a sweep file's trials (docs/sweeps.md) on `jobs` threads (default: every core, at "
-        "most one per trial), `trials` per grid point instead of the file's, as `smp sweep` "
-        "does. Returns (results, summary): results.csv's columns as {name: 1-D array} (trial "
+        "most one per trial), `trials` per grid point instead of the file's, only the trials of "
+        "`shard` (K, N) (i % N == K - 1), as `smp sweep` does. Returns (results, summary): "
+        "results.csv's columns as {name: 1-D array} (trial "
         "and seed uint64, numbers float64 with NaN for an empty cell, text str) and "
         "summary.json's content as a dict. The GIL is released while it runs; Ctrl-C lets the "
         "running trials finish, starts no other, and raises KeyboardInterrupt.");

@@ -28,7 +28,7 @@ std::vector<TrialResult> results_of(const SweepDefinition& s) {
     r.values = sample_trial(s, i);
     const bool ok = r.values.numbers[0] < 1e-3;
     r.summary.result = ok ? "success" : "failure";
-    r.summary.final_state = ok ? "mated" : (i % 4 ? "timed_out" : "lift, \"clear\"");
+    r.summary.final_state = i == 4 ? "lift, \"clear\"" : ok ? "mated" : "timed_out";
     r.summary.seated = ok != (i == 7);  // trial 7: a false goal or a missed one
     if (i == 11) r.summary.seated.reset();
     r.summary.insertion_depth_m = i == 11 ? std::nullopt : std::optional<double>(1e-3 / (i + 3));
@@ -77,9 +77,10 @@ TEST(ResultsRows, ARowThatIsNotTheSweepsIsRefusedAtItsLine) {
   EXPECT_EQ(refusal(2, "mode", "c"),
             "r.csv:4: trial 2 has mode = 'c', the sweep draws " + sample_trial(s, 2).texts[1]);
   EXPECT_EQ(refusal(0, "trial", "60"), "r.csv:2: trial '60' is not one of the sweep's trials 0-59");
-  EXPECT_EQ(refusal(1, "goal", "tp"),
-            std::string("r.csv:3: trial 1 has goal 'tp', its result and seated cells make it '") +
-                std::string(outcome_name(goal_outcome(results[1]))) + "'");
+  const std::string goal(outcome_name(goal_outcome(results[1])));
+  const std::string wrong = goal == "fp" ? "tn" : "fp";
+  EXPECT_EQ(refusal(1, "goal", wrong), "r.csv:3: trial 1 has goal '" + wrong +
+                                           "', its result and seated cells make it '" + goal + "'");
   EXPECT_EQ(refusal(1, "peak_force_n", "5 N"), "r.csv:3: peak_force_n '5 N' is not a number");
 
   const SweepLoad other = load_sweep_text(

@@ -28,7 +28,9 @@ TEST(TrialShard, TheShardsHoldEveryTrialOnceAndDifferByOneAtMost) {
         largest = std::max(largest, trials);
       }
       for (std::size_t i = 0; i < total; ++i) EXPECT_EQ(held[i], 1) << "trial " << i << " n " << n;
-      if (total > 0) EXPECT_LE(largest - smallest, 1u) << n << " shards of " << total;
+      if (total > 0) {
+        EXPECT_LE(largest - smallest, 1u) << n << " shards of " << total;
+      }
     }
   }
 }

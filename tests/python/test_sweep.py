@@ -53,3 +53,34 @@ def test_a_bad_sweep_file_raises_at_its_place(tmp_path, root):
         assert e.column > 0
     else:
         raise AssertionError("a sweep file with 'trials: many' ran")
+
+
+def test_shards_hold_the_whole_sweeps_rows(cli, tmp_path):
+    """shard=(K, N) runs the trials i % N == K - 1, each as in the whole sweep, and writes the
+    rows `smp sweep --shard K/N` writes."""
+    smoke = "tests/sweep_files/smoke.yaml"  # 6 trials of 3 s
+    whole, _ = smp.sweep(smoke, jobs=2)
+    out = tmp_path / "shard"
+    cli("sweep", smoke, "--shard", "2/4", "-j", 2, "--out", out, "--no-figures", "--quiet")
+    with open(out / "results.csv", newline="") as f:
+        cli_rows = list(csv.reader(f))[1:]
+    for k in (1, 2, 3, 4):
+        part, summary = smp.sweep(smoke, jobs=2, shard=(k, 4))
+        trials = list(range(k - 1, 6, 4))
+        assert list(part["trial"]) == trials and summary["trials"] == len(trials)
+        for name, column in part.items():
+            expected = whole[name][trials]
+            if column.dtype.kind == "U":
+                assert list(column) == list(expected), name
+            else:
+                assert np.array_equal(column, expected, equal_nan=True), name
+        if k == 2:
+            assert [r[0] for r in cli_rows] == [str(t) for t in trials]
+            assert [r[-1] for r in cli_rows] == list(part["rerun"])
+    for bad in ((0, 4), (5, 4), (7, 7)):
+        try:
+            smp.sweep(smoke, shard=bad)
+        except ValueError as e:
+            assert "shard: " in str(e)
+        else:
+            raise AssertionError(f"shard={bad} ran")

@@ -64,7 +64,7 @@ parameters:
                               # (0.5 mm is taken by a dip into the mouth's chamfer and the grasp's
                               # give under the 6.6 N push: the hard push then tilts the plug there)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
-  search_time: 3 s            # in the light search before it widens (3.9 twist, 7.3 wiggle periods)
+  search_time: 3 s            # in the light search before it widens (3.9 twist, 4.5 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
   wide_wiggle_rate: 30 mm/s   # peak; 3.2 mm either side at 1.5 Hz
   floor_force: 46 N           # the push's force past which the plug is on the floor: above the

@@ -98,6 +98,9 @@ SMP_STEP_BENCHMARK(ForceLimit, [](Bus&, Dither&) {
 SMP_STEP_BENCHMARK(DistanceLimit, [](Bus&, Dither&) {
   return std::make_unique<DistanceLimit>(DistanceLimit::Params{.limit = 2});
 });
+SMP_STEP_BENCHMARK(RotationLimit, [](Bus&, Dither&) {
+  return std::make_unique<RotationLimit>(RotationLimit::Params{.limit = 3, .axes = Vec3(1, 1, 0)});
+});
 SMP_STEP_BENCHMARK(Tare, [](Bus& b, Dither&) { return std::make_unique<Tare>(Tare::Params{}, b.raw); });
 SMP_STEP_BENCHMARK(GravityCompensation, [](Bus& b, Dither&) {
   return std::make_unique<GravityCompensation>(GravityCompensation::Params{.mass = 0.3, .center_of_mass = Vec3(0, 0, 0.04)}, b.raw);

@@ -30,11 +30,14 @@ namespace {
 constexpr int kSteps = 10000;
 
 // Sensing that passes every threshold in the library: a wrench swinging to +-60 N and +-3 N m
-// with a 10-second period, and motion that moves the tool around.
+// with a 10-second period, and motion that moves the tool around (the primitives' own twist,
+// test::advance, and here a tilt of 0.1 mrad a step about task x).
 void script(Signals& s, int k) {
   const double phase = 2 * std::numbers::pi * k / 10000.0;
   s.wrench = Wrench(Vec3(60 * std::sin(phase), -60 * std::sin(phase), 60 * std::sin(phase)),
                     Vec3(3 * std::cos(phase), 0, 0));
+  s.task_T_tool.orientation =
+      (Quat(Eigen::AngleAxisd(1e-4, Vec3::UnitX())) * s.task_T_tool.orientation).normalized();
 }
 
 struct Case {
@@ -64,13 +67,14 @@ TEST(NoAllocation, EveryPrimitiveStepsWithoutTouchingTheHeap) {
       {"force_limit", [](auto&, auto&) { return std::make_unique<ForceLimit>(ForceLimit::Params{}); }},
       {"torque_limit", [](auto&, auto&) { return std::make_unique<TorqueLimit>(TorqueLimit::Params{}); }},
       {"distance_limit", [](auto&, auto&) { return std::make_unique<DistanceLimit>(DistanceLimit::Params{.limit = 1e-3}); }},
+      {"rotation_limit", [](auto&, auto&) { return std::make_unique<RotationLimit>(RotationLimit::Params{.limit = 1e-3}); }},
       {"timeout", [](auto&, auto&) { return std::make_unique<Timeout>(Timeout::Params{.duration = 2.0}); }},
       {"tare", [&](auto&, auto&) { return std::make_unique<Tare>(Tare::Params{}, raw_wrench); }},
       {"gravity_compensation", [&](auto&, auto&) { return std::make_unique<GravityCompensation>(GravityCompensation::Params{.mass = 0.5}, raw_wrench); }},
       {"low_pass", [&](auto&, auto&) { return std::make_unique<LowPass>(LowPass::Params{.cutoff = 20}, raw_wrench); }},
       {"orientation_hold", [](auto&, auto&) { return std::make_unique<OrientationHold>(OrientationHold::Params{.axes = Vec3(1, 1, 1)}); }},
   };
-  ASSERT_EQ(std::size(cases), 16u) << "a primitive type is missing from this test";
+  ASSERT_EQ(std::size(cases), 17u) << "a primitive type is missing from this test";
 
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -1,6 +1,6 @@
 #include "smp/primitives/orientation_hold.h"
 
-#include <Eigen/Geometry>
+#include "smp/primitives/rotation_measure.h"
 
 namespace smp {
 
@@ -35,12 +35,8 @@ void OrientationHold::reset(const Signals& s) noexcept {
 
 void OrientationHold::step(const Signals& s) noexcept {
   out_.events.clear();
-  const Quat& now = s.task_T_tool.orientation;
-  const Eigen::AngleAxisd error(now * held_.conjugate());  // task frame; angle in [0, pi]
-  const Vec3 theta = error.angle() * error.axis();         // rad, task frame
-  const Mat3 frame_R_task = rotation_between(p_.frame, Frame::kTask, s.task_T_tool);
-  const Vec3 held = frame_R_task.transpose() * p_.axes.cwiseProduct(frame_R_task * theta);
-  const double angle = held.norm();                         // rad
+  const Vec3 held = held_rotation(held_, p_.axes, p_.frame, s);  // rad, task frame
+  const double angle = held.norm();                              // rad
   const double excess = angle - p_.free_angle;              // rad, beyond the slack
   const Vec3 omega_task =
       excess > 0.0 ? Vec3(-held * (excess / (angle * p_.time_constant))) : Vec3::Zero();  // rad/s

@@ -26,7 +26,7 @@ void expect_catalog_is(TypeList<T...>) {
 
 TEST(Registry, TheCatalogIsTheRegistryInOrder) {
   expect_catalog_is(AllPrimitives{});
-  EXPECT_EQ(AllPrimitives::size, 16u);
+  EXPECT_EQ(AllPrimitives::size, 17u);
   std::set<std::string_view> types;
   for (const PrimitiveInfo* info : primitive_catalog()) {
     EXPECT_TRUE(types.insert(info->type).second) << "duplicate type " << info->type;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -238,6 +239,81 @@ TEST(DistanceLimit, RefusesBadParametersAndDescribes) {
   EXPECT_EQ(info.inputs[0].name, "pose");
 }
 
+// --- RotationLimit ---------------------------------------------------------------------------
+constexpr double kTurn = 1.0 / 128;  // rad per sample, exact in binary
+
+TEST(RotationLimit, TheAngleTurnedFromTheActivationOrientation) {
+  RotationLimit rl({.limit = 40.5 * kTurn});
+  Signals s;
+  const Quat start = Quat(Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()));
+  const Vec3 axis = Vec3(0.3, 0.4, -1).normalized();  // task frame
+  s.task_T_tool.orientation = start;
+  rl.reset(s);
+  int raised_at_step = -1, raised = 0;
+  for (int k = 0; k < 60; ++k) {
+    s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(k * kTurn, axis)) * start;
+    rl.step(s);
+    if (rl.output().events.contains(Event::kLimit)) raised_at_step = k, ++raised;
+    ASSERT_NEAR(rl.output().sensing[0], k * kTurn, 1e-12);
+  }
+  EXPECT_EQ(raised_at_step, 41);
+  EXPECT_EQ(raised, 1);
+}
+
+TEST(RotationLimit, TiltAxesLeaveTheYawOut) {
+  RotationLimit tilt({.limit = 0.05, .axes = Vec3(1, 1, 0), .frame = Frame::kTask});
+  RotationLimit tool_roll({.limit = 0.05, .axes = Vec3(0, 0, 1), .frame = Frame::kTool});
+  Signals s;
+  s.task_T_tool.orientation = tool_about_x();  // tool z = task -y
+  tilt.reset(s);
+  tool_roll.reset(s);
+  // A yaw about task z: no tilt, and a turn about the tool's x-z plane normal only.
+  s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) * tool_about_x();
+  tilt.step(s);
+  EXPECT_NEAR(tilt.output().sensing[0], 0.0, 1e-15);
+  EXPECT_FALSE(tilt.output().events.contains(Event::kLimit));
+  // A turn of 0.04 rad about task -y (the tool's z), then 0.03 rad about task x: the tilt is
+  // their norm about the task's x and y, the tool's roll the first alone.
+  s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(0.04, -Vec3::UnitY())) * tool_about_x();
+  tool_roll.step(s);
+  EXPECT_NEAR(tool_roll.output().sensing[0], 0.04, 1e-15);
+  s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(0.03, Vec3::UnitX())) *
+                              Quat(Eigen::AngleAxisd(0.04, -Vec3::UnitY())) * tool_about_x();
+  tilt.step(s);
+  const Eigen::AngleAxisd turned(s.task_T_tool.orientation * tool_about_x().conjugate());
+  const Vec3 theta = turned.angle() * turned.axis();  // rad, task frame
+  EXPECT_NEAR(tilt.output().sensing[0], std::hypot(theta.x(), theta.y()), 1e-15);
+  EXPECT_NEAR(tilt.output().sensing[0], 0.05, 1e-4);  // small angles: the norm of the two turns
+  EXPECT_EQ(tilt.output().events.contains(Event::kLimit), tilt.output().sensing[0] >= 0.05);
+}
+
+TEST(RotationLimit, ResetTakesANewStartAndRearms) {
+  RotationLimit rl({.limit = 10.5 * kTurn});
+  Signals s;
+  rl.reset(s);
+  const auto turn = [](Signals& s, int) {
+    s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(kTurn, Vec3::UnitY())) *
+                                s.task_T_tool.orientation;
+  };
+  EXPECT_EQ(raised_at(rl, s, Event::kLimit, 30, turn), std::vector<int>{10});
+  rl.reset(s);  // 30 turns away from the first start
+  rl.step(s);
+  EXPECT_EQ(rl.output().sensing[0], 0.0);
+  EXPECT_EQ(raised_at(rl, s, Event::kLimit, 30, turn), std::vector<int>{10});
+}
+
+TEST(RotationLimit, RefusesBadParametersAndDescribes) {
+  EXPECT_EQ(param_of<RotationLimit>({.limit = 0}), "limit");
+  EXPECT_EQ(param_of<RotationLimit>({.limit = 3.5}), "limit");
+  EXPECT_EQ(param_of<RotationLimit>({.axes = Vec3(0.5, 0, 0)}), "axes");
+  const PrimitiveInfo& info = RotationLimit::describe();
+  EXPECT_EQ(info.type, "rotation_limit");
+  EXPECT_EQ(info.primitive_class(), PrimitiveClass::kSensorFusion);
+  EXPECT_TRUE(info.events.contains(Event::kLimit));
+  EXPECT_EQ(info.inputs[0].name, "pose");
+  EXPECT_EQ(info.params[0].quantity, Quantity::kAngle);
+}
+
 // --- Timeout ---------------------------------------------------------------------------------
 TEST(Timeout, RaisedExactlyDurationOverDtStepsAfterActivation) {
   // elapsed >= duration: with reset and the first step in one cycle, the step N = duration / dt.
@@ -335,6 +411,10 @@ TEST(TorqueLimit, StepDoesNotAllocate) {
 }
 TEST(DistanceLimit, StepDoesNotAllocate) {
   DistanceLimit p({.limit = 0.05, .direction = Vec3::UnitZ()});
+  expect_no_allocation(p);
+}
+TEST(RotationLimit, StepDoesNotAllocate) {
+  RotationLimit p({.limit = 0.5, .axes = Vec3(1, 1, 0)});
   expect_no_allocation(p);
 }
 TEST(Timeout, StepDoesNotAllocate) {

@@ -102,8 +102,8 @@ states:
           "t.yaml:1:1: error: skill file: missing required key 'initial'",
           "t.yaml:4:3: error: primitive 'edge': missing required key 'type' (one of 'velocity', "
           "'dither', 'guarded_move', 'sweep', 'correlation', 'accommodation', 'orientation_hold', "
-          "'hole_centering', 'spiral_search', 'force_limit', 'torque_limit', 'distance_limit' or "
-          "'timeout')",
+          "'hole_centering', 'spiral_search', 'force_limit', 'torque_limit', 'distance_limit', "
+          "'rotation_limit' or 'timeout')",
           "t.yaml:15:12: error: state 'seek': 'final' expects 'success' or 'failure'; did you mean "
           "'success'?",
           "t.yaml:10:7: error: state 'seek': 'on': 'contact' should be PRIMITIVE.EVENT, e.g. "

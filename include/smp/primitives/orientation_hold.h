@@ -7,7 +7,7 @@
 // accommodation's angular admittance, rad/s/Nm), where the accommodation alone would turn the
 // tool without end.
 //   theta = S (rotation vector of task_R_tool * held^T)  (task frame; S: `axes`, 1 held, 0
-//           free, in `frame`)
+//           free, in `frame`; rotation_measure.h)
 //   omega = -theta (|theta| - free_angle) / (|theta| time_constant)  when |theta| > free_angle,
 //           else 0
 // Output in the tool frame. Sensing output: "angle" (rad), |theta|.

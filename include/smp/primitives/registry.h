@@ -25,7 +25,7 @@ struct TypeList {
 
 using AllPrimitives =
     TypeList<Velocity, Dither, GuardedMove, Sweep, Correlation, Accommodation, OrientationHold,
-             HoleCentering, SpiralSearch, ForceLimit, TorqueLimit, DistanceLimit, Timeout, Tare,
-             GravityCompensation, LowPass>;
+             HoleCentering, SpiralSearch, ForceLimit, TorqueLimit, DistanceLimit, RotationLimit,
+             Timeout, Tare, GravityCompensation, LowPass>;
 
 }  // namespace smp

@@ -1,10 +1,11 @@
 #pragma once
-// What the threshold terminations (ForceLimit, TorqueLimit, DistanceLimit, Timeout) share. Each
-// reads one signal, reports it as its one sensing output and raises its event in the first step
-// the value reaches its limit (value >= limit), once per activation: reset() re-arms. A value
-// already past the limit at activation raises the event in the first step. A `direction` of zero
-// measures the vector's norm; otherwise the signed component along direction / |direction|, so
-// a limit is reached only on that side. Table 1: sensor -> sensing, i.e. sensor fusion.
+// What the threshold terminations (ForceLimit, TorqueLimit, DistanceLimit, RotationLimit,
+// Timeout) share. Each reads one signal, reports it as its one sensing output and raises its
+// event in the first step the value reaches its limit (value >= limit), once per activation:
+// reset() re-arms. A value already past the limit at activation raises the event in the first
+// step. A `direction` of zero measures the vector's norm; otherwise the signed component along
+// direction / |direction|, so a limit is reached only on that side. Table 1: sensor -> sensing,
+// i.e. sensor fusion.
 #include <string_view>
 
 #include "smp/primitives/primitive_base.h"

@@ -1,4 +1,4 @@
-# expect: missing_type.yaml:6:3: error: primitive 'edge': missing required key 'type' (one of 'velocity', 'dither', 'guarded_move', 'sweep', 'correlation', 'accommodation', 'orientation_hold', 'hole_centering', 'spiral_search', 'force_limit', 'torque_limit', 'distance_limit' or 'timeout')
+# expect: missing_type.yaml:6:3: error: primitive 'edge': missing required key 'type' (one of 'velocity', 'dither', 'guarded_move', 'sweep', 'correlation', 'accommodation', 'orientation_hold', 'hole_centering', 'spiral_search', 'force_limit', 'torque_limit', 'distance_limit', 'rotation_limit' or 'timeout')
 skill: minimal
 parameters:
   speed: 5 mm/s

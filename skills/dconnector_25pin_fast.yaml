@@ -5,7 +5,8 @@
 # searching, so that the plug's face settles flat on the mouth; and a bound on that tilt (upright).
 # The slow skill's widened search also pushes firmer; this one's does not (its 18 N push on a plug
 # 3 mm off in x at the wide dither's end took the entry depth in the grasp's give, and the seat push
-# then jammed the plug 10 deg tilted: 4 false goals in the tune's 500 held-out trials). The seat
+# then jammed the plug 10 deg tilted: 4 false goals in the tune's 500 held-out trials; a plug
+# caught so is now told by the tool's turn, jam_tilt, added after the tune). The seat
 # push stalls past the datasheet's 83 N mating force of a 25-way (Harting's D-sub catalogue,
 # 3.3 N a contact), in the firmer grip of worlds/dconnector_25pin_fast.yaml; polished by `smp tune
 # tunes/dconnector_25pin_fast.yaml`. docs/results.md, "Fast skills".
@@ -25,8 +26,8 @@ description: >
   wiggle). Once the push's force passes floor_force, which the pins' and walls' friction cannot
   give, the plug is on the floor: the correlation of the wiggle with the reference velocity falls
   below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
-  connector mated, unless a torque about x above jam_torque says the plug is jammed tilted in the
-  shell.
+  connector mated, unless a torque about x above jam_torque, or a turn of the tool by jam_tilt off
+  the insertion axis since the plug went in, says the plug is jammed tilted in the shell.
 
 settings:
   control_period: 1 ms
@@ -79,6 +80,10 @@ parameters:
   goal_hold: 0.1874 s         # ... for this long (while the seat push goes on)
   jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
                               # one, pushed at 130 N: at most 0.012 N m in 60 pilot trials)
+  jam_tilt: 4 deg             # the tool's turn off the insertion axis since the plug went in:
+                              # a plug caught by one end turns the tool with it under the seat push
+                              # (pilot seeds 96000-96999: 5.9 and 6.6 deg in two jams the goal
+                              # had called mated; at most 3.0 deg in 998 that seated)
 
 sensing:
   tare:
@@ -200,6 +205,15 @@ primitives:
     limit: $jam_torque
     direction: [-1, 0, 0]
     frame: task
+  # A plug caught by one end of the mouth and pushed tilts about y, the tool with it through the
+  # tilt admittance (past upright's bound, which a steady torque outpulls): trial 616 of
+  # sweeps/dconnector_25pin_fast.yaml's seeds 76000 on ended 3 mm deep, the tool turned 5.5 deg and
+  # the plug 9.6 deg, and the correlation called it mated.
+  tilted:
+    type: rotation_limit
+    limit: $jam_tilt
+    axes: [1, 1, 0]
+    frame: task
   # The correlation of the search wiggle over the mouth, watched only (no transition uses it):
   # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
   watch:
@@ -236,17 +250,19 @@ states:
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
   enter:
-    run: [wiggle, seat, seat_compliant, floor, upright]
+    run: [wiggle, seat, seat_compliant, floor, upright, tilted]
     on:
       seat.over_force: over_force
       floor.limit: seating
+      tilted.limit: jammed
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant, jam_plus, jam_minus, upright]
+    run: [wiggle, seat, mated, seat_compliant, jam_plus, jam_minus, upright, tilted]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       jam_plus.limit: jammed
       jam_minus.limit: jammed
+      tilted.limit: jammed
       seat.over_force: over_force
     timeout: {after: 20 s, to: timed_out}
   mated:
@@ -254,7 +270,7 @@ states:
     reason: connector mated (correlation of the x dither below the threshold)
   jammed:
     final: failure
-    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating)
+    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating, or the tool turned jam_tilt off the axis since the plug went in)
   no_edge:
     final: failure
     reason: no contact with the mating shell within 30 mm along y

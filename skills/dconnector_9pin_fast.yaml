@@ -32,9 +32,10 @@ settings:
 
 parameters:
   goal_detection: true        # false: the paper's Figure 6 run (the motion goes on after mating)
-  approach_speed: 10 mm/s     # guarded move along y toward the shell
+  approach_speed: 15 mm/s     # guarded move along y toward the shell (set by hand after the
+                              # tune, which did not search it: 10 mm/s took a median 0.29 s)
   contact_force: 2 N          # opposing force that counts as contact
-  edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
+  edge_debounce: 5 ms         # ... held this long (at 15 mm/s, 0.075 mm into the wall)
   connector_width: 8.342 mm   # travel along y after contact that means contact lost: the
                               # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
                               # the flange goes on at 40 mm/s after the event (measured)

@@ -2,17 +2,17 @@
 # clearance, the part's mass, the grasp's stiffness (half to twice the default) and the pins'
 # friction (0.25 N a contact up to the datasheet's mating force, Harting's D-sub catalogue: a 25-way
 # < 83 N, 3.3 N a contact) drawn per trial with the start error of sweeps/dconnector_25pin.yaml, on
-# seeds 78000-78499 that nothing was tuned on. tunes/dconnector_25pin_fast.yaml trained on this
+# seeds 82000-82499 that nothing was tuned on. tunes/dconnector_25pin_fast.yaml trained on this
 # distribution (seeds 63000-63059) and checked its best on seeds 77000-77499: 4 false goals there
-# changed the skill (its widened search no longer pushes firmer; piloted on seeds 93200-93499), so
-# these are new seeds.
+# changed the skill (its widened search no longer pushes firmer; piloted on seeds 93200-93499).
+# Seeds 78000-78499 held it out before its tilt test (jam_tilt, piloted on 96000-96999).
 sweep: dconnector_25pin_fast_physics
 description: >
   Fast DB-25 insertion with the cell's physics and the start error drawn per trial.
 skill: ../skills/dconnector_25pin_fast.yaml
 world: ../worlds/dconnector_25pin_fast.yaml
 trials: 500
-seed: 78000
+seed: 82000
 max_time: 30 s
 parameters:
   part.friction: {uniform: [0.15, 0.5]}

@@ -1,8 +1,9 @@
 # The fast DE-9 skill (skills/dconnector_9pin_fast.yaml, polished by `smp tune
 # tunes/dconnector_9pin_fast.yaml`) in its cell (worlds/dconnector_9pin_fast.yaml) on the start
-# error of sweeps/dconnector_9pin.yaml: 1000 held-out trials on seeds 74000-74999, which neither
+# error of sweeps/dconnector_9pin.yaml: 1000 held-out trials on seeds 79000-79999, which neither
 # the tuner nor a person tuned on (the tune trained on 62000-62059 with the cell's physics drawn,
-# and checked itself on sweeps/dconnector_9pin_fast_physics.yaml's 75000-75499).
+# and checked itself on seeds 75000-75499; the hand-set approach speed was piloted on 93500-93559
+# and 94000-94199). Seeds 74000-74999 held out the skill before that change (docs/results.md).
 sweep: dconnector_9pin_fast
 description: >
   Fast DE-9 insertion with the start error drawn per trial: position error normal about the
@@ -11,7 +12,7 @@ description: >
 skill: ../skills/dconnector_9pin_fast.yaml
 world: ../worlds/dconnector_9pin_fast.yaml
 trials: 1000
-seed: 74000
+seed: 79000
 max_time: 30 s
 parameters:
   dsub.clearance: 0.2 mm

@@ -2,15 +2,16 @@
 # clearance, the part's mass, the grasp's stiffness (half to twice the default) and the pins'
 # friction (0.25 N a contact up to the datasheet's mating force, Harting's D-sub catalogue: a 9-way
 # < 30 N, 3.3 N a contact) drawn per trial with the start error of sweeps/dconnector_9pin.yaml, on
-# seeds 75000-75499 that nothing was tuned on: the held-out check of
-# tunes/dconnector_9pin_fast.yaml, which trained on this distribution (seeds 62000-62059).
+# seeds 80000-80499 that nothing was tuned on. tunes/dconnector_9pin_fast.yaml trained on this
+# distribution (seeds 62000-62059) and checked its best on 75000-75499, before the approach speed
+# was set by hand (piloted on 93500-93559 and 94000-94199).
 sweep: dconnector_9pin_fast_physics
 description: >
   Fast DE-9 insertion with the cell's physics and the start error drawn per trial.
 skill: ../skills/dconnector_9pin_fast.yaml
 world: ../worlds/dconnector_9pin_fast.yaml
 trials: 500
-seed: 75000
+seed: 80000
 max_time: 30 s
 parameters:
   part.friction: {uniform: [0.15, 0.5]}

@@ -60,6 +60,20 @@ if(SMP_BUILD_TESTS)
   endforeach()
   smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
+  # The fast DB-25's one false goal in its first 1000 held-out trials (seeds 76000 on, trial
+  # 616): a plug caught by one end of the mouth, which the tool's turn (jam_tilt) now tells.
+  set(trial_616 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 76616
+      --set dsub.clearance=0.2mm --set start.position_error.x=0.002006545442332999
+      --set start.position_error.y=0.00035751921604028109
+      --set start.position_error.z=0.00023183128874142356
+      --set start.rotation_error.x=0.010167110494999005
+      --set start.rotation_error.y=-0.0096069053336846101
+      --set start.rotation_error.z=0.014906820965814863)
+  list(JOIN trial_616 "|" trial_616)
+  smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_jammed.cmake
+                SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EVENT=tilted.limit
+                "ARGS=${trial_616}")
   smp_cli_check(smp_graph_draws_the_states check_graph.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dsub.yaml OUT=${CMAKE_CURRENT_BINARY_DIR}/graph)
   smp_cli_check(smp_run_video check_video.cmake SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/video)

@@ -1,7 +1,7 @@
 # The Python module `smp` (docs/python.md), build/python/smp.*.so: used from the build tree with
 # PYTHONPATH=build/python, installed into SMP_PYTHON_INSTALL_DIR under the install prefix.
 pybind11_add_module(smp_python MODULE module.cc convert.cc interrupt.cc skill.cc describe.cc
-                    trace.cc run.cc sweep.cc)
+                    trace.cc run.cc sweep.cc tune.cc)
 set_target_properties(smp_python PROPERTIES OUTPUT_NAME smp
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(smp_python PRIVATE smp::smp smp::sim smp::montecarlo)

@@ -1,7 +1,7 @@
 #pragma once
 // What the Python module's files share (docs/python.md): each topic's bind_* function, the
 // conversions from the library's results to Python objects, and the wait that lets Ctrl-C stop
-// a run or a sweep. No logic of its own: everything goes through the library the CLI uses.
+// a run, a sweep or a tune. No logic of its own: everything goes through the library the CLI uses.
 #include <pybind11/pybind11.h>
 
 #include <csignal>
@@ -22,6 +22,7 @@ void bind_describe(py::module_& m);  // smp.describe, smp.primitives
 void bind_trace(py::module_& m);     // smp.read_trace
 void bind_run(py::module_& m);       // smp.run
 void bind_sweep(py::module_& m);     // smp.sweep
+void bind_tune(py::module_& m);      // smp.tune
 
 // Raises smp.SkillError for the first error of `d` (file, line, column, message as attributes;
 // str() every message, one a line, as the CLI prints them) when it has one; else issues each of

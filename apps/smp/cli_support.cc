@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include <ctime>
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,13 +18,6 @@ volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
 
 }  // namespace
-
-std::string default_out_folder(const std::string& name) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return (std::filesystem::path("runs") / (name.empty() ? stamp : name + "-" + stamp)).string();
-}
 
 bool print_diagnostics(const Diagnostics& d) {
   for (const Diagnostic& m : d.all()) fmt::print(stderr, "{}\n", m.text());

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "smp/diagnostics/diagnostics.h"
+#include "smp/montecarlo/out_folder.h"
 #include "smp/skill/overrides.h"
 
 namespace smp::cli {
 
-// runs/<name>-<timestamp>, or runs/<timestamp> for an empty name (local time, %Y%m%d-%H%M%S).
-std::string default_out_folder(const std::string& name = "");
+// runs/<name>-<timestamp>, or runs/<timestamp> for an empty name (the library's, smp.tune's too).
+using montecarlo::default_out_folder;
 
 // Prints every message on stderr, one a line; true when one is an error.
 bool print_diagnostics(const Diagnostics& d);

@@ -8,6 +8,7 @@
 
 #include "cli_support.h"
 #include "smp/montecarlo/trial_runner.h"
+#include "smp/montecarlo/tune_overrides.h"
 #include "smp/montecarlo/tune_run.h"
 #include "sweep.h"
 
@@ -50,7 +51,7 @@ CLI::App* add_tune(CLI::App& app, TuneArgs& a) {
   t->add_option("--trials", a.trials, "training trials per evaluation, instead of the file's")
       ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
   t->add_option("--evaluations", a.evaluations, "the budget's evaluations, instead of the file's")
-      ->check(whole_number(1, 1'000'000));
+      ->check(whole_number(1, montecarlo::kMaxTuneEvaluations));
   t->add_option("--held-out", a.held_out, "held-out trials, instead of the file's")
       ->check(whole_number(1, static_cast<long long>(montecarlo::kMaxTrials)));
   t->add_flag("!--no-figures", a.figures, "skip convergence.png");
@@ -62,43 +63,23 @@ int tune(const TuneArgs& a) {
   montecarlo::TuneLoad loaded = montecarlo::load_tune_file(a.file);
   if (print_diagnostics(loaded.diagnostics)) return kExitBadInput;
   montecarlo::TuneDefinition& t = *loaded.tune;
-  if (a.trials > 0) t.training.trials = a.trials;
-  if (a.evaluations > 0) t.budget.evaluations = a.evaluations;
-  if (a.held_out > 0) t.held_out_trials = a.held_out;
-  if (t.budget.evaluations < t.optimizer.population + 1) {
-    print_error("tune",
-                fmt::format("--evaluations {} is fewer than the start and one generation "
-                            "of the population's {} (at least {})",
-                            a.evaluations, t.optimizer.population, t.optimizer.population + 1));
-    return kExitBadInput;
-  }
-  if ((a.trials > 0 || a.held_out > 0) &&
-      t.held_out_seed < t.training.seed + t.training.total_trials() &&
-      t.training.seed < t.held_out_seed + t.held_out().total_trials()) {
-    print_error("tune",
-                fmt::format("--trials or --held-out make the training seeds {}..{} overlap the "
-                            "held-out seeds {}..{}",
-                            t.training.seed, t.training.seed + t.training.total_trials() - 1,
-                            t.held_out_seed, t.held_out_seed + t.held_out().total_trials() - 1));
+  montecarlo::TuneOverrides overrides;
+  if (a.trials > 0) overrides.trials = a.trials;
+  if (a.evaluations > 0) overrides.evaluations = a.evaluations;
+  if (a.held_out > 0) overrides.held_out = a.held_out;
+  if (const auto refused = montecarlo::apply_tune_overrides(t, overrides)) {
+    print_error("tune", *refused);
     return kExitBadInput;
   }
   // The first training trial, with the skill's own values, is checked before anything is written.
-  std::vector<double> own;
-  for (const montecarlo::SearchedParameter& p : t.search) own.push_back(p.current);
-  const montecarlo::TrialLoad first =
-      montecarlo::load_trial(montecarlo::candidate_sweep(t, t.training, own), 0);
-  if (first.error) {
-    fmt::print(stderr, "{}\n", first.error->text());
+  if (const auto error = montecarlo::first_training_trial_error(t)) {
+    fmt::print(stderr, "{}\n", error->text());
     return kExitBadInput;
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = a.jobs > 0 ? a.jobs : cores;
-  const std::string out =
-      !a.out.empty() ? a.out : (!a.resume.empty() ? a.resume : default_out_folder(t.name));
-  std::string resume_command = fmt::format("smp tune {} --resume {}", a.file, out);
-  if (a.trials > 0) resume_command += fmt::format(" --trials {}", a.trials);
-  if (a.evaluations > 0) resume_command += fmt::format(" --evaluations {}", a.evaluations);
-  if (a.held_out > 0) resume_command += fmt::format(" --held-out {}", a.held_out);
+  const std::string out = montecarlo::tune_out_folder(t, a.out, a.resume);
+  const std::string resume_command = montecarlo::tune_resume_command(a.file, out, overrides);
   if (!a.quiet) {
     fmt::print(
         "tune {}: {} parameter{} of {}, {} training trials per evaluation (seeds {}..{}), "

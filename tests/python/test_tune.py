@@ -81,8 +81,8 @@ def test_best_held_out_and_progress_are_the_summarys(whole):
         assert held[key] == summary["held_out"][key], key
     assert held["trials"] == 4 and held["success"] == held["successes"] / 4
     assert [held["wilson_low"], held["wilson_high"]] == summary["held_out"]["wilson_95"]
-    assert [p["generation"] for p in seen] == [1, 2]
-    assert [p["evaluations"] for p in seen] == [6, 11]
+    assert [p["generation"] for p in seen] == [0, 1, 2]  # the start, then each generation
+    assert [p["evaluations"] for p in seen] == [1, 6, 11]
     assert all(p["budget"] == 11 and p["from_resume"] == 0 for p in seen)
     best = summary["best"]["training"]
     assert seen[-1]["best"]["median_time_s"] == best["median_time_s"]
@@ -119,11 +119,13 @@ def test_overrides_are_refused_with_the_librarys_message(tmp_path):
 
 
 def test_a_progress_that_raises_stops_the_tune_and_is_raised(tmp_path):
-    def stop_at_the_first(p):
-        raise LookupError(f"stop at generation {p['generation']}")
+    def stop_after_the_first_generation(p):
+        if p["generation"] == 1:
+            raise LookupError(f"stop at generation {p['generation']}")
 
     with pytest.raises(LookupError, match="stop at generation 1"):
-        smp.tune(TUNE, jobs=2, out=tmp_path, figures=False, progress=stop_at_the_first)
+        smp.tune(TUNE, jobs=2, out=tmp_path, figures=False,
+                 progress=stop_after_the_first_generation)
     checkpoint = json.loads((tmp_path / "checkpoint.json").read_text())
     assert checkpoint["generation"] == 1
     assert not (tmp_path / "best.yaml").exists()

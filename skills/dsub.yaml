@@ -58,6 +58,9 @@ parameters:
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
   wide_wiggle_rate: 13 mm/s   # peak; 3.0 mm either side at 0.7 Hz, the same
   firm_admittance: 0.5 mm/s/N # z, the widened search: the 2 mm/s push stalls at 4 N
+  upright_slack: 90 deg       # the tilt the tilt admittances may take out of where the search
+                              # began: 90 deg, no bound (shells E, A, B); the C and D shells'
+                              # sweeps set 1.5 deg (their tilt walked to 7-19 deg on the mouth)
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 2.5 s            # ... for this long (while the seat push goes on: 25 pins rub)
 
@@ -151,6 +154,12 @@ primitives:
     lost_distance: 10 mm
     max_force: 40 N
     max_distance: 5 mm
+  upright:                    # bounds the tilt the admittances allow: within upright_slack of
+    type: orientation_hold    # the tool's orientation where the search began, free about z
+    axes: [1, 1, 0]
+    free_angle: $upright_slack
+    time_constant: 0.3 s
+    frame: task
   mated:
     type: correlation
     command: wiggle
@@ -172,27 +181,27 @@ states:
       edge.over_force: over_force
     timeout: {after: 10 s, to: timed_out}
   insert:
-    run: [twist, wiggle, push, search]
+    run: [twist, wiggle, push, search, upright]
     on:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: $search_time, to: insert_wide}
   insert_wide:
-    run: [wide_twist, wide_wiggle, push, firm_search]
+    run: [wide_twist, wide_wiggle, push, firm_search, upright]
     on:
       push.contact_lost: enter
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
   enter:
-    run: [wiggle, seat, seat_compliant]
+    run: [wiggle, seat, seat_compliant, upright]
     on:
       seat.over_force: over_force
     distance: {beyond: $seat_travel, direction: [0, 0, -1], frame: task, to: seating}
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant]
+    run: [wiggle, seat, mated, seat_compliant, upright]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       seat.over_force: over_force

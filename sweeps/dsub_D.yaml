@@ -9,7 +9,8 @@ description: >
 skill: ../skills/dsub.yaml
 world: ../worlds/dsub.yaml
 trials: 500
-seed: 20000   # seeds 10000-10499 tuned the DB-25 skill by hand and 90000-90099 these shells: held out from both
+seed: 21000   # seeds 10000-10499 tuned the DB-25 skill by hand and 90000-90099 these shells: held
+              # out from both; 20000-20499 held the shell out before upright_slack (docs/results.md)
 max_time: 65 s
 parameters:
   dsub.shell: D
@@ -21,6 +22,9 @@ parameters:
   start.position.y: -14 mm
   seat_admittance: 0.055 mm/s/N
   grasp.slip_force: 60 N
+  # The tilt admittances integrate the mouth's torque: bound the tilt to 1.5 deg of the start
+  # (the fast DB-25's upright), where it walked to 7-19 deg and the plug wedged in `enter`.
+  upright_slack: 1.5 deg
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
   start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}

@@ -10,13 +10,13 @@ TypeDescription<RotationLimitParams> RotationLimit::description() {
   using P = Params;
   return {
       .type = "rotation_limit",
-      .summary = "raises limit when the tool has turned an angle from its orientation at activation",
+      .summary =
+          "raises limit when the tool has turned an angle from its orientation at activation",
       .inputs = {{"pose", SignalKind::kSensor, "tool orientation, task frame"}},
       .output = OutputKind::kSensing,
       .events = {Event::kLimit},
-      .params = {real("limit", &P::limit, Quantity::kAngle,
-                      Range::open_closed(0, std::numbers::pi), "angle from the orientation at "
-                      "activation", true),
+      .params = {real("limit", &P::limit, Quantity::kAngle, Range::open_closed(0, std::numbers::pi),
+                      "angle from the orientation at activation", true),
                  vector3("axes", &P::axes, Quantity::kDimensionless, Range::closed(0, 1.8),
                          "rotations measured (1) or left out (0), per axis"),
                  choice<&P::frame>("frame", "frame of the axes")},

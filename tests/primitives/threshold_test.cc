@@ -292,8 +292,8 @@ TEST(RotationLimit, ResetTakesANewStartAndRearms) {
   Signals s;
   rl.reset(s);
   const auto turn = [](Signals& s, int) {
-    s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(kTurn, Vec3::UnitY())) *
-                                s.task_T_tool.orientation;
+    s.task_T_tool.orientation =
+        Quat(Eigen::AngleAxisd(kTurn, Vec3::UnitY())) * s.task_T_tool.orientation;
   };
   EXPECT_EQ(raised_at(rl, s, Event::kLimit, 30, turn), std::vector<int>{10});
   rl.reset(s);  // 30 turns away from the first start

@@ -13,7 +13,7 @@ namespace smp {
 inline Vec3 held_rotation(const Quat& held, const Vec3& axes, Frame frame,
                           const Signals& s) noexcept {
   const Eigen::AngleAxisd error(s.task_T_tool.orientation * held.conjugate());  // angle in [0, pi]
-  const Vec3 theta = error.angle() * error.axis();                               // rad, task frame
+  const Vec3 theta = error.angle() * error.axis();                              // rad, task frame
   const Mat3 frame_R_task = rotation_between(frame, Frame::kTask, s.task_T_tool);
   return frame_R_task.transpose() * axes.cwiseProduct(frame_R_task * theta);
 }

@@ -61,6 +61,8 @@ parameters:
   upright_slack: 90 deg       # the tilt the tilt admittances may take out of where the search
                               # began: 90 deg, no bound (shells E, A, B); the C and D shells'
                               # sweeps set 1.5 deg (their tilt walked to 7-19 deg on the mouth)
+  search_yaw: 0 rad/s/Nm      # about z, on the mouth: 0, the twist alone sets the yaw (shells E,
+                              # A, B); the C and D shells' sweeps let the mouth's walls turn it
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 2.5 s            # ... for this long (while the seat push goes on: 25 pins rub)
 
@@ -97,7 +99,7 @@ primitives:
     frame: task
     matrix:
       linear: [$search_x, $search_y, $search_admittance]
-      angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
+      angular: [$tilt_x_admittance, $tilt_y_admittance, $search_yaw]
   seat_compliant:
     type: accommodation
     frame: task
@@ -121,7 +123,7 @@ primitives:
     frame: task
     matrix:
       linear: [$search_x, $search_y, $firm_admittance]
-      angular: [$tilt_x_admittance, $tilt_y_admittance, 0]
+      angular: [$tilt_x_admittance, $tilt_y_admittance, $search_yaw]
   twist:
     type: dither
     angular_amplitude: [0, 0, $twist_rate]

@@ -9,8 +9,9 @@ description: >
 skill: ../skills/dsub.yaml
 world: ../worlds/dsub.yaml
 trials: 500
-seed: 21000   # seeds 10000-10499 tuned the DB-25 skill by hand and 90000-90099 these shells: held
-              # out from both; 20000-20499 held the shell out before upright_slack (docs/results.md)
+seed: 22000   # seeds 10000-10499 tuned the DB-25 skill by hand and 90000-90099 these shells: held
+              # out from both; 20000-20499 held the shell out before upright_slack, 21000-21499
+              # before search_yaw (docs/results.md)
 max_time: 65 s
 parameters:
   dsub.shell: D
@@ -25,6 +26,9 @@ parameters:
   # The tilt admittances integrate the mouth's torque: bound the tilt to 1.5 deg of the start
   # (the fast DB-25's upright), where it walked to 7-19 deg and the plug wedged in `enter`.
   upright_slack: 1.5 deg
+  # A long shell leaves little yaw play (about 0.35 deg for the D): every start that failed with
+  # the twist alone was yawed 1 deg or more. Let the mouth's walls turn the plug about z.
+  search_yaw: 1 rad/s/Nm
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
   start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}

@@ -1,0 +1,32 @@
+# The D-sub skill on the DD-50 where the cell's physics differs from the world it was tuned in:
+# friction, clearance, the pins' friction and the grasp's stiffness drawn per trial, with the
+# goal sweep's start errors, on seeds held out from the tuning (10000-10499, 90000-90099) and
+# from the goal sweeps (20000-22499); the shell's own numbers as in sweeps/dsub_D.yaml.
+sweep: physics_dsub_D
+description: >
+  DD-50 insertion, start error as sweeps/dsub_D.yaml, and per trial: friction uniform 0.15-0.5,
+  clearance uniform 0.15-0.3 mm, pin friction uniform 0.3-0.8 N per contact, grasp linear
+  stiffness uniform 10-40 N/mm.
+skill: ../skills/dsub.yaml
+world: ../worlds/dsub.yaml
+trials: 60
+seed: 32000
+max_time: 65 s
+parameters:
+  dsub.shell: D
+  connector_width: 11.6 mm
+  start.position.y: -14 mm
+  seat_admittance: 0.055 mm/s/N
+  grasp.slip_force: 60 N
+  upright_slack: 1.5 deg
+  search_yaw: 1 rad/s/Nm
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}
+  part.friction: {uniform: [0.15, 0.5]}
+  dsub.clearance: {uniform: [0.15 mm, 0.3 mm]}
+  dsub.pin_force_per_contact: {uniform: [0.3 N, 0.8 N]}
+  grasp.linear_stiffness: {uniform: [10 N/mm, 40 N/mm]}

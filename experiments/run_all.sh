@@ -25,7 +25,8 @@ done
 
 if [ "${PARTS:-1}" != 0 ]; then
   for sweep in sweeps/dsub_A sweeps/dsub_C sweeps/dsub_D sweeps/peg_in_hole sweeps/rect_peg \
-               sweeps/hex_peg experiments/physics_dsub_A experiments/physics_peg_in_hole; do
+               sweeps/hex_peg experiments/physics_dsub_A experiments/physics_dsub_C \
+               experiments/physics_dsub_D experiments/physics_peg_in_hole; do
     "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
   done
   for shell in E B; do  # the 100-trial rows of docs/results.md

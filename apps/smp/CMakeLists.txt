@@ -40,6 +40,12 @@ if(SMP_BUILD_TESTS)
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/draw)
   smp_cli_check(smp_run_dconnector_9pin check_run.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin EXPECT_SEATED=ON)
+  # The DE-9 skill unchanged on the PUMA 560 arm (issue 18): seats, and the trace has the arm's
+  # joints, manipulability and damping.
+  smp_cli_check(smp_run_dconnector_9pin_puma560 check_run.cmake
+                SKILL=${DE9} WORLD=${PROJECT_SOURCE_DIR}/worlds/dconnector_9pin_puma560.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin_puma560 EXPECT_SEATED=ON
+                "COLUMNS=arm.q1|arm.q6|arm.manipulability|arm.damping|truth.depth")
   # The round peg (issue 14): from on the hole's axis, and 2 mm off it and 1 deg tilted, where
   # the spiral search must find the hole.
   set(PEG ${PROJECT_SOURCE_DIR}/skills/peg_in_hole.yaml)

@@ -2,8 +2,14 @@
 # must finish (success or failure state), and leave a trace with a row per cycle and a summary
 # with its result.
 # SETS (optional): NAME=VALUE overrides separated by '|', each passed as --set.
+# WORLD (optional): the world file (--world). COLUMNS (optional): trace columns, separated by
+# '|', that the trace's header must have.
+cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
 file(REMOVE_RECURSE ${OUT})
 set(overrides)
+if(DEFINED WORLD)
+  list(APPEND overrides --world ${WORLD})
+endif()
 if(DEFINED SETS)
   string(REPLACE "|" ";" sets "${SETS}")
   foreach(s IN LISTS sets)
@@ -32,4 +38,18 @@ file(STRINGS ${OUT}/trace.csv rows)
 list(LENGTH rows n)
 if(n LESS 1000)
   message(FATAL_ERROR "trace.csv has ${n} rows; a run of seconds at 1 kHz has thousands")
+endif()
+if(DEFINED COLUMNS)
+  foreach(row IN LISTS rows)  # the header: the first row that is not a comment
+    if(NOT row MATCHES "^#")
+      string(REPLACE "," ";" header "${row}")
+      break()
+    endif()
+  endforeach()
+  string(REPLACE "|" ";" columns "${COLUMNS}")
+  foreach(c IN LISTS columns)
+    if(NOT c IN_LIST header)
+      message(FATAL_ERROR "trace.csv has no column ${c}; its header: ${header}")
+    endif()
+  endforeach()
 endif()

@@ -15,6 +15,7 @@
 #include "smp/report/live_transitions.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/run_files.h"
+#include "smp/sim/arm_columns.h"
 #include "smp/sim/truth_columns.h"
 #include "smp/trace/summary.h"
 #include "smp/trace/trace_header.h"
@@ -68,12 +69,17 @@ int run(const RunArgs& a) {
   fs::create_directories(out);
   const SkillMachine& skill = run->skill();
   sim::TruthColumns truth;  // the trace's ground truth columns
+  sim::ArmColumns arm;      // and the arm's joints, with robot: puma560
+  std::vector<std::pair<std::string, const double*>> extra = truth.columns();
+  if (world.robot == sim::RobotKind::kPuma560) {
+    for (auto& column : arm.columns()) extra.push_back(std::move(column));
+  }
   std::unique_ptr<TraceRecorder> trace;
   try {
     TraceRecorder::Options options;
     options.header = rerun_header({a.skill, world_path, world.seed, a.sets, a.max_time});
     trace = std::make_unique<TraceRecorder>((fs::path(out) / "trace.csv").string(), skill,
-                                            truth.columns(), std::move(options));
+                                            std::move(extra), std::move(options));
   } catch (const std::exception& e) {
     print_error("run", e.what());
     return 2;
@@ -88,6 +94,7 @@ int run(const RunArgs& a) {
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
     truth.update(cell);
+    arm.update(c.robot_state());
     trace->record(c);
     if (live) live->publish(c);
   };

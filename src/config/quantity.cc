@@ -27,6 +27,7 @@ std::string_view si_unit(Quantity q) noexcept {
     case Quantity::kTorqueRate: return "N m/s";
     case Quantity::kForceRandomWalk: return "N/sqrt(s)";
     case Quantity::kTorqueRandomWalk: return "N m/sqrt(s)";
+    case Quantity::kVolume: return "m^3";
   }
   return "?";
 }
@@ -56,6 +57,7 @@ std::string_view quantity_name(Quantity q) noexcept {
     case Quantity::kTorqueRate: return "torque rate";
     case Quantity::kForceRandomWalk: return "force random walk";
     case Quantity::kTorqueRandomWalk: return "torque random walk";
+    case Quantity::kVolume: return "volume";
   }
   return "?";
 }

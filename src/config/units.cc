@@ -68,6 +68,8 @@ constexpr std::array kUnits{
     Unit{"mN/sqrt(s)", Quantity::kForceRandomWalk, 1e-3},
     Unit{"Nm/sqrt(s)", Quantity::kTorqueRandomWalk, 1.0},
     Unit{"N*m/sqrt(s)", Quantity::kTorqueRandomWalk, 1.0},
+    Unit{"m^3", Quantity::kVolume, 1.0},
+    Unit{"cm^3", Quantity::kVolume, 1e-6},
 };
 
 std::string squeeze(std::string_view s) {
@@ -122,6 +124,7 @@ std::string example_of(Quantity q) {
     case Quantity::kTorqueRate: return "'1e-4 N m/s'";
     case Quantity::kForceRandomWalk: return "'0.002 N/sqrt(s)'";
     case Quantity::kTorqueRandomWalk: return "'1e-4 N m/sqrt(s)'";
+    case Quantity::kVolume: return "'0.002 m^3'";
   }
   return "''";
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,10 @@ constexpr const char* kChannelNames[] = {
     "pose.qx",   "pose.qy",   "pose.qz",   "twist.vx",  "twist.vy",   "twist.vz",
     "twist.wx",  "twist.wy",  "twist.wz",  "wrench.fx", "wrench.fy",  "wrench.fz",
     "wrench.tx", "wrench.ty", "wrench.tz", "v_ref.vx",  "v_ref.vy",   "v_ref.vz",
-    "v_ref.wx",  "v_ref.wy",  "v_ref.wz",  "seq",       "wrench.|f|", "wrench.|t|"};
+    "v_ref.wx",  "v_ref.wy",  "v_ref.wz",  "seq",       "wrench.|f|", "wrench.|t|",
+    "joint.q1",  "joint.q2",  "joint.q3",  "joint.q4",  "joint.q5",   "joint.q6",
+    "joint.qd1", "joint.qd2", "joint.qd3", "joint.qd4", "joint.qd5",  "joint.qd6",
+    "joint.manipulability"};
 static_assert(std::size(kChannelNames) == static_cast<std::size_t>(FaultChannel::kCount));
 
 FaultChannel offset(FaultChannel first, int i) noexcept {
@@ -33,11 +37,11 @@ FaultChannel offset(FaultChannel first, int i) noexcept {
 
 }  // namespace
 
-const std::array<ParamSpec<SupervisorLimits>, 11>& supervisor_limit_fields() {
+const std::array<ParamSpec<SupervisorLimits>, 12>& supervisor_limit_fields() {
   using P = SupervisorLimits;
   using Q = Quantity;
   constexpr Range kPositive = Range::positive();
-  static const std::array<ParamSpec<P>, 11> t{
+  static const std::array<ParamSpec<P>, 12> t{
       real("max_linear_velocity", &P::max_linear_velocity, Q::kVelocity, kPositive,
            "norm of the commanded linear velocity; above it the command is clamped, not a fault"),
       real("max_angular_velocity", &P::max_angular_velocity, Q::kAngularVelocity, kPositive,
@@ -61,6 +65,9 @@ const std::array<ParamSpec<SupervisorLimits>, 11>& supervisor_limit_fields() {
            "most max_linear_velocity"),
       real("retreat_time", &P::retreat_time, Q::kTime, Range::closed(0, 0.5),
            "... for this long, then holds still (0: a plain stop)"),
+      real("min_manipulability", &P::min_manipulability, Q::kVolume, Range::non_negative(),
+           "with an arm (robot: puma560): below this manipulability (the magnitude of det J) of "
+           "the measured joints, stop and fault singular_pose (0: off)"),
   };
   return t;
 }
@@ -101,6 +108,9 @@ const char* fault_name(FaultKind kind) noexcept {
     case FaultKind::kFrozenSensor: return "frozen_sensor";
     case FaultKind::kForceLimit: return "force_limit";
     case FaultKind::kTorqueLimit: return "torque_limit";
+    case FaultKind::kJointPositionLimit: return "joint_position_limit";
+    case FaultKind::kJointSpeedLimit: return "joint_speed_limit";
+    case FaultKind::kSingularPose: return "singular_pose";
   }
   return "unknown";
 }
@@ -174,6 +184,44 @@ bool Supervisor::finite_sensing(const RobotState& s, const Wrench& conditioned) 
     if (!std::isfinite(v))
       return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kWrenchFx, i), v, 0.0), false;
   }
+  const JointStatus& j = s.joints;
+  for (int i = 0; i < std::min(j.count, kMaxJoints); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!std::isfinite(j.q[k]))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kJointQ1, i), j.q[k], 0.0),
+             false;
+    if (!std::isfinite(j.qd[k]))
+      return trip(FaultKind::kNonFiniteSensing, offset(FaultChannel::kJointQd1, i), j.qd[k], 0.0),
+             false;
+  }
+  if (j.count > 0 && !std::isfinite(j.manipulability))
+    return trip(FaultKind::kNonFiniteSensing, FaultChannel::kManipulability, j.manipulability, 0.0),
+           false;
+  return true;
+}
+
+bool Supervisor::joints_within_limits(const JointStatus& j) noexcept {
+  for (int i = 0; i < std::min(j.count, kMaxJoints); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double q = j.q[k];
+    const bool stopped = (j.position_stopped >> i) & 1U;
+    if (stopped || q < j.q_min[k] || q > j.q_max[k]) {
+      // The limit it is at: the nearer one.
+      const double limit = q - j.q_min[k] < j.q_max[k] - q ? j.q_min[k] : j.q_max[k];
+      return trip(FaultKind::kJointPositionLimit, offset(FaultChannel::kJointQ1, i), q, limit),
+             false;
+    }
+    if (std::abs(j.qd[k]) > j.qd_max[k]) {
+      return trip(FaultKind::kJointSpeedLimit, offset(FaultChannel::kJointQd1, i), j.qd[k],
+                  j.qd_max[k]),
+             false;
+    }
+  }
+  if (j.count > 0 && j.manipulability < limits_.min_manipulability) {
+    return trip(FaultKind::kSingularPose, FaultChannel::kManipulability, j.manipulability,
+                limits_.min_manipulability),
+           false;
+  }
   return true;
 }
 
@@ -212,6 +260,7 @@ bool Supervisor::sense(const RobotState& state, const Wrench& conditioned,
   conditioned_ = conditioned;
   if (!finite_sensing(state, conditioned)) return false;
   if (!fresh(state.wrench)) return false;
+  if (!joints_within_limits(state.joints)) return false;
   const double f = conditioned.force().norm();
   const double t = conditioned.torque().norm();
   if (f > limits_.max_force || t > limits_.max_torque) {

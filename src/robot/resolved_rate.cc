@@ -21,6 +21,9 @@ ResolvedRate::ResolvedRate(const DhArm& arm, const Pose& flange_T_tool, const Pa
   }
   if (!positive(params.period))
     throw std::invalid_argument("ResolvedRate: period must be above 0 s");
+  if (!(std::isfinite(params.limit_deceleration) && params.limit_deceleration >= 0.0)) {
+    throw std::invalid_argument("ResolvedRate: limit_deceleration must be finite and >= 0");
+  }
   if (!flange_T_tool.position.allFinite() || !flange_T_tool.orientation.coeffs().allFinite()) {
     throw std::invalid_argument("ResolvedRate: flange_T_tool must be finite");
   }
@@ -68,6 +71,26 @@ ResolvedRateResult ResolvedRate::step(const JointVec& q, const Twist& v_tool) co
     qd[r.speed_joint] = std::copysign(links[r.speed_joint].qd_max, qd[r.speed_joint]);
   }
 
+  // One factor for all joints, so that none moves toward a position limit faster than it could
+  // stop at it: |qd_i| <= sqrt(2 a d_i).
+  const double a = params_.limit_deceleration;
+  if (a > 0.0) {
+    double brake = 1.0;
+    for (int i = 0; i < kArmJoints; ++i) {
+      const DhLink& l = links[i];
+      const double left = qd[i] > 0.0 ? l.q_max - q[i] : q[i] - l.q_min;  // rad, ahead of it
+      const double cap = std::sqrt(2.0 * a * std::max(0.0, left));       // rad/s
+      if (std::abs(qd[i]) * brake > cap) {
+        brake = cap / std::abs(qd[i]);
+        r.brake_joint = i;
+      }
+    }
+    if (r.brake_joint >= 0) {
+      r.brake_scale = brake;
+      qd *= brake;
+    }
+  }
+
   // A joint that would pass a position limit within the period ends the step on it.
   const double dt = params_.period;
   for (int i = 0; i < kArmJoints; ++i) {
@@ -84,6 +107,7 @@ ResolvedRateResult ResolvedRate::step(const JointVec& q, const Twist& v_tool) co
   r.qd = qd;
   r.twist_error = Twist(Vec6(v - J * qd));
   r.limit = r.position_stopped != 0 ? RateLimit::kJointPosition
+            : r.brake_joint >= 0    ? RateLimit::kJointBraking
             : r.speed_joint >= 0    ? RateLimit::kJointSpeed
                                     : RateLimit::kNone;
   return r;

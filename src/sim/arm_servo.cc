@@ -14,9 +14,12 @@
 namespace smp::sim {
 namespace {
 
-ResolvedRateParams rate_params(const PhysicsConfig& p) {
+ResolvedRateParams rate_params(const WorldConfig& c) {
   ResolvedRateParams r;
-  r.period = p.timestep;  // q_ref is integrated at every physics step
+  r.w0 = c.arm.singular_manipulability;
+  r.lambda_max = c.arm.max_damping;
+  r.limit_deceleration = c.arm.limit_deceleration;
+  r.period = c.physics.timestep;  // q_ref is integrated at every physics step
   return r;
 }
 
@@ -58,7 +61,7 @@ ArmServo::ArmServo(const WorldConfig& c, const CellLayout& layout)
     : task_T_base_(arm_base_pose(c.arm)),
       wrist_T_flange_(puma560_wrist_T_flange()),
       wrist_T_tool_(wrist_T_flange_ * layout.flange_T_tool),
-      rate_(puma560(), wrist_T_tool_, rate_params(c.physics)),
+      rate_(puma560(), wrist_T_tool_, rate_params(c)),
       start_(arm_start(c, layout)),
       bandwidth_(2.0 * kPi * c.arm.joint_bandwidth),
       damping_ratio_(c.arm.joint_damping_ratio),
@@ -93,6 +96,8 @@ void ArmServo::step(const Twist& v_cmd_tool, double dt) noexcept {
   g.position_stopped_steps += rate_result_.position_stopped != 0;
   g.position_stopped_joints =
       static_cast<std::uint8_t>(g.position_stopped_joints | rate_result_.position_stopped);
+  stopped_since_read_ = static_cast<std::uint8_t>(stopped_since_read_ |
+                                                  rate_result_.position_stopped);
 }
 
 void ArmServo::apply(const mjModel_* /*m*/, mjData_* d) const noexcept {
@@ -125,6 +130,28 @@ Pose ArmServo::tool_pose(const mjData_* d) const noexcept {
 
 Twist ArmServo::tool_twist(const mjData_* d) const noexcept {
   return Twist(Vec6(arm().jacobian_tool(q(d), wrist_T_tool_) * qd(d)));
+}
+
+void ArmServo::read(const mjData_* d, RobotState& state) noexcept {
+  const JointVec q_now = q(d);
+  const JointVec qd_now = qd(d);
+  const Mat6 J = arm().jacobian_tool(q_now, wrist_T_tool_);
+  state.task_T_tool = task_T_base_ * arm().flange_pose(q_now) * wrist_T_tool_;
+  state.twist = Twist(Vec6(J * qd_now));
+  JointStatus& j = state.joints;
+  j.count = kArmJoints;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const DhLink& link = arm().links()[static_cast<std::size_t>(i)];
+    j.q[i] = q_now[i];
+    j.qd[i] = qd_now[i];
+    j.q_min[i] = link.q_min;
+    j.q_max[i] = link.q_max;
+    j.qd_max[i] = link.qd_max;
+  }
+  j.position_stopped = stopped_since_read_;
+  stopped_since_read_ = 0;
+  j.manipulability = manipulability(J);
+  j.damping = rate_result_.damping;
 }
 
 }  // namespace smp::sim

@@ -94,10 +94,10 @@ void Cell::read(RobotState& state) noexcept {
   state.t = time();
   state.wrench = sensor_.latest();
   if (arm_) {
-    state.task_T_tool = arm_->tool_pose(d_);
-    state.twist = arm_->tool_twist(d_);
+    arm_->read(d_, state);
     return;
   }
+  state.joints.count = 0;  // the ideal servo has no joints to report
   const Pose flange = flange_pose();
   state.task_T_tool = flange * layout_.flange_T_tool;
   // Free joint: linear velocity of the flange's origin in the world, angular in the flange frame

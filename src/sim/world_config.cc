@@ -245,9 +245,9 @@ const std::array<ParamSpec<ServoConfig>, 9>& servo_fields() {
   return t;
 }
 
-const std::array<ParamSpec<ArmConfig>, 4>& arm_fields() {
+const std::array<ParamSpec<ArmConfig>, 7>& arm_fields() {
   using P = ArmConfig;
-  static const std::array<ParamSpec<P>, 4> t{
+  static const std::array<ParamSpec<P>, 7> t{
       vector3("base_position", &P::base_position, Q::kLength, kAny,
               "the arm's base frame origin (the shoulder), task frame"),
       real("base_yaw", &P::base_yaw, Q::kAngle, Range::closed(-kPi, kPi),
@@ -256,6 +256,16 @@ const std::array<ParamSpec<ArmConfig>, 4>& arm_fields() {
            "natural frequency of each joint's PD servo"),
       real("joint_damping_ratio", &P::joint_damping_ratio, Q::kDimensionless,
            Range::open_closed(0, 10), "damping ratio of each joint's PD servo"),
+      real("singular_manipulability", &P::singular_manipulability, Q::kVolume, Range::positive(),
+           "the resolved rate damps its least squares below this manipulability (the magnitude "
+           "of det J)"),
+      real("max_damping", &P::max_damping, Q::kLength, Range::positive(),
+           "the damping lambda at a singular pose (det J = 0), ramped from 0 at "
+           "singular_manipulability"),
+      real("limit_deceleration", &P::limit_deceleration, Q::kAngularAcceleration,
+           Range::non_negative(),
+           "a joint slows toward a position limit as if braking with this, so that its servo "
+           "stops it there (0: an instant stop at the limit)"),
   };
   return t;
 }

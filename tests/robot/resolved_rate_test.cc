@@ -17,7 +17,10 @@ namespace {
 
 constexpr double kA2 = 0.4318, kA3 = 0.0203, kD4 = 0.4318;  // m, the PUMA's table
 
-const ResolvedRateParams kParams{.w0 = 0.01, .lambda_max = 0.05, .period = 0.001};
+// The braking toward a position limit is off, so that each test sees one stage; its own tests
+// turn it on.
+const ResolvedRateParams kParams{
+    .w0 = 0.01, .lambda_max = 0.05, .period = 0.001, .limit_deceleration = 0.0};
 
 // A gripper: the tool point 150 mm beyond the flange, turned a little.
 Pose tool() { return Pose(Vec3(0.01, 0.0, 0.15), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()))); }
@@ -182,6 +185,63 @@ TEST(ResolvedRate, StopsAJointAtItsPositionLimit) {
   EXPECT_NEAR(back.qd[4], -0.5, 1e-9);
 }
 
+// With braking, all joints slow by one factor so that the joint nearing its limit moves no faster
+// than sqrt(2 a d): the tool's motion keeps its direction, and is cut by that factor.
+TEST(ResolvedRate, BrakesAllJointsByOneFactorNearAPositionLimit) {
+  ResolvedRateParams p = kParams;
+  p.limit_deceleration = 10.0;  // rad/s^2
+  const ResolvedRate rr(puma560(), tool(), p);
+  const double q5_max = rr.arm().links()[4].q_max;
+  JointVec q = nominal();
+  q[4] = q5_max - 0.002;  // rad: joint 5 may move at sqrt(2 10 0.002) = 0.2 rad/s
+  JointVec wanted;
+  wanted << 0.05, -0.05, 0.1, 0.2, 0.5, -0.1;  // rad/s
+  const Twist v(Vec6(tool_jacobian(rr, q) * wanted));
+  const ResolvedRateResult r = rr.step(q, v);
+  ASSERT_EQ(r.damping, 0.0);
+  EXPECT_EQ(r.limit, RateLimit::kJointBraking);
+  EXPECT_EQ(r.brake_joint, 4);
+  EXPECT_EQ(r.position_stopped, 0);
+  EXPECT_NEAR(r.brake_scale, 0.2 / 0.5, 1e-9);
+  EXPECT_LT((r.qd - r.brake_scale * wanted).norm(), 1e-9);
+  EXPECT_LT((r.twist_error.vector - (1 - r.brake_scale) * v.vector).norm(), 1e-9);
+  // Far from every limit, nothing brakes.
+  const ResolvedRateResult free = rr.step(nominal(), v);
+  EXPECT_EQ(free.brake_joint, -1);
+  EXPECT_EQ(free.brake_scale, 1.0);
+}
+
+// Driven at a limit at 1 rad/s, the joint decelerates at a (up to the last step's stop at the
+// limit), reaches the limit and does not pass it: the closed form of a uniform deceleration.
+TEST(ResolvedRate, AJointDrivenAtItsLimitDeceleratesOntoIt) {
+  ResolvedRateParams p = kParams;
+  p.limit_deceleration = 10.0;  // rad/s^2
+  const ResolvedRate rr(puma560(), tool(), p);
+  const double q5_max = rr.arm().links()[4].q_max;
+  JointVec q = nominal();
+  q[4] = q5_max - 0.2;  // rad: 0.05 rad is what 1 rad/s needs to stop at 10 rad/s^2
+  JointVec wanted = JointVec::Zero();
+  wanted[4] = 1.0;  // rad/s
+  double qd_before = 1.0, worst_deceleration = 0.0, braking_from = 0.0;
+  int steps = 0, stopped_at = -1;
+  for (; steps < 2000 && stopped_at < 0; ++steps) {
+    const ResolvedRateResult r = rr.step(q, Twist(Vec6(tool_jacobian(rr, q) * wanted)));
+    if (r.brake_joint == 4 && braking_from == 0.0) braking_from = q5_max - q[4];
+    worst_deceleration = std::max(worst_deceleration, (qd_before - r.qd[4]) / p.period);
+    qd_before = r.qd[4];
+    q += r.qd * p.period;
+    EXPECT_LE(q[4], q5_max + 1e-15);
+    if (r.position_stopped != 0) stopped_at = steps;
+  }
+  ASSERT_GE(stopped_at, 0);
+  EXPECT_NEAR(q[4], q5_max, 1e-12);
+  // Braking started v^2 / (2 a) = 0.05 rad before the limit (within a step's travel), and took
+  // v / a = 0.1 s; the deceleration stayed at a, twice a in the stop's last step at most.
+  EXPECT_NEAR(braking_from, 0.05, 1e-3);
+  EXPECT_NEAR(stopped_at * p.period, 0.15 + 0.1, 0.01);
+  EXPECT_LE(worst_deceleration, 2.0 * p.limit_deceleration);
+}
+
 TEST(ResolvedRate, GivesNothingForANonFiniteRequest) {
   const ResolvedRate rr(puma560(), tool(), kParams);
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -197,7 +257,7 @@ TEST(ResolvedRate, RefusesParametersOutOfRange) {
   const DhArm arm = puma560();
   for (const ResolvedRateParams& p :
        {ResolvedRateParams{.w0 = 0.0}, ResolvedRateParams{.lambda_max = 0.0},
-        ResolvedRateParams{.period = -1e-3},
+        ResolvedRateParams{.period = -1e-3}, ResolvedRateParams{.limit_deceleration = -1.0},
         ResolvedRateParams{.w0 = std::numeric_limits<double>::infinity()}}) {
     EXPECT_THROW(ResolvedRate(arm, tool(), p), std::invalid_argument);
   }

@@ -328,7 +328,8 @@ TEST(WorldFile, TheRobotIsTheCartesianServoUnlessThePumaIsAskedFor) {
   EXPECT_EQ(servo.world->robot, RobotKind::kCartesianServo);
   const WorldLoad arm = load_world_text(
       "world: w\nrobot: puma560\narm:\n  base_position: [-700 mm, 150 mm, 0.3 m]\n"
-      "  base_yaw: 10 deg\n  joint_bandwidth: 30 Hz\n",
+      "  base_yaw: 10 deg\n  joint_bandwidth: 30 Hz\n  singular_manipulability: 0.02 m^3\n"
+      "  max_damping: 80 mm\nsupervisor: {min_manipulability: 5000 cm^3}\n",
       "w.yaml");
   ASSERT_TRUE(arm.world) << arm.diagnostics.text();
   EXPECT_EQ(arm.world->robot, RobotKind::kPuma560);
@@ -336,6 +337,9 @@ TEST(WorldFile, TheRobotIsTheCartesianServoUnlessThePumaIsAskedFor) {
   EXPECT_NEAR(arm.world->arm.base_yaw, 10 * kPi / 180, 1e-15);
   EXPECT_EQ(arm.world->arm.joint_bandwidth, 30.0);
   EXPECT_EQ(arm.world->arm.joint_damping_ratio, ArmConfig{}.joint_damping_ratio);
+  EXPECT_EQ(arm.world->arm.singular_manipulability, 0.02);
+  EXPECT_NEAR(arm.world->arm.max_damping, 0.08, 1e-15);
+  EXPECT_NEAR(arm.world->supervisor.min_manipulability, 0.005, 1e-15);
 }
 
 TEST(WorldFile, ABadRobotOrArmValueSaysWhereAndWhat) {
@@ -348,6 +352,12 @@ TEST(WorldFile, ABadRobotOrArmValueSaysWhereAndWhat) {
   ASSERT_FALSE(gain.world);
   EXPECT_EQ(gain.diagnostics.all()[0].text(),
             "w.yaml:3:24: error: arm.joint_bandwidth = -5 Hz is out of range (0, 100] Hz");
+  const WorldLoad volume =
+      load_world_text("world: w\nrobot: puma560\narm: {max_damping: 0.01 m^3}\n", "w.yaml");
+  ASSERT_FALSE(volume.world);
+  EXPECT_EQ(volume.diagnostics.all()[0].text(),
+            "w.yaml:3:20: error: arm.max_damping: expected a length such as '16 mm', got a "
+            "volume ('0.01 m^3')");
   const WorldLoad far = load_world_text(
       "world: w\nrobot: puma560\narm:\n  base_position: [-2 m, 0, 0.3 m]\n", "w.yaml");
   ASSERT_FALSE(far.world);

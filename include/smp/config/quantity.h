@@ -28,6 +28,7 @@ enum class Quantity {
   kTorqueRate,           // N m/s, a torque's drift
   kForceRandomWalk,      // N/sqrt(s), a force's random-walk intensity
   kTorqueRandomWalk,     // N m/sqrt(s), a torque's random-walk intensity
+  kVolume,               // m^3; also a 6-joint arm's manipulability |det J|
 };
 
 // Every quantity, in enum order (kDimensionless first).
@@ -55,6 +56,7 @@ inline constexpr Quantity kAllQuantities[] = {
     Quantity::kTorqueRate,
     Quantity::kForceRandomWalk,
     Quantity::kTorqueRandomWalk,
+    Quantity::kVolume,
 };
 
 std::string_view si_unit(Quantity q) noexcept;   // "m/s", "N", ... ("" for dimensionless)

@@ -3,7 +3,10 @@
 // RobotIo::write (docs/architecture.md, "The supervisor"). Stop first, report second.
 //   sense():   before the skill steps, checks what the cycle read and conditioned: every value
 //              finite, the force/torque sensor delivering new samples (seq and stamp advancing)
-//              that are not frozen, the conditioned force and torque under their stop limits.
+//              that are not frozen, the conditioned force and torque under their stop limits;
+//              and, for a robot that reports its joints (RobotState::joints), every joint within
+//              its position and speed limits and not stopped at a position limit by the robot's
+//              own controller, and the pose's manipulability above min_manipulability.
 //   command(): after the skill, the command to write: zero once faulted (or while holding on
 //              stale data); else v_ref with its linear and angular norms clamped to the velocity
 //              limits (a clamp, not a fault: the skill's speeds are its own business, the robot's
@@ -38,11 +41,14 @@ struct SupervisorLimits {
   // the grasp's coasting does not push the contact further past the limit (0: a plain stop).
   double retreat_speed = 0.02;   // m/s
   double retreat_time = 0.02;    // s
+  // A robot that reports its joints (an arm) faults below this manipulability |det J|: near a
+  // singular pose the tool's motion needs joint speeds the arm cannot give (0: off).
+  double min_manipulability = 0.002;  // m^3
 };
 
 // The limits' field table (name, unit, range, default, meaning): the world file's
 // `supervisor:` section reads it, validate() checks it.
-const std::array<ParamSpec<SupervisorLimits>, 11>& supervisor_limit_fields();
+const std::array<ParamSpec<SupervisorLimits>, 12>& supervisor_limit_fields();
 // The rules between the limits (stale_time + stale_fault_time <= 0.5 s, retreat_speed <=
 // max_linear_velocity), each broken one named by the field it is reported at.
 std::vector<config::FieldProblem> limit_rule_problems(const SupervisorLimits& limits);
@@ -60,6 +66,10 @@ enum class FaultKind : std::uint8_t {
   kFrozenSensor,      // frozen_samples new samples in a row, bit-identical
   kForceLimit,        // |f| of the conditioned wrench above max_force
   kTorqueLimit,       // |t| of the conditioned wrench above max_torque
+  kJointPositionLimit,  // a joint measured past its position limit, or stopped at it by the
+                        // robot's controller (the commanded motion cannot be followed)
+  kJointSpeedLimit,     // a joint measured faster than its speed limit
+  kSingularPose,        // the manipulability below min_manipulability
 };
 const char* fault_name(FaultKind kind) noexcept;  // "force_limit", ...; static storage
 
@@ -80,6 +90,10 @@ enum class FaultChannel : std::uint8_t {
   kSeq,         // the sensor's sample counter (stale)
   kForceNorm,   // |f| of the conditioned wrench, N
   kTorqueNorm,  // |t| of the conditioned wrench, N m
+  // the joints' measured angles, rad, and speeds, rad/s
+  kJointQ1, kJointQ2, kJointQ3, kJointQ4, kJointQ5, kJointQ6,
+  kJointQd1, kJointQd2, kJointQd3, kJointQd4, kJointQd5, kJointQd6,
+  kManipulability,  // |det J|, m^3
   kCount,
 };
 // clang-format on
@@ -90,8 +104,9 @@ struct FaultRecord {
   FaultChannel channel = FaultChannel::kNone;
   double t = 0.0;          // s, control time of the cycle it tripped in (cycle * dt)
   std::int64_t cycle = 0;  // that cycle, counted from the cycle's start
-  double value = 0.0;      // what tripped: the non-finite value, the norm, s without a new sample
-  double limit = 0.0;      // the limit it passed (N, N m, s; 0 for non-finite values)
+  double value = 0.0;      // what tripped: the non-finite value, the norm, s without a new
+                           // sample, the joint's angle or speed, the manipulability
+  double limit = 0.0;      // the limit it passed (N, N m, s, rad, rad/s, m^3; 0 for non-finite)
   RobotState state;        // the last values: what the cycle read (incl. the raw wrench)
   Wrench conditioned;      // N, N m: the sensing chain's output that cycle
   Twist v_ref;             // the skill's last v_ref (the previous cycle's if sensing tripped)
@@ -121,6 +136,7 @@ class Supervisor {
  private:
   void trip(FaultKind kind, FaultChannel channel, double value, double limit) noexcept;
   bool finite_sensing(const RobotState& s, const Wrench& conditioned) noexcept;
+  bool joints_within_limits(const JointStatus& j) noexcept;
   bool fresh(const WrenchSample& sample) noexcept;
 
   SupervisorLimits limits_;

@@ -4,6 +4,7 @@
 // velocity command, and talks to nothing else. Both calls are made from the control cycle:
 // they must not allocate, lock, throw or block longer than the driver's own I/O. A robot the
 // real-time runner drives implements Haltable too, for its watchdog.
+#include <array>
 #include <cstdint>
 
 #include "smp/spatial/pose.h"
@@ -18,11 +19,31 @@ struct WrenchSample {
   std::uint64_t seq = 0;  // the sensor's sample counter: a repeat means no new sample
 };
 
+// What an arm reports of its joints beside the tool's state, for the supervisor to check: the
+// measured joints, their limits, what the arm's own controller did to keep within them, and how
+// well conditioned the pose is. A robot without joints to report (the ideal cartesian servo)
+// leaves count at 0, and nothing else is read.
+inline constexpr int kMaxJoints = 6;
+struct JointStatus {
+  int count = 0;                           // joints reported, <= kMaxJoints; 0: none
+  std::array<double, kMaxJoints> q{};      // rad, measured
+  std::array<double, kMaxJoints> qd{};     // rad/s, measured
+  std::array<double, kMaxJoints> q_min{};  // rad, position limits
+  std::array<double, kMaxJoints> q_max{};  // rad
+  std::array<double, kMaxJoints> qd_max{};  // rad/s, speed limits (both ways)
+  // Bit i: since the last read, the controller stopped joint i's commanded motion at a position
+  // limit (the commanded motion could not be followed).
+  std::uint8_t position_stopped = 0;
+  double manipulability = 0.0;  // m^3, |det J| at the measured joints (Yoshikawa's measure)
+  double damping = 0.0;         // m, the damped least squares' lambda last used (0: exact inverse)
+};
+
 struct RobotState {
   double t = 0.0;                   // s, robot clock at this read
   Pose task_T_tool;                 // tool pose in the task frame (from the joint encoders)
   Twist twist;                      // measured tool twist, tool frame, about the tool point
   WrenchSample wrench;              // latest force/torque sample
+  JointStatus joints;               // an arm's joints (count 0 for a cartesian robot)
 };
 
 class RobotIo {

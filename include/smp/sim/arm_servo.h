@@ -22,6 +22,7 @@
 #include "smp/robot/dh_arm.h"
 #include "smp/robot/dh_ik.h"
 #include "smp/robot/resolved_rate.h"
+#include "smp/robot/robot_io.h"
 #include "smp/sim/mjcf.h"
 
 struct mjModel_;
@@ -75,6 +76,10 @@ class ArmServo {
   Pose flange_pose(const mjData_* d) const noexcept;  // task_T_flange
   Pose tool_pose(const mjData_* d) const noexcept;    // task_T_tool
   Twist tool_twist(const mjData_* d) const noexcept;  // tool frame, about the tool point
+  // What RobotIo::read reports: the tool pose and twist as above, and the joints' status
+  // (measured joints, their limits, the position stops since the last call, the manipulability
+  // at the measured joints, the last damping). Clears the stops it reports.
+  void read(const mjData_* d, RobotState& state) noexcept;
 
   // ---- what the controller did ----
   const ArmStart& start() const noexcept { return start_; }
@@ -102,6 +107,7 @@ class ArmServo {
   JointVec kd_ = JointVec::Zero();
   ResolvedRateResult rate_result_;
   ArmDiagnostics diagnostics_;
+  std::uint8_t stopped_since_read_ = 0;  // bit i: joint i stopped at a position limit
   int qpos_[kArmJoints] = {-1, -1, -1, -1, -1, -1};
   int dof_[kArmJoints] = {-1, -1, -1, -1, -1, -1};
 };

@@ -17,6 +17,7 @@
 
 #include "smp/config/fields.h"
 #include "smp/control/supervisor.h"
+#include "smp/robot/resolved_rate.h"
 #include "smp/sim/part_config.h"
 #include "smp/spatial/types.h"
 
@@ -108,13 +109,17 @@ enum class RobotKind {
 // tool's velocity and acceleration limits are the servo section's (ServoConfig). Defaults: the
 // base stands so that the default start pose is reached elbow up with the wrist bent
 // (sim/arm_servo.h's seed; docs/world-files.md gives the joint angles and the manipulability
-// there). The resolved rate's damping schedule is ResolvedRateParams' default.
+// there). The resolved rate's damping schedule (robot/resolved_rate.h) is set here too.
 struct ArmConfig {
   Vec3 base_position = Vec3(-0.71, 0.15, 0.30);  // m, task frame: the base frame's origin (the
                                                  // shoulder: joint 1's axis at joint 2's height)
   double base_yaw = 0.0;             // rad, the base frame's x about task z, from task x
   double joint_bandwidth = 25.0;     // Hz, natural frequency of each joint's PD servo
   double joint_damping_ratio = 1.0;  // 1, damping ratio of each joint's PD servo
+  double singular_manipulability = ResolvedRateParams{}.w0;  // m^3, |det J| where damping starts
+  double max_damping = ResolvedRateParams{}.lambda_max;      // m, lambda at |det J| = 0
+  double limit_deceleration = ResolvedRateParams{}.limit_deceleration;  // rad/s^2, toward a
+                                                                        // position limit
 };
 
 struct PhysicsConfig {

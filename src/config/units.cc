@@ -21,6 +21,7 @@ struct Unit {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Spaces are removed from a unit before lookup, so "N m" and "N*m" are listed without them.
+// clang-format off
 constexpr std::array kUnits{
     Unit{"m", Quantity::kLength, 1.0},          Unit{"cm", Quantity::kLength, 1e-2},
     Unit{"mm", Quantity::kLength, 1e-3},        Unit{"um", Quantity::kLength, 1e-6},
@@ -71,6 +72,7 @@ constexpr std::array kUnits{
     Unit{"m^3", Quantity::kVolume, 1.0},
     Unit{"cm^3", Quantity::kVolume, 1e-6},
 };
+// clang-format on
 
 std::string squeeze(std::string_view s) {
   std::string out;

@@ -19,6 +19,7 @@ bool clamp_norm(V&& v, double max) noexcept {
   return true;
 }
 
+// clang-format off
 constexpr const char* kChannelNames[] = {
     "none",      "raw.fx",    "raw.fy",    "raw.fz",    "raw.tx",     "raw.ty",
     "raw.tz",    "stamp",     "pose.x",    "pose.y",    "pose.z",     "pose.qw",
@@ -29,6 +30,7 @@ constexpr const char* kChannelNames[] = {
     "joint.q1",  "joint.q2",  "joint.q3",  "joint.q4",  "joint.q5",   "joint.q6",
     "joint.qd1", "joint.qd2", "joint.qd3", "joint.qd4", "joint.qd5",  "joint.qd6",
     "joint.manipulability"};
+// clang-format on
 static_assert(std::size(kChannelNames) == static_cast<std::size_t>(FaultChannel::kCount));
 
 FaultChannel offset(FaultChannel first, int i) noexcept {

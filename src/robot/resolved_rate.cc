@@ -79,7 +79,7 @@ ResolvedRateResult ResolvedRate::step(const JointVec& q, const Twist& v_tool) co
     for (int i = 0; i < kArmJoints; ++i) {
       const DhLink& l = links[i];
       const double left = qd[i] > 0.0 ? l.q_max - q[i] : q[i] - l.q_min;  // rad, ahead of it
-      const double cap = std::sqrt(2.0 * a * std::max(0.0, left));       // rad/s
+      const double cap = std::sqrt(2.0 * a * std::max(0.0, left));        // rad/s
       if (std::abs(qd[i]) * brake > cap) {
         brake = cap / std::abs(qd[i]);
         r.brake_joint = i;

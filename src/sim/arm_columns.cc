@@ -12,7 +12,8 @@ void ArmColumns::update(const RobotState& state) noexcept {
 
 std::vector<std::pair<std::string, const double*>> ArmColumns::columns() const {
   std::vector<std::pair<std::string, const double*>> out;
-  for (std::size_t i = 0; i < q_.size(); ++i) out.emplace_back(fmt::format("arm.q{}", i + 1), &q_[i]);
+  for (std::size_t i = 0; i < q_.size(); ++i)
+    out.emplace_back(fmt::format("arm.q{}", i + 1), &q_[i]);
   out.emplace_back("arm.manipulability", &manipulability_);
   out.emplace_back("arm.damping", &damping_);
   return out;

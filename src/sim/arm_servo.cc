@@ -96,8 +96,8 @@ void ArmServo::step(const Twist& v_cmd_tool, double dt) noexcept {
   g.position_stopped_steps += rate_result_.position_stopped != 0;
   g.position_stopped_joints =
       static_cast<std::uint8_t>(g.position_stopped_joints | rate_result_.position_stopped);
-  stopped_since_read_ = static_cast<std::uint8_t>(stopped_since_read_ |
-                                                  rate_result_.position_stopped);
+  stopped_since_read_ =
+      static_cast<std::uint8_t>(stopped_since_read_ | rate_result_.position_stopped);
 }
 
 void ArmServo::apply(const mjModel_* /*m*/, mjData_* d) const noexcept {

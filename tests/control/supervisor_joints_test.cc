@@ -72,8 +72,8 @@ TEST(SupervisorJoints, AJointPastItsPositionLimitTripsInThatCycle) {
 
 TEST(SupervisorJoints, TheLowerLimitToo) {
   Supervisor sup(SupervisorLimits{}, kDt);
-  const std::int64_t k = trip_cycle(
-      sup, [](RobotState& s, std::int64_t c) { s.joints.q[5] = -1.9005 - 1e-3 * c; });
+  const std::int64_t k =
+      trip_cycle(sup, [](RobotState& s, std::int64_t c) { s.joints.q[5] = -1.9005 - 1e-3 * c; });
   EXPECT_EQ(k, 100);
   EXPECT_EQ(sup.fault().channel, FaultChannel::kJointQ6);
   EXPECT_EQ(sup.fault().limit, -2.0);
@@ -99,8 +99,8 @@ TEST(SupervisorJoints, AJointStoppedAtItsLimitByTheRobotTrips) {
 TEST(SupervisorJoints, AJointFasterThanItsSpeedLimitTrips) {
   Supervisor sup(SupervisorLimits{}, kDt);
   // Joint 2's speed falls by 10 mrad/s a cycle from -5 mrad/s: below -3 rad/s in cycle 300.
-  const std::int64_t k = trip_cycle(
-      sup, [](RobotState& s, std::int64_t c) { s.joints.qd[1] = -5e-3 - 1e-2 * c; });
+  const std::int64_t k =
+      trip_cycle(sup, [](RobotState& s, std::int64_t c) { s.joints.qd[1] = -5e-3 - 1e-2 * c; });
   EXPECT_EQ(k, 300);
   EXPECT_EQ(sup.fault().kind, FaultKind::kJointSpeedLimit);
   EXPECT_EQ(sup.fault().channel, FaultChannel::kJointQd2);
@@ -124,17 +124,20 @@ TEST(SupervisorJoints, ANearlySingularPoseTripsBelowTheManipulabilityLimit) {
 
   limits.min_manipulability = 0.0;  // off: the same path to a singular pose runs on
   Supervisor off(limits, kDt);
-  EXPECT_EQ(trip_cycle(off, [](RobotState& s, std::int64_t c) {
-              s.joints.manipulability = std::max(0.0, 0.05 - 1e-4 * static_cast<double>(c));
-            }),
+  EXPECT_EQ(trip_cycle(off,
+                       [](RobotState& s, std::int64_t c) {
+                         s.joints.manipulability =
+                             std::max(0.0, 0.05 - 1e-4 * static_cast<double>(c));
+                       }),
             -1);
 }
 
 TEST(SupervisorJoints, NonFiniteJointsAreCaught) {
   Supervisor sup(SupervisorLimits{}, kDt);
-  EXPECT_EQ(trip_cycle(sup, [](RobotState& s, std::int64_t c) {
-              if (c == 7) s.joints.qd[3] = kNaN;
-            }),
+  EXPECT_EQ(trip_cycle(sup,
+                       [](RobotState& s, std::int64_t c) {
+                         if (c == 7) s.joints.qd[3] = kNaN;
+                       }),
             7);
   EXPECT_EQ(sup.fault().kind, FaultKind::kNonFiniteSensing);
   EXPECT_EQ(sup.fault().channel, FaultChannel::kJointQd4);
@@ -143,13 +146,14 @@ TEST(SupervisorJoints, NonFiniteJointsAreCaught) {
 // An ideal cartesian servo reports no joints: whatever the arrays hold is not looked at.
 TEST(SupervisorJoints, ARobotWithoutJointsIsNotChecked) {
   Supervisor sup(SupervisorLimits{}, kDt);
-  EXPECT_EQ(trip_cycle(sup, [](RobotState& s, std::int64_t) {
-              s.joints.count = 0;
-              s.joints.q[0] = 10.0;
-              s.joints.qd[1] = kNaN;
-              s.joints.position_stopped = 0xFF;
-              s.joints.manipulability = 0.0;
-            }),
+  EXPECT_EQ(trip_cycle(sup,
+                       [](RobotState& s, std::int64_t) {
+                         s.joints.count = 0;
+                         s.joints.q[0] = 10.0;
+                         s.joints.qd[1] = kNaN;
+                         s.joints.position_stopped = 0xFF;
+                         s.joints.manipulability = 0.0;
+                       }),
             -1);
 }
 

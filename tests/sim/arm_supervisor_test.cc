@@ -67,9 +67,8 @@ TEST(ArmSupervisor, TheArmReportsItsJointsAndTheServoNone) {
   Cell cell(c);
   const ArmServo& arm = *cell.arm();
   RobotState s;
-  test::run(cell, 0.05, [](const RobotState&, bool&) {
-    return Twist(Vec3(0.01, 0, 0), Vec3::Zero());
-  });
+  test::run(cell, 0.05,
+            [](const RobotState&, bool&) { return Twist(Vec3(0.01, 0, 0), Vec3::Zero()); });
   cell.read(s);
   const JointStatus& j = s.joints;
   ASSERT_EQ(j.count, 6);
@@ -105,15 +104,14 @@ TEST(ArmSupervisor, AJointAtItsPositionLimitIsAFaultAndIsNotPassed) {
   const WorldConfig c = arm_world();
   Cell cell(c);
   const double q_min = cell.arm()->arm().links()[4].q_min;
-  const double w = 2 * kPi * c.arm.joint_bandwidth;        // rad/s
+  const double w = 2 * kPi * c.arm.joint_bandwidth;       // rad/s
   const double lag = c.arm.limit_deceleration / (w * w);  // rad
   const Supervised r = run_supervised(cell, 1.5, Twist(Vec3::Zero(), Vec3(0, 1.0, 0)));
   std::printf(
       "[ arm limit fault ] %s on %s at %.3f s: %.4f deg (limit %.1f); lowest %.4f deg (the "
       "servo's lag a / w^2: %.4f deg)\n",
-      fault_name(r.fault.kind), channel_name(r.fault.channel), r.fault.t,
-      r.fault.value * 180 / kPi, r.fault.limit * 180 / kPi, r.q5_min * 180 / kPi,
-      lag * 180 / kPi);
+      fault_name(r.fault.kind), channel_name(r.fault.channel), r.fault.t, r.fault.value * 180 / kPi,
+      r.fault.limit * 180 / kPi, r.q5_min * 180 / kPi, lag * 180 / kPi);
   EXPECT_EQ(r.fault.kind, FaultKind::kJointPositionLimit);
   EXPECT_EQ(r.fault.channel, FaultChannel::kJointQ5);
   EXPECT_EQ(r.fault.limit, q_min);

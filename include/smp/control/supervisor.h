@@ -59,13 +59,13 @@ void validate(const SupervisorLimits& limits);
 
 enum class FaultKind : std::uint8_t {
   kNone,
-  kNonFiniteSensing,  // NaN or Inf in the raw wrench, its stamp, the pose, the twist or the
-                      // conditioned wrench
-  kNonFiniteCommand,  // NaN or Inf in the skill's v_ref
-  kStaleSensor,       // no new force/torque sample for stale_time + stale_fault_time
-  kFrozenSensor,      // frozen_samples new samples in a row, bit-identical
-  kForceLimit,        // |f| of the conditioned wrench above max_force
-  kTorqueLimit,       // |t| of the conditioned wrench above max_torque
+  kNonFiniteSensing,    // NaN or Inf in the raw wrench, its stamp, the pose, the twist or the
+                        // conditioned wrench
+  kNonFiniteCommand,    // NaN or Inf in the skill's v_ref
+  kStaleSensor,         // no new force/torque sample for stale_time + stale_fault_time
+  kFrozenSensor,        // frozen_samples new samples in a row, bit-identical
+  kForceLimit,          // |f| of the conditioned wrench above max_force
+  kTorqueLimit,         // |t| of the conditioned wrench above max_torque
   kJointPositionLimit,  // a joint measured past its position limit, or stopped at it by the
                         // robot's controller (the commanded motion cannot be followed)
   kJointSpeedLimit,     // a joint measured faster than its speed limit

@@ -17,8 +17,9 @@
 // follow, where an instant stop at 1 rad/s made the 25 Hz PD overshoot the limit by 0.2 deg; a PD
 // of bandwidth w still lags a decelerating reference by a / w^2, 0.023 deg at 10 rad/s^2);
 // and a joint that would pass a position limit within the period is stopped at it (qd set so the
-// step ends on the limit, and never moves further outward). The result says what each stage did, for a supervisor to report.
-// Params are set once (the constructor may throw); step() is noexcept and allocates nothing.
+// step ends on the limit, and never moves further outward). The result says what each stage did,
+// for a supervisor to report. Params are set once (the constructor may throw); step() is noexcept
+// and allocates nothing.
 #include <cstdint>
 
 #include "smp/robot/dh_arm.h"

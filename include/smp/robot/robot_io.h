@@ -25,11 +25,11 @@ struct WrenchSample {
 // leaves count at 0, and nothing else is read.
 inline constexpr int kMaxJoints = 6;
 struct JointStatus {
-  int count = 0;                           // joints reported, <= kMaxJoints; 0: none
-  std::array<double, kMaxJoints> q{};      // rad, measured
-  std::array<double, kMaxJoints> qd{};     // rad/s, measured
-  std::array<double, kMaxJoints> q_min{};  // rad, position limits
-  std::array<double, kMaxJoints> q_max{};  // rad
+  int count = 0;                            // joints reported, <= kMaxJoints; 0: none
+  std::array<double, kMaxJoints> q{};       // rad, measured
+  std::array<double, kMaxJoints> qd{};      // rad/s, measured
+  std::array<double, kMaxJoints> q_min{};   // rad, position limits
+  std::array<double, kMaxJoints> q_max{};   // rad
   std::array<double, kMaxJoints> qd_max{};  // rad/s, speed limits (both ways)
   // Bit i: since the last read, the controller stopped joint i's commanded motion at a position
   // limit (the commanded motion could not be followed).

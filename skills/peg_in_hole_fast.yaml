@@ -8,7 +8,7 @@
 # along the hole's axis).
 skill: peg_in_hole_fast
 description: >
-  Move down to the mating face with a guarded move and keep pressing on it (about 2 N). Settle
+  Move down to the mating face with a guarded move and keep pressing on it (about 4 N). Settle
   for settle_time with lateral compliance: a tip that landed on the chamfer slides down it into
   the hole. Then spiral about the landing point (search_pitch: passing within 0.3 mm of the
   axis wherever the hole is, well inside the chamfer's 0.5 mm reach) with the lateral motion
@@ -19,7 +19,7 @@ description: >
   tilt compliance drives the peg in: the chamfer and the hole's wall centre it, the torque of a
   wedged peg rights it. The goal is sensed by a distance limit: the tip goal_travel below its
   start (2 mm above the face, 10 mm deep) is only reached on the hole's floor, pushed with at
-  least the grasp's give (the push stalls at 4 N, 0.2 mm of the grasp's springs).
+  least the grasp's give (the push stalls at 9.4 N).
 
 settings:
   control_period: 1 ms
@@ -27,20 +27,20 @@ settings:
 
 parameters:
   goal_detection: true          # false: the push goes on after the goal depth
-  approach_speed: 3 mm/s        # guarded move down toward the mating face
+  approach_speed: 2 mm/s        # guarded move down toward the mating face
   contact_force: 2 N            # opposing force that counts as contact
-  press_speed: 2 mm/s           # the guarded move's push once in contact: drops fast in the chamfer
-  search_admittance: 1 mm/s/N   # z, on the face: the 2 mm/s push stalls at 2 N
-  settle_time: 0.3 s            # pressed with lateral compliance before the spiral starts
+  press_speed: 2.031 mm/s       # the guarded move's push once in contact: drops fast in the chamfer
+  search_admittance: 0.5 mm/s/N # z, on the face: the push stalls at 4.1 N
+  settle_time: 0.3567 s         # pressed with lateral compliance before the spiral starts
   search_lateral: 0 mm/s/N      # x, y, on the face: none, the spiral alone sets the path
   search_tilt: 0 rad/s/Nm       # about x and y, on the face
-  search_pitch: 0.6 mm          # radial growth per turn of the spiral (the chamfer is 0.5 mm)
-  search_speed: 3 mm/s          # path speed of the spiral
+  search_pitch: 0.5812 mm       # radial growth per turn of the spiral (the chamfer is 0.5 mm)
+  search_speed: 3.916 mm/s      # path speed of the spiral
   search_radius: 3.5 mm         # the spiral gives up here
-  drop_depth: 0.15 mm           # travel down after landing that means the tip is in the chamfer
-  insert_speed: 3 mm/s          # the push into the hole
+  drop_depth: 0.2027 mm         # travel down after landing that means the tip is in the chamfer
+  insert_speed: 7.056 mm/s      # the push into the hole: stalls at 9.4 N (seat_admittance)
   lateral_admittance: 2 mm/s/N  # x, y, in the hole: the chamfer and the wall centre the peg
-  seat_admittance: 0.75 mm/s/N  # z, in the hole: the push stalls at 4 N (the grasp gives 0.2 mm)
+  seat_admittance: 0.75 mm/s/N  # z, in the hole
   tilt_admittance: 5 rad/s/Nm   # about x and y, in the hole: a wedged peg is righted
   upright_slack: 1.5 deg        # in the hole: the tilt the admittance may take out, from entry
   goal_travel: 12 mm            # down from the start, 2 mm above the face: the tip on the floor

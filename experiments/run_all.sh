@@ -30,7 +30,9 @@ if [ "${PARTS:-1}" != 0 ]; then
                experiments/physics_dsub_B experiments/physics_dsub_C \
                experiments/physics_dsub_D experiments/physics_peg_in_hole \
                experiments/physics_rect_peg sweeps/rect_peg_fast \
-               experiments/physics_rect_peg_fast; do
+               experiments/physics_rect_peg_fast sweeps/peg_in_hole_fast \
+               experiments/physics_peg_in_hole_fast sweeps/hex_peg_fast \
+               experiments/physics_hex_peg_fast; do
     "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
   done
 fi

@@ -34,6 +34,16 @@ if(SMP_BUILD_TESTS)
        ${PROJECT_SOURCE_DIR}/tunes/*.yaml ${PROJECT_SOURCE_DIR}/docs/tutorial/*.yaml)
   add_test(NAME smp_validate_shipped_files COMMAND smp_cli validate ${SMP_SHIPPED_FILES})
   set_tests_properties(smp_validate_shipped_files PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")
+  # A swept key the world lacks is refused by `smp validate` at its line, not only when the sweep
+  # runs: one test checks the message, the other the exit code.
+  set(SMP_BAD_SWEEP ${PROJECT_SOURCE_DIR}/tests/sweep_files/bad/unknown_swept_key.yaml)
+  add_test(NAME smp_validate_refuses_an_unknown_swept_key COMMAND smp_cli validate ${SMP_BAD_SWEEP})
+  set(bad_sweep_message "unknown_swept_key.yaml:11:3: error: trial 0 \\(seed 1\\): .*section 'mjcf' has no field")
+  set_tests_properties(smp_validate_refuses_an_unknown_swept_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "${bad_sweep_message}")
+  add_test(NAME smp_validate_exits_nonzero_on_an_unknown_swept_key
+           COMMAND smp_cli validate ${SMP_BAD_SWEEP})
+  set_tests_properties(smp_validate_exits_nonzero_on_an_unknown_swept_key PROPERTIES WILL_FAIL ON)
   smp_cli_check(smp_draw_every_part_kind check_draw.cmake
                 WORLD=${PROJECT_SOURCE_DIR}/worlds/dsub.yaml
                 MJCF_WORLD=${PROJECT_SOURCE_DIR}/worlds/hex_peg.yaml

@@ -6,6 +6,7 @@
 #include "cli_support.h"
 #include "smp/config/yaml_text.h"
 #include "smp/montecarlo/sweep_file.h"
+#include "smp/montecarlo/trial_runner.h"
 #include "smp/montecarlo/tune_file.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/overrides.h"
@@ -33,6 +34,20 @@ FileKind kind_of(const std::string& path) {
   return FileKind::kSkill;
 }
 
+// A sweep's trial 0 loaded with its drawn values, as the sweep would run it: a swept key the
+// skill or the world does not have, or a value they refuse, is an error at the key's line here
+// and not only once the sweep runs. Prints the error; true if the trial loads.
+bool first_trial_loads(const montecarlo::SweepDefinition& sweep) {
+  if (sweep.total_trials() == 0) return true;
+  const montecarlo::TrialLoad load = montecarlo::load_trial(sweep, 0);
+  if (load.error) {
+    Diagnostics d;
+    d.error(load.error->where, load.error->message);
+    print_diagnostics(d);
+  }
+  return load.trial.has_value();
+}
+
 // Loads one file of its kind, prints its messages and one line if it is valid; true if valid.
 bool validate_one(const std::string& file, const SplitOverrides& sets) {
   switch (kind_of(file)) {
@@ -45,14 +60,14 @@ bool validate_one(const std::string& file, const SplitOverrides& sets) {
     case FileKind::kSweep: {
       const montecarlo::SweepLoad s = montecarlo::load_sweep_file(file);
       print_diagnostics(s.diagnostics);
-      if (s.sweep)
-        fmt::print("{}: ok (sweep '{}': {} trials)\n", file, s.sweep->name,
-                   s.sweep->total_trials());
-      return s.sweep.has_value();
+      if (!s.sweep || !first_trial_loads(*s.sweep)) return false;
+      fmt::print("{}: ok (sweep '{}': {} trials)\n", file, s.sweep->name, s.sweep->total_trials());
+      return true;
     }
     case FileKind::kTune: {
       const montecarlo::TuneLoad t = montecarlo::load_tune_file(file);
       print_diagnostics(t.diagnostics);
+      if (t.tune && !first_trial_loads(t.tune->training)) return false;
       if (t.tune)
         fmt::print("{}: ok (tune '{}': {} parameters of {}, {} training trials)\n", file,
                    t.tune->name, t.tune->search.size(), t.tune->skill,

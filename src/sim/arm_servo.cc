@@ -124,14 +124,6 @@ Pose ArmServo::flange_pose(const mjData_* d) const noexcept {
   return task_T_base_ * arm().flange_pose(q(d)) * wrist_T_flange_;
 }
 
-Pose ArmServo::tool_pose(const mjData_* d) const noexcept {
-  return task_T_base_ * arm().flange_pose(q(d)) * wrist_T_tool_;
-}
-
-Twist ArmServo::tool_twist(const mjData_* d) const noexcept {
-  return Twist(Vec6(arm().jacobian_tool(q(d), wrist_T_tool_) * qd(d)));
-}
-
 void ArmServo::read(const mjData_* d, RobotState& state) noexcept {
   const JointVec q_now = q(d);
   const JointVec qd_now = qd(d);

@@ -74,11 +74,10 @@ class ArmServo {
   JointVec q(const mjData_* d) const noexcept;        // rad
   JointVec qd(const mjData_* d) const noexcept;       // rad/s
   Pose flange_pose(const mjData_* d) const noexcept;  // task_T_flange
-  Pose tool_pose(const mjData_* d) const noexcept;    // task_T_tool
-  Twist tool_twist(const mjData_* d) const noexcept;  // tool frame, about the tool point
-  // What RobotIo::read reports: the tool pose and twist as above, and the joints' status
-  // (measured joints, their limits, the position stops since the last call, the manipulability
-  // at the measured joints, the last damping). Clears the stops it reports.
+  // What RobotIo::read reports: the tool pose (task_T_tool) and twist (J_tool(q) qd, tool frame,
+  // about the tool point) of the measured joints, and the joints' status (measured joints, their
+  // limits, the position stops since the last call, the manipulability at the measured joints,
+  // the last damping). Clears the stops it reports.
   void read(const mjData_* d, RobotState& state) noexcept;
 
   // ---- what the controller did ----

@@ -11,7 +11,9 @@
 #include "smp/control/supervisor.h"
 #include "support/alloc_counter.h"
 
-namespace smp {
+// A named namespace of its own: in CI's unity build this file shares a batch with
+// supervisor_test.cc, whose anonymous namespace has a kDt and a kNaN too.
+namespace smp::supervisor_joints_test {
 namespace {
 
 constexpr double kDt = 1e-3;  // s
@@ -167,4 +169,4 @@ TEST(SupervisorJoints, CheckingTheJointsAllocatesNothing) {
 }
 
 }  // namespace
-}  // namespace smp
+}  // namespace smp::supervisor_joints_test

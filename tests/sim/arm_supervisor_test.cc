@@ -12,7 +12,9 @@
 #include "smp/control/supervisor.h"
 #include "smp/sim/arm_servo.h"
 
-namespace smp::sim {
+// A named namespace of its own: in CI's unity build this file shares a batch with
+// arm_cell_test.cc, whose anonymous namespace has an arm_world() too.
+namespace smp::sim::arm_supervisor_test {
 namespace {
 
 WorldConfig arm_world() {
@@ -144,4 +146,4 @@ TEST(ArmSupervisor, ANearlySingularPoseIsAFaultBeforeTheSingularity) {
 }
 
 }  // namespace
-}  // namespace smp::sim
+}  // namespace smp::sim::arm_supervisor_test

@@ -185,11 +185,14 @@ TEST(ResolvedRate, StopsAJointAtItsPositionLimit) {
   EXPECT_NEAR(back.qd[4], -0.5, 1e-9);
 }
 
+// kParams with the braking on, at 10 rad/s^2.
+const ResolvedRateParams kBraking{
+    .w0 = 0.01, .lambda_max = 0.05, .period = 0.001, .limit_deceleration = 10.0};
+
 // With braking, all joints slow by one factor so that the joint nearing its limit moves no faster
 // than sqrt(2 a d): the tool's motion keeps its direction, and is cut by that factor.
 TEST(ResolvedRate, BrakesAllJointsByOneFactorNearAPositionLimit) {
-  ResolvedRateParams p = kParams;
-  p.limit_deceleration = 10.0;  // rad/s^2
+  const ResolvedRateParams p = kBraking;
   const ResolvedRate rr(puma560(), tool(), p);
   const double q5_max = rr.arm().links()[4].q_max;
   JointVec q = nominal();
@@ -214,8 +217,7 @@ TEST(ResolvedRate, BrakesAllJointsByOneFactorNearAPositionLimit) {
 // Driven at a limit at 1 rad/s, the joint decelerates at a (up to the last step's stop at the
 // limit), reaches the limit and does not pass it: the closed form of a uniform deceleration.
 TEST(ResolvedRate, AJointDrivenAtItsLimitDeceleratesOntoIt) {
-  ResolvedRateParams p = kParams;
-  p.limit_deceleration = 10.0;  // rad/s^2
+  const ResolvedRateParams p = kBraking;
   const ResolvedRate rr(puma560(), tool(), p);
   const double q5_max = rr.arm().links()[4].q_max;
   JointVec q = nominal();

@@ -16,15 +16,8 @@
 namespace smp::sim {
 namespace {
 
-WorldConfig arm_world() {
-  WorldConfig c;
-  c.robot = RobotKind::kPuma560;
-  c.start.position = Vec3(0, 0, 0.03);  // 30 mm above the mating face: free space
-  return c;
-}
-
 TEST(ArmCell, StartsAtTheStartPoseInAWellConditionedPose) {
-  const WorldConfig c = arm_world();
+  const WorldConfig c = test::arm_world();
   Cell cell(c);
   ASSERT_NE(cell.arm(), nullptr);
   RobotState s;
@@ -49,7 +42,7 @@ TEST(ArmCell, StartsAtTheStartPoseInAWellConditionedPose) {
 // read() gives the tool pose by forward kinematics of the measured joints; with a rigid grasp
 // the plug's tip site (MuJoCo's own kinematics of its body tree) is the tool point.
 TEST(ArmCell, ReadsTheToolPoseMuJoCoHas) {
-  WorldConfig c = arm_world();
+  WorldConfig c = test::arm_world();
   c.grasp.kind = GraspKind::kRigid;
   Cell cell(c);
   double worst_position = 0.0, worst_angle = 0.0;
@@ -94,7 +87,7 @@ TEST(ArmCell, ReadsTheToolPoseMuJoCoHas) {
 }
 
 TEST(ArmCell, HoldsStillUnderGravity) {
-  Cell cell(arm_world());
+  Cell cell(test::arm_world());
   RobotState s0, s;
   cell.read(s0);
   double most = 0.0;  // m
@@ -115,7 +108,7 @@ TEST(ArmCell, HoldsStillUnderGravity) {
 // A step of 10 mm/s along the tool's z: the measured velocity's lag behind the commanded one
 // and its steady-state error.
 TEST(ArmCell, TracksAToolVelocityStep) {
-  Cell cell(arm_world());
+  Cell cell(test::arm_world());
   const double v = 0.01;  // m/s
   std::vector<double> measured, commanded;
   test::run(cell, 0.5, [&](const RobotState& s, bool&) {
@@ -165,7 +158,7 @@ TEST(ArmCell, TracksSinesUpToItsBandwidth) {
   const ArmConfig arm;
   std::vector<double> gains, phases;
   for (const double f : frequencies) {
-    Cell cell(arm_world());
+    Cell cell(test::arm_world());
     const int periods = f < 5 ? 2 : 5;
     const double settle = 0.05;  // s before measuring
     const double length = settle + periods / f;
@@ -213,7 +206,7 @@ TEST(ArmCell, TracksSinesUpToItsBandwidth) {
 // halt() (the real-time runner's watchdog): the reference becomes zero, the set point
 // decelerates within its limits and the joints follow it to rest, whatever is written after.
 TEST(ArmCell, AHaltedArmComesToRest) {
-  Cell cell(arm_world());
+  Cell cell(test::arm_world());
   test::run(cell, 0.1,
             [](const RobotState&, bool&) { return Twist(Vec3(0.02, 0, 0), Vec3::Zero()); });
   RobotState s;
@@ -230,7 +223,7 @@ TEST(ArmCell, AHaltedArmComesToRest) {
 // Rotating about the tool's y bends the wrist (joint 5, from -50 deg toward its -100 deg
 // limit): the resolved rate stops it at the limit, says so, and the tool stops turning.
 TEST(ArmCell, AJointIsStoppedAtItsPositionLimitAndReported) {
-  Cell cell(arm_world());
+  Cell cell(test::arm_world());
   const ArmServo& arm = *cell.arm();
   const double q_min = arm.arm().links()[4].q_min;
   test::run(cell, 1.0, [&](const RobotState&, bool&) {
@@ -251,7 +244,7 @@ TEST(ArmCell, AJointIsStoppedAtItsPositionLimitAndReported) {
 // error until the set point is past the full depth by what makes the grasp springs push the
 // plug onto the floor with 10 N more than the pins' friction, then hold.
 TEST(ArmCell, StraightDownWithZeroErrorSeatsTheDe9) {
-  WorldConfig c = arm_world();
+  WorldConfig c = test::arm_world();
   c.start.position = Vec3(0, 0, 0.005);
   Cell cell(c);
   const double face = test::face_z(cell);

@@ -12,17 +12,10 @@
 #include "smp/control/supervisor.h"
 #include "smp/sim/arm_servo.h"
 
-// A named namespace of its own: in CI's unity build this file shares a batch with
-// arm_cell_test.cc, whose anonymous namespace has an arm_world() too.
+// A named namespace of its own, so that CI's unity build may batch it with the other arm tests
+// whatever their file-local helpers are called.
 namespace smp::sim::arm_supervisor_test {
 namespace {
-
-WorldConfig arm_world() {
-  WorldConfig c;
-  c.robot = RobotKind::kPuma560;
-  c.start.position = Vec3(0, 0, 0.03);  // 30 mm above the mating face: free space
-  return c;
-}
 
 JointVec joints(const JointStatus& j) {
   JointVec q;
@@ -63,7 +56,7 @@ Supervised run_supervised(Cell& cell, double seconds, const Twist& v_tool) {
 }
 
 TEST(ArmSupervisor, TheArmReportsItsJointsAndTheServoNone) {
-  WorldConfig c = arm_world();
+  WorldConfig c = test::arm_world();
   c.arm.singular_manipulability = 0.2;  // m^3: above the start's 0.098, so the rate damps there
   c.arm.max_damping = 0.05;             // m
   Cell cell(c);
@@ -103,7 +96,7 @@ TEST(ArmSupervisor, TheArmReportsItsJointsAndTheServoNone) {
 // behind a reference decelerating at a, a / w^2 (0.023 deg at 10 rad/s^2 and 25 Hz): an instant
 // stop at 1 rad/s, without the braking, overshot by 0.2 deg.
 TEST(ArmSupervisor, AJointAtItsPositionLimitIsAFaultAndIsNotPassed) {
-  const WorldConfig c = arm_world();
+  const WorldConfig c = test::arm_world();
   Cell cell(c);
   const double q_min = cell.arm()->arm().links()[4].q_min;
   const double w = 2 * kPi * c.arm.joint_bandwidth;       // rad/s
@@ -127,7 +120,7 @@ TEST(ArmSupervisor, AJointAtItsPositionLimitIsAFaultAndIsNotPassed) {
 // and the arm is singular. The resolved rate damps from w0, the supervisor faults below
 // min_manipulability, and the arm stops short of the singular pose.
 TEST(ArmSupervisor, ANearlySingularPoseIsAFaultBeforeTheSingularity) {
-  const WorldConfig c = arm_world();
+  const WorldConfig c = test::arm_world();
   Cell cell(c);
   const Supervised r = run_supervised(cell, 1.5, Twist(Vec3::Zero(), Vec3(0, -1.0, 0)));
   std::printf(

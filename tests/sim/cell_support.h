@@ -26,6 +26,15 @@ inline int run(Cell& cell, double seconds,
   return n;
 }
 
+// The cell with the PUMA 560 arm (robot: puma560), the tool 30 mm above the mating face: free
+// space.
+inline WorldConfig arm_world() {
+  WorldConfig c;
+  c.robot = RobotKind::kPuma560;
+  c.start.position = Vec3(0, 0, 0.03);  // m
+  return c;
+}
+
 // Holds still (zero reference) for `seconds`.
 inline void settle(Cell& cell, double seconds) {
   run(cell, seconds, [](const RobotState&, bool&) { return Twist::Zero(); });

@@ -1,0 +1,43 @@
+# The DC-37 (shell C) by the fast D-sub skill where the cell's physics differs: sweeps/
+# dsub_C_fast.yaml's skill and numbers, with the ranges of sweeps/dconnector_25pin_fast_physics.yaml
+# and the pins' friction from 0.25 N a contact up to the datasheet's (Harting: about 3.3 N a
+# contact, 122 N for a 37-way). Seeds 34900-35399 are new (the pilot: 103300-103699).
+sweep: dsub_C_fast_physics
+description: >
+  Fast DC-37 insertion by the fast D-sub skill with the cell's physics and the start error drawn
+  per trial.
+skill: ../skills/dsub_fast.yaml
+world: ../worlds/dconnector_25pin_fast.yaml
+trials: 500
+seed: 34900
+max_time: 30 s
+parameters:
+  dsub.shell: C
+  # The DC-37's 37 contacts rub up to 122 N (the datasheet's 3.3 N a contact): the floor gate
+  # above that and the walls' friction, the push's stall above the gate (15.3 mm/s at 0.0876
+  # mm/s/N: 175 N), its guarded limit, and a grip and a force limit to take it.
+  floor_force: 150 N
+  seat_admittance: 0.0876 mm/s/N
+  seat_max_force: 240 N
+  grasp.slip_force: 300 N
+  supervisor.max_force: 350 N
+  # Over the long mouth the pitch about y stays stiff (an end caught on the mouth tilted the
+  # plug 3 deg and the push took it in so: 6 jams in 200 pilot trials with 0.1 rad/s/Nm, none
+  # with 0), the yaw complies (a long shell leaves little yaw play, as sweeps/dsub_C.yaml), and
+  # a turn of the tool by 2 deg in the shell is a jam to back out of (seated plugs turned it at
+  # most 1.3 deg in 100 pilot trials; the 7 false goals had turned it 3.4 deg).
+  tilt_y_admittance: 0 rad/s/Nm
+  search_yaw: 1 rad/s/Nm
+  jam_tilt: 2 deg
+  part.friction: {uniform: [0.15, 0.5]}
+  dsub.clearance: {uniform: [0.1 mm, 0.3 mm]}
+  part.mass: {uniform: [15 g, 100 g]}
+  grasp.linear_stiffness: {uniform: [10000 N/m, 40000 N/m]}
+  grasp.angular_stiffness: {uniform: [10 N m/rad, 40 N m/rad]}
+  dsub.pin_force_per_contact: {uniform: [0.25 N, 3.3 N]}
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}

@@ -1,0 +1,32 @@
+# A plug jammed in the shell is backed out and searched for again: `smp run` must take the
+# transition FROM -> TO on EVENT (FROM_STATE, TO_STATE, EVENT), and end as EXPECT says:
+# `seated` (a success with the plug seated) or `jammed` (a failure in 'jammed', not seated).
+# ARGS: `smp run` arguments separated by '|'.
+cmake_policy(SET CMP0054 NEW)  # if(): quoted strings are not variables
+file(REMOVE_RECURSE ${OUT})
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${SMP} run ${SKILL} --out ${OUT} --no-figures --quiet ${args}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+file(READ ${OUT}/summary.json summary)
+string(JSON result GET "${summary}" result)
+string(JSON final_state GET "${summary}" final_state)
+string(JSON is_seated GET "${summary}" seated)
+if(EXPECT STREQUAL "seated")
+  if(NOT (rc EQUAL 0 AND result STREQUAL "success" AND is_seated STREQUAL "ON"))
+    message(FATAL_ERROR "expected a seated success (exit ${rc}):\n${summary}")
+  endif()
+elseif(NOT (rc EQUAL 1 AND final_state STREQUAL "jammed" AND is_seated STREQUAL "OFF"))
+  message(FATAL_ERROR "expected a failure in 'jammed', not seated (exit ${rc}):\n${summary}")
+endif()
+string(JSON n LENGTH "${summary}" transitions)
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON from GET "${summary}" transitions ${i} from)
+  string(JSON to GET "${summary}" transitions ${i} to)
+  string(JSON event GET "${summary}" transitions ${i} event)
+  if(from STREQUAL FROM_STATE AND to STREQUAL TO_STATE AND event STREQUAL EVENT)
+    return()
+  endif()
+endforeach()
+message(FATAL_ERROR "no transition ${FROM_STATE} -> ${TO_STATE} on ${EVENT}:\n${summary}")

@@ -87,8 +87,10 @@ parameters:
                               # (pilot seeds 96000-96999: 5.9 and 6.6 deg in two jams the goal
                               # had called mated; at most 3.0 deg in 998 that seated)
   back_out_speed: 20 mm/s     # up the insertion axis, pulling a jammed plug out
-  back_out_distance: 12 mm    # ... this far: past the depth a jam stops at (3 mm, where the
-                              # contacts engage) and the grasp's give under the seat push
+  back_out_distance: 25 mm    # ... this far: past the plug's depth (at most 6 mm) and the
+                              # grasp's give, first under the push and then under the contacts'
+                              # pull (a 12 kN/m grasp, 90 N of contacts: 17 mm; at 12 mm a plug
+                              # so held stayed in, 5.5 mm deep)
 
 sensing:
   tare:
@@ -179,7 +181,7 @@ primitives:
     stick_speed: $insert_speed
     lost_distance: $entry_depth
     max_force: 40 N
-    max_distance: 20 mm
+    max_distance: 40 mm       # past the retry's start, back_out_distance above a jam
   seat:
     type: guarded_move
     direction: [0, 0, -1]

@@ -3,8 +3,10 @@
 # shell's numbers below. The DB-25 skill as it is jammed 9 in 1000 and called 7 of them mated
 # (experiments/dsub_C_fast.yaml, seeds 106000-106999): a plug caught by one end of the long
 # mouth tilts about y through the search's tilt admittance, and goes on tilted. These numbers
-# were found by hand on pilot seeds 103300-103699 with the physics drawn; these 1000 seeds
-# (108000-108999) are new.
+# were found by hand on pilot seeds 103300-103899 with the physics drawn; their first held-out
+# run (seeds 108000-108999, experiments/results/dsub_C_fast_first/) gave 995/1000 with 4 false
+# jams in the retry, and the tighter upright_slack below came from those. These 1000 seeds
+# (109000-109999) are new.
 sweep: dsub_C_fast
 description: >
   Fast DC-37 insertion by the fast D-sub skill, with the start error drawn per trial: position
@@ -13,7 +15,7 @@ description: >
 skill: ../skills/dsub_fast.yaml
 world: ../worlds/dconnector_25pin_fast.yaml
 trials: 1000
-seed: 108000
+seed: 109000
 max_time: 30 s
 parameters:
   dsub.shell: C
@@ -34,6 +36,10 @@ parameters:
   tilt_y_admittance: 0 rad/s/Nm
   search_yaw: 1 rad/s/Nm
   jam_tilt: 2 deg
+  # A retry began with the tool as much as 1.9 deg off where the search began (the slack of
+  # upright), and a plug that seated then turned the tool 2 deg: 4 false jams in the first 1000
+  # held-out trials (seeds 108000-108999). The search's tilt is bounded tighter.
+  upright_slack: 0.5 deg
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
   start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}

@@ -1,7 +1,10 @@
 # The DC-37 (shell C) by the fast D-sub skill where the cell's physics differs: sweeps/
 # dsub_C_fast.yaml's skill and numbers, with the ranges of sweeps/dconnector_25pin_fast_physics.yaml
 # and the pins' friction from 0.25 N a contact up to the datasheet's (Harting: about 3.3 N a
-# contact, 122 N for a 37-way). Seeds 34900-35399 are new (the pilot: 103300-103699).
+# contact, 122 N for a 37-way). The first held-out run (seeds 34900-35399,
+# experiments/results/dsub_C_fast_physics_first/) gave 498/500; both failures had backed out
+# 12 mm, too little to pull a plug held by its contacts out of a soft grasp (the skill now backs
+# out 25 mm). Seeds 35400-35899 are new (the pilots: 103300-103899).
 sweep: dsub_C_fast_physics
 description: >
   Fast DC-37 insertion by the fast D-sub skill with the cell's physics and the start error drawn
@@ -9,7 +12,7 @@ description: >
 skill: ../skills/dsub_fast.yaml
 world: ../worlds/dconnector_25pin_fast.yaml
 trials: 500
-seed: 34900
+seed: 35400
 max_time: 30 s
 parameters:
   dsub.shell: C
@@ -29,6 +32,10 @@ parameters:
   tilt_y_admittance: 0 rad/s/Nm
   search_yaw: 1 rad/s/Nm
   jam_tilt: 2 deg
+  # A retry began with the tool as much as 1.9 deg off where the search began (the slack of
+  # upright), and a plug that seated then turned the tool 2 deg: 4 false jams in the first 1000
+  # held-out trials (seeds 108000-108999). The search's tilt is bounded tighter.
+  upright_slack: 0.5 deg
   part.friction: {uniform: [0.15, 0.5]}
   dsub.clearance: {uniform: [0.1 mm, 0.3 mm]}
   part.mass: {uniform: [15 g, 100 g]}

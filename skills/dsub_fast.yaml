@@ -61,6 +61,10 @@ parameters:
   seat_admittance: 0.125 mm/s/N  # z, in the shell: the 15.3 mm/s push stalls at 123 N, past the
                               # datasheet's 83 N mating force of a 25-way (3.3 N a contact)
   seat_max_force: 170 N       # the seat push's guarded limit (the world's grip holds 200 N)
+  seat_reach: 20 mm           # the seat push's travel after contact, then it stops: past the
+                              # plug's travel and the grasp's give at floor_force (a 10 kN/m
+                              # grasp gives 15 mm at 150 N; the DD-50's sweep, at 195 N, reaches
+                              # further)
   tilt_x_admittance: 1 rad/s/Nm  # about x and y over the mouth: the plug's face settles flat
   tilt_y_admittance: 0.3 rad/s/Nm  # (as skills/dconnector_25pin.yaml)
   seat_tilt_admittance: 1 rad/s/Nm  # about x and y, in the shell: the walls' torque turns the
@@ -189,7 +193,7 @@ primitives:
     speed: $seat_speed
     force_threshold: 1.5 N
     stick_speed: $seat_speed
-    lost_distance: 20 mm       # after contact, then it stops: past the plug's travel and the grasp's give
+    lost_distance: $seat_reach
     max_force: $seat_max_force
     max_distance: 15 mm
   upright:                    # bounds the tilt the admittances allow: within upright_slack of

@@ -1,7 +1,7 @@
 # The DC-37 (shell C) by the fast D-sub skill (skills/dsub_fast.yaml) in the fast DB-25's cell
 # (worlds/dconnector_25pin_fast.yaml), from the start error of sweeps/dsub_C.yaml, with the C
 # shell's numbers below. The DB-25 skill as it is jammed 9 in 1000 and called 7 of them mated
-# (experiments/dsub_C_fast.yaml, seeds 106000-106999): a plug caught by one end of the long
+# (experiments/dsub_C_db25_fast.yaml, seeds 106000-106999): a plug caught by one end of the long
 # mouth tilts about y through the search's tilt admittance, and goes on tilted. These numbers
 # were found by hand on pilot seeds 103300-103899 with the physics drawn; their first held-out
 # run (seeds 108000-108999, experiments/results/dsub_C_fast_first/) gave 995/1000 with 4 false

@@ -1,8 +1,10 @@
-# The fast DB-25 skill with sweeps/dsub_C_fast.yaml's firmer seat push on the DC-37 (shell C)
-# where the cell's physics differs: the ranges of sweeps/dconnector_25pin_fast_physics.yaml, the
-# pins' friction from 0.25 N a contact up to the datasheet's (Harting: about 3.3 N a contact,
-# 122 N for a 37-way). Seeds 107000-107499 are new (the pilot: 103200-103239).
-sweep: dsub_C_fast_physics
+# The fast DB-25 skill with experiments/dsub_C_db25_fast.yaml's firmer seat push on the DC-37
+# (shell C) where the cell's physics differs: the ranges of
+# sweeps/dconnector_25pin_fast_physics.yaml, the pins' friction from 0.25 N a contact up to the
+# datasheet's (Harting: about 3.3 N a contact, 122 N for a 37-way). Seeds 107000-107499 are new
+# (the pilot: 103200-103239). It missed the bar; skills/dsub_fast.yaml and sweeps/dsub_C_fast*.yaml
+# are what followed.
+sweep: dsub_C_db25_fast_physics
 description: >
   Fast DC-37 insertion by the fast DB-25 skill with a firmer seat push, with the cell's physics
   and the start error drawn per trial.

@@ -4,8 +4,9 @@
 # These were set from the datasheet, not tuned; the skill's other numbers were tuned on DB-25
 # trials only (seeds 63000-63059, by hand on 93200-93499 and 96000-96999). A 20-trial pilot with
 # the DB-25's values (seeds 103000-103019) and 40 with these and the physics drawn
-# (103200-103239) checked that it runs. These 1000 seeds (106000-106999) are new.
-sweep: dsub_C_fast
+# (103200-103239) checked that it runs. These 1000 seeds (106000-106999) are new. It missed the
+# bar (7 false goals); skills/dsub_fast.yaml and sweeps/dsub_C_fast*.yaml are what followed.
+sweep: dsub_C_db25_fast
 description: >
   Fast DC-37 insertion by the fast DB-25 skill with a firmer seat push, with the start error
   drawn per trial: position error normal about the world's default with 0.5 mm (x, y) and 0.3 mm

@@ -90,47 +90,26 @@ if(SMP_BUILD_TESTS)
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EVENT=tilted.limit
                 "ARGS=${trial_616}")
-  # The fast D-sub skill's back-out (skills/dsub_fast.yaml) on the DC-37 with the numbers of
-  # sweeps/dsub_C_fast_physics.yaml, from two pilot trials (seeds 103317 and 103647): the tool
-  # turned 2 deg in `enter`, the plug is backed out, and the retry seats it; or, the plug tilted
-  # in a soft grasp, it jams again and the skill says so.
-  set(dc37 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --max-time 30
-      --set dsub.shell=C --set jam_tilt=2deg --set tilt_y_admittance=0rad/s/Nm --set search_yaw=1rad/s/Nm
-      --set floor_force=150N --set seat_admittance=0.0876mm/s/N --set seat_max_force=240N
-      --set grasp.slip_force=300N --set supervisor.max_force=350N)
-  set(pilot_17 ${dc37} --seed 103317 --set part.friction=0.19646362201549136
-      --set dsub.clearance=0.00015527441585115332 --set part.mass=0.09146838949492464
-      --set grasp.linear_stiffness=12220.097454492521
-      --set grasp.angular_stiffness=12.759410305477729
-      --set dsub.pin_force_per_contact=0.80370620072209475
-      --set start.position_error.x=0.00039023652032439481
-      --set start.position_error.y=-0.00049643260303181263
-      --set start.position_error.z=0.00050657666090447677
-      --set start.rotation_error.x=0.01019623166757657
-      --set start.rotation_error.y=0.0028830943218512936
-      --set start.rotation_error.z=0.0044017364022179437)
-  set(pilot_347 ${dc37} --seed 103647 --set part.friction=0.20130145888451026
-      --set dsub.clearance=0.00012013916130156879 --set part.mass=0.017870509598879241
-      --set grasp.linear_stiffness=11152.814754355479
-      --set grasp.angular_stiffness=33.830774996101539
-      --set dsub.pin_force_per_contact=0.32719841815236039
-      --set start.position_error.x=0.00075288547055908726
-      --set start.position_error.y=-0.000360685884860869
-      --set start.position_error.z=0.0010740644255329663
-      --set start.rotation_error.x=0.0068528973623186848
-      --set start.rotation_error.y=-0.017864995539315191
-      --set start.rotation_error.z=0.025903845336334622)
-  list(JOIN pilot_17 "|" pilot_17)
-  list(JOIN pilot_347 "|" pilot_347)
+  # The fast D-sub skill (skills/dsub_fast.yaml) with sweeps/dsub_C_fast.yaml's DC-37 numbers,
+  # started 1.5 mm off in x and pitched 1.75 deg about y: an end dips into the mouth, the seat push
+  # turns the tool 2 deg, the plug is backed out and searched for again, jams again the same way,
+  # and the skill says so. (With sweeps/dsub_D_fast.yaml's entry_depth, 2.5 mm, it seats.)
   set(DSUB_FAST ${PROJECT_SOURCE_DIR}/skills/dsub_fast.yaml)
-  smp_cli_check(smp_run_dsub_fast_backs_out_and_seats check_backs_out.cmake
-                SKILL=${DSUB_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dsub_fast_backs_out
-                EXPECT=seated FROM_STATE=enter TO_STATE=back_out EVENT=tilted.limit
-                "ARGS=${pilot_17}")
-  smp_cli_check(smp_run_dsub_fast_jammed_twice_is_a_failure check_backs_out.cmake
+  set(dc37 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --max-time 30
+      --set dsub.shell=C --set dsub.clearance=0.2mm --set jam_tilt=2deg
+      --set tilt_y_admittance=0rad/s/Nm --set search_yaw=1rad/s/Nm --set upright_slack=0.5deg
+      --set floor_force=150N --set seat_admittance=0.0876mm/s/N --set seat_max_force=240N
+      --set grasp.slip_force=300N --set supervisor.max_force=350N --seed 1
+      --set start.position_error.x=1.5mm --set start.rotation_error.y=-1.75deg)
+  list(JOIN dc37 "|" dc37)
+  smp_cli_check(smp_run_dsub_fast_backs_out_then_says_jammed check_transition.cmake
                 SKILL=${DSUB_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dsub_fast_jammed_twice
-                EXPECT=jammed FROM_STATE=retry_enter TO_STATE=jammed EVENT=tilted.limit
-                "ARGS=${pilot_347}")
+                EXPECT=jammed FROM_STATE=enter TO_STATE=back_out EVENT=tilted.limit
+                "ARGS=${dc37}")
+  smp_cli_check(smp_run_dsub_fast_deeper_entry_seats check_transition.cmake
+                SKILL=${DSUB_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dsub_fast_deeper_entry
+                EXPECT=seated FROM_STATE=enter TO_STATE=seating EVENT=floor.limit
+                "ARGS=${dc37}|--set|entry_depth=2.5mm")
   smp_cli_check(smp_graph_draws_the_states check_graph.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dsub.yaml OUT=${CMAKE_CURRENT_BINARY_DIR}/graph)
   smp_cli_check(smp_run_video check_video.cmake SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/video)

@@ -1,6 +1,6 @@
-# A plug jammed in the shell is backed out and searched for again: `smp run` must take the
-# transition FROM -> TO on EVENT (FROM_STATE, TO_STATE, EVENT), and end as EXPECT says:
-# `seated` (a success with the plug seated) or `jammed` (a failure in 'jammed', not seated).
+# `smp run` must take the transition FROM_STATE -> TO_STATE on EVENT (a jammed plug backed out:
+# enter -> back_out on tilted.limit), and end as EXPECT says: `seated` (a success with the plug
+# seated) or `jammed` (a failure in 'jammed', not seated).
 # ARGS: `smp run` arguments separated by '|'.
 cmake_policy(SET CMP0054 NEW)  # if(): quoted strings are not variables
 file(REMOVE_RECURSE ${OUT})

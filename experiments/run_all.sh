@@ -38,11 +38,14 @@ if [ "${PARTS:-1}" != 0 ]; then
 fi
 
 # Issue 15's fast DE-9 and DB-25 skills: their 1000 held-out trials each, the same with the
-# cell's physics drawn per trial (and the DB-25's on the DA-15), the section 6.1 grids (a few
-# minutes each), and the trials per minute of the old and the new skills side by side.
+# cell's physics drawn per trial (and the DB-25's on the DA-15, the fast D-sub skill's on the
+# DC-37 and DD-50), the section 6.1 grids (a few minutes each), and the trials per minute of the
+# old and the new skills side by side.
 for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics \
              sweeps/dconnector_25pin_fast sweeps/dconnector_25pin_fast_physics \
              sweeps/dsub_A_fast sweeps/dsub_A_fast_physics \
+             sweeps/dsub_C_fast sweeps/dsub_C_fast_physics \
+             sweeps/dsub_D_fast sweeps/dsub_D_fast_physics \
              experiments/robustness_perpendicular_fast experiments/robustness_axis_fast \
              experiments/robustness_bias_fast; do
   "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"

@@ -46,6 +46,7 @@ for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics \
              sweeps/dsub_A_fast sweeps/dsub_A_fast_physics \
              sweeps/dsub_C_fast sweeps/dsub_C_fast_physics \
              sweeps/dsub_D_fast sweeps/dsub_D_fast_physics \
+             sweeps/dsub_D_fast_tuned sweeps/dsub_D_fast_tuned_physics \
              experiments/robustness_perpendicular_fast experiments/robustness_axis_fast \
              experiments/robustness_bias_fast; do
   "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"

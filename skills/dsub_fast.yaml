@@ -75,6 +75,10 @@ parameters:
                               # skills/dconnector_25pin.yaml; at 1 mm a plug caught 2.5 mm off in x
                               # by one end on the mouth went on to the seat push, which jammed it)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
+                              # (that height is the lift's: candidates of tunes/dsub_D_fast.yaml
+                              # that lifted at 10.5 mm/s or more left the DD-50 higher, passed
+                              # this in free air, pressed the plug on the mouth's face past
+                              # floor_force and called it mated; docs/tuning.md)
   search_time: 3 s            # in the light search before it widens (3.9 twist, 4.5 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
   wide_wiggle_rate: 30 mm/s   # peak; 3.2 mm either side at 1.5 Hz

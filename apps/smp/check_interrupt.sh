@@ -1,9 +1,11 @@
 #!/bin/sh
 # `smp run` stopped from outside: after SIGTERM and SIGINT it stops at a cycle boundary, flushes
 # the trace and writes summary.json "interrupted (SIG...)"; killed outright (SIGKILL) it leaves a
-# trace that reads back whole up to its last flush. Every trace: `#` lines, then the header
-# starting with `seq`, then rows with as many cells as the header, seq 0, 1, 2, ... with no gap,
-# the file ending in a newline. summary.json is read as JSON (json_field.cmake, with CMAKE).
+# trace that reads back whole up to its last flush, but for a last row the kill may have cut
+# mid-write (no newline): `smp plot` leaves it out and says so. Every trace: `#` lines, then the
+# header starting with `seq`, then rows with as many cells as the header, seq 0, 1, 2, ... with
+# no gap, the file ending in a newline (after a kill, once a cut last row is taken off).
+# summary.json is read as JSON (json_field.cmake, with CMAKE).
 # Usage: check_interrupt.sh SMP SKILL OUT CMAKE
 set -eu
 smp=$1 skill=$2 out=$3 cmake=$4
@@ -39,11 +41,21 @@ for sig in TERM INT KILL; do
   timeout -s "$sig" 2 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 \
     --set goal_detection=false || rc=$?
   echo "SIG$sig after 2 s: smp run exited $rc"
-  check_trace "$dir/trace.csv"
   if [ "$sig" = KILL ]; then
     [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }
+    plotted=$("$smp" plot "$dir/trace.csv" --out "$dir/plot" 2>&1) ||
+      { echo "smp plot refused the killed run's trace:"; echo "$plotted"; exit 1; }
+    if [ "$(tail -c 1 "$dir/trace.csv" | od -An -c | tr -d ' ')" != '\n' ]; then
+      echo "$plotted" | grep -q "the last row is cut" ||
+        { echo "smp plot did not say the last row is cut:"; echo "$plotted"; exit 1; }
+      sed '$d' "$dir/trace.csv" > "$dir/whole.csv"  # the rows before the cut one
+      check_trace "$dir/whole.csv"
+    else
+      check_trace "$dir/trace.csv"
+    fi
     continue
   fi
+  check_trace "$dir/trace.csv"
   summary=$dir/summary.json
   reason=$(json_field "$summary" reason)
   [ "$reason" = "interrupted (SIG$sig)" ] ||

@@ -32,6 +32,13 @@ void print_warning(const char* command, const std::string& message) {
   fmt::print(stderr, "smp {}: warning: {}\n", command, message);
 }
 
+void warn_if_last_row_cut(const char* command, const Trace& trace) {
+  if (trace.last_row_cut)
+    print_warning(command, fmt::format("{}: the last row is cut (the run was killed while "
+                                       "writing it) and is left out",
+                                       trace.path));
+}
+
 std::optional<std::vector<Override>> parse_sets(const char* command,
                                                 const std::vector<std::string>& sets) {
   std::string bad;

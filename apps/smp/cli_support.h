@@ -11,6 +11,7 @@
 #include "smp/diagnostics/diagnostics.h"
 #include "smp/montecarlo/out_folder.h"
 #include "smp/skill/overrides.h"
+#include "smp/trace/trace_reader.h"
 
 namespace smp::cli {
 
@@ -23,6 +24,8 @@ bool print_diagnostics(const Diagnostics& d);
 // "smp COMMAND: error: MESSAGE" and "smp COMMAND: warning: MESSAGE" on stderr.
 void print_error(const char* command, const std::string& message);
 void print_warning(const char* command, const std::string& message);
+// The warning for a trace whose last row was cut (Trace::last_row_cut): a run killed mid-write.
+void warn_if_last_row_cut(const char* command, const Trace& trace);
 
 // Option checks whose messages say what is wanted (CLI11's own print the type's limits):
 // a whole number in [low, high] ("-j 0": "--jobs: '0' is not a whole number from 1 to 1024"),

@@ -43,6 +43,7 @@ int plot(const PlotArgs& args) {
   }
   try {
     const Trace trace = read_trace(args.trace);
+    warn_if_last_row_cut("plot", trace);
     if (correlation_column(trace, options).empty() && options.correlation.empty()) {
       fmt::print(stderr, "smp plot: note: {} {}: no fig5b, fig6a\n", args.trace,
                  trace_skill(trace) ? "is of a skill without a correlation instance"

@@ -97,6 +97,7 @@ int render(const RenderArgs& a) {
   Trace trace;
   try {
     trace = read_trace(a.trace);
+    warn_if_last_row_cut("render", trace);
   } catch (const std::exception& e) {
     print_error("render", e.what());
     return kExitBadInput;

@@ -57,6 +57,7 @@ int replay(const ReplayArgs& a) {
   Trace recorded;
   try {
     recorded = read_trace(a.trace, TraceRows::kAll);
+    warn_if_last_row_cut("replay", recorded);
   } catch (const std::exception& e) {
     print_error("replay", e.what());
     return 2;

@@ -90,7 +90,8 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
   std::vector<std::string_view> cells;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
+    const bool unterminated = end == std::string_view::npos;  // the file's last line, no newline
+    if (unterminated) end = text.size();
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
@@ -132,6 +133,10 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
       continue;
     }
     if (trim(line).empty()) continue;  // a blank line (e.g. at the end)
+    if (unterminated && t_col == 1) {  // the recorder ends every row: a run killed mid-write
+      trace.last_row_cut = true;
+      break;
+    }
     cells = split(line);
     if (cells.size() != trace.columns.size()) {
       malformed(name, line_no,

@@ -1,6 +1,6 @@
 // The trace reader's bounds and checks: a folder or a device is refused before a byte is read,
 // a line without end is refused at its bound, the format version is checked, each row keeps
-// its line in the file for messages.
+// its line in the file for messages, a recorder's last row cut by a kill is left out.
 #include "smp/trace/trace_reader.h"
 
 #include <gtest/gtest.h>
@@ -53,6 +53,31 @@ TEST(TraceReader, KeepsEachRowsLineInTheFile) {
   EXPECT_EQ(t.row_lines, (std::vector<std::size_t>{3, 5}));
   const Trace skill = parse_trace("seq,t,state,phase\n0,,,settling\n1,0,a,skill\n", "t.csv");
   EXPECT_EQ(skill.row_lines, (std::vector<std::size_t>{3}));
+}
+
+// A run killed during a write (SIGKILL) can leave the recorder's last row cut anywhere, even in
+// its last cell (CI saw "line 27128 has 75 cells, the header 89"): that row is left out and
+// said so; every other row, and a last row that ends in a newline, is read as before.
+TEST(TraceReader, LeavesOutARecordersLastRowCutByAKill) {
+  const std::string rows = "seq,t,state,x\n0,0,a,1.5\n1,0.001,a,1.25\n";
+  const Trace whole = parse_trace(rows, "whole.csv");
+  EXPECT_EQ(whole.rows(), 2u);
+  EXPECT_FALSE(whole.last_row_cut);
+  for (const std::string cut : {"2,0.0", "2,0.002,a,1.1"}) {  // short, or cut in its last cell
+    const Trace t = parse_trace(rows + cut, "cut.csv");
+    EXPECT_EQ(t.rows(), 2u) << cut;
+    EXPECT_TRUE(t.last_row_cut) << cut;
+    EXPECT_EQ(t.column("x").back(), 1.25) << cut;
+  }
+  // A short row that is not the last one is still refused, as is one that ends in a newline.
+  EXPECT_EQ(error_of([&] { parse_trace(rows + "2,0.0\n3,0.003,a,1\n", "mid.csv"); }),
+            "mid.csv:4: 2 cells, the header has 4");
+  EXPECT_EQ(error_of([&] { parse_trace(rows + "2,0.0\n", "end.csv"); }),
+            "end.csv:4: 2 cells, the header has 4");
+  // A trace without `seq` (written by hand or by another tool) may end without a newline.
+  const Trace hand = parse_trace("t,state\n0,a\n0.001,b", "hand.csv");
+  EXPECT_EQ(hand.rows(), 2u);
+  EXPECT_FALSE(hand.last_row_cut);
 }
 
 }  // namespace

@@ -20,6 +20,9 @@ struct Trace {
   std::vector<std::string> states;          // the `state` column, one per row
   std::vector<std::string> header;  // the `# ` comment lines before the header, without "# "
   std::vector<std::size_t> row_lines;  // the file's line of each row (1-based), for messages
+  // A recorder's trace (the `seq` column) whose last line has no newline: a run killed during a
+  // write, which the kernel may cut anywhere. That row is left out, not read.
+  bool last_row_cut = false;
 
   std::size_t rows() const noexcept { return states.size(); }
   // Index of a column, or -1 when the trace has none of that name.

@@ -74,8 +74,11 @@ if(SMP_BUILD_TESTS)
                   OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_${pins}pin_fast EXPECT_SEATED=ON
                   "SETS=dsub.pin_force_per_contact=3.3N|grasp.linear_stiffness=10000|part.friction=0.5")
   endforeach()
-  smp_cli_check(smp_run_jammed_is_a_failure check_jammed.cmake
-                SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed)
+  # A DE-9 plug started 3 deg tilted about x jams (docs/results.md, section 6.1): the skill must
+  # say so, not declare the goal.
+  smp_cli_check(smp_run_jammed_is_a_failure check_transition.cmake
+                SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed EXPECT=jammed
+                "ARGS=--seed|30110|--set|start.rotation_error.x=3deg|--set|start.rotation_error.y=0deg")
   # The fast DB-25's one false goal in its first 1000 held-out trials (seeds 76000 on, trial
   # 616): a plug caught by one end of the mouth, which the tool's turn (jam_tilt) now tells.
   set(trial_616 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 76616
@@ -86,10 +89,10 @@ if(SMP_BUILD_TESTS)
       --set start.rotation_error.y=-0.0096069053336846101
       --set start.rotation_error.z=0.014906820965814863)
   list(JOIN trial_616 "|" trial_616)
-  smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_jammed.cmake
+  smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_transition.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
-                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EVENT=tilted.limit
-                "ARGS=${trial_616}")
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EXPECT=jammed
+                TO_STATE=jammed EVENT=tilted.limit "ARGS=${trial_616}")
   # The fast D-sub skill (skills/dsub_fast.yaml) with sweeps/dsub_C_fast.yaml's DC-37 numbers,
   # started 1.5 mm off in x and pitched 1.75 deg about y: an end dips into the mouth, the seat push
   # turns the tool 2 deg, the plug is backed out and searched for again, jams again the same way,

@@ -1,6 +1,7 @@
-# `smp run` must take the transition FROM_STATE -> TO_STATE on EVENT (a jammed plug backed out:
-# enter -> back_out on tilted.limit), and end as EXPECT says: `seated` (a success with the plug
-# seated) or `jammed` (a failure in 'jammed', not seated).
+# `smp run SKILL ARGS` must end as EXPECT says: `seated` (a success with the plug seated) or
+# `jammed` (a failure in 'jammed', not seated); and, given any of FROM_STATE, TO_STATE and EVENT,
+# take a transition that matches all of those given (a jammed plug backed out: enter -> back_out
+# on tilted.limit; what led to the final state: TO_STATE=jammed EVENT=tilted.limit).
 # ARGS: `smp run` arguments separated by '|'.
 cmake_policy(SET CMP0054 NEW)  # if(): quoted strings are not variables
 file(REMOVE_RECURSE ${OUT})
@@ -16,8 +17,15 @@ if(EXPECT STREQUAL "seated")
   if(NOT (rc EQUAL 0 AND result STREQUAL "success" AND is_seated STREQUAL "ON"))
     message(FATAL_ERROR "expected a seated success (exit ${rc}):\n${summary}")
   endif()
-elseif(NOT (rc EQUAL 1 AND final_state STREQUAL "jammed" AND is_seated STREQUAL "OFF"))
-  message(FATAL_ERROR "expected a failure in 'jammed', not seated (exit ${rc}):\n${summary}")
+elseif(EXPECT STREQUAL "jammed")
+  if(NOT (rc EQUAL 1 AND final_state STREQUAL "jammed" AND is_seated STREQUAL "OFF"))
+    message(FATAL_ERROR "expected a failure in 'jammed', not seated (exit ${rc}):\n${summary}")
+  endif()
+else()
+  message(FATAL_ERROR "EXPECT must be seated or jammed, not '${EXPECT}'")
+endif()
+if(NOT DEFINED FROM_STATE AND NOT DEFINED TO_STATE AND NOT DEFINED EVENT)
+  return()
 endif()
 string(JSON n LENGTH "${summary}" transitions)
 math(EXPR last "${n} - 1")
@@ -25,7 +33,8 @@ foreach(i RANGE ${last})
   string(JSON from GET "${summary}" transitions ${i} from)
   string(JSON to GET "${summary}" transitions ${i} to)
   string(JSON event GET "${summary}" transitions ${i} event)
-  if(from STREQUAL FROM_STATE AND to STREQUAL TO_STATE AND event STREQUAL EVENT)
+  if((NOT DEFINED FROM_STATE OR from STREQUAL FROM_STATE) AND
+     (NOT DEFINED TO_STATE OR to STREQUAL TO_STATE) AND (NOT DEFINED EVENT OR event STREQUAL EVENT))
     return()
   endif()
 endforeach()

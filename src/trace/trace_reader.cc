@@ -133,7 +133,8 @@ Trace parse_trace(std::string_view text, const std::string& name, TraceRows rows
       continue;
     }
     if (trim(line).empty()) continue;  // a blank line (e.g. at the end)
-    if (unterminated && t_col == 1) {  // the recorder ends every row: a run killed mid-write
+    const bool recorders = t_col == 1;  // a `seq` column: the recorder's trace
+    if (unterminated && recorders) {    // it ends every row: a run killed mid-write
       trace.last_row_cut = true;
       break;
     }

@@ -66,7 +66,8 @@ montecarlo::TrialShard shard_of(const py::object& shard, std::size_t total) {
 py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::object& trials,
                 const py::object& shard_arg) {
   const std::string path = path_text(file);
-  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(path);
+  files::FileSnapshot snapshot;  // the files read once, as `smp sweep` reads them
+  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(path, &snapshot);
   raise_if_errors(loaded.diagnostics);
   montecarlo::SweepDefinition& s = *loaded.sweep;
   if (!trials.is_none()) {
@@ -83,7 +84,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
                           std::to_string(montecarlo::kMaxTrials));
   const montecarlo::TrialShard shard = shard_of(shard_arg, total);
   // The first trial's values are checked before any runs, as `smp sweep` does.
-  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
+  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0, &snapshot);
   if (first.error) raise_error(*first.error);
   const std::string world_path = first.trial->world_path;
   // Jobs: as asked (or every core), but no more than there are trials to run at once.
@@ -98,6 +99,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
   options.jobs = jobs;
   options.stop = &stop;
   options.shard = shard;
+  options.files = &snapshot;
   montecarlo::TrialRun ran;
   double wall = 0.0;  // s
   run_interruptible(

@@ -4,8 +4,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <thread>
 
@@ -63,24 +61,27 @@ bool write_traces(const montecarlo::SweepDefinition& s, const std::string& world
   return same;
 }
 
-std::string text_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+// The digest of the text the sweep read of `path` (what its trials ran), "" if it read none.
+std::string snapshot_sha256(const files::FileSnapshot& snapshot, const std::string& path) {
+  const std::string* text = snapshot.kept(path);
+  return text ? sha256_hex(*text) : "";
 }
 
-// What `smp sweep merge` checks of this shard (sweep_shard.h), into OUT/shard.json.
-void write_manifest(const montecarlo::SweepDefinition& s, const std::string& file,
+// What `smp sweep merge` checks of this shard (sweep_shard.h), into OUT/shard.json: the sweep,
+// skill and world files as the sweep read them when it started (not as they may be now).
+void write_manifest(const montecarlo::SweepDefinition& s, const files::FileSnapshot& snapshot,
                     const std::string& world_path, const montecarlo::TrialShard& shard,
                     const std::vector<TrialResult>& done, const montecarlo::SweepTiming& timing,
                     const fs::path& out) {
   ShardManifest m;
   m.file = s.file;
-  m.sweep_text = text_of(file);
+  const std::string* sweep_text = snapshot.kept(s.file);
+  m.sweep_text = sweep_text ? *sweep_text : "";
   m.file_sha256 = sha256_hex(m.sweep_text);
   m.skill = s.skill;
-  m.skill_sha256 = file_sha256(s.skill).value_or("");
+  m.skill_sha256 = snapshot_sha256(snapshot, s.skill);
   m.world = world_path;
-  m.world_sha256 = file_sha256(world_path).value_or("");
+  m.world_sha256 = snapshot_sha256(snapshot, world_path);
   m.seed = s.seed;
   m.trials = s.trials;
   m.grid_points = s.grid_points();
@@ -124,7 +125,10 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
 }
 
 int sweep(const SweepArgs& a) {
-  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(a.file);
+  // The sweep, skill and world files are read once, here and by the first trial: every trial
+  // loads those texts, and shard.json records their digests.
+  files::FileSnapshot snapshot;
+  montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(a.file, &snapshot);
   if (print_diagnostics(loaded.diagnostics)) return 2;
   montecarlo::SweepDefinition& s = *loaded.sweep;
   if (a.trials > 0) s.trials = a.trials;
@@ -150,7 +154,7 @@ int sweep(const SweepArgs& a) {
   const std::size_t share = shard ? shard->trials(total) : total;  // the trials this run runs
   // The first trial's values are checked before anything is written; every later trial's
   // as a worker reaches it.
-  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0);
+  const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0, &snapshot);
   if (first.error) {
     fmt::print(stderr, "{}\n", first.error->text());
     return 2;
@@ -193,6 +197,7 @@ int sweep(const SweepArgs& a) {
   montecarlo::TrialRunOptions options;
   options.jobs = jobs;
   options.stop = StopSignals::flag();
+  options.files = &snapshot;
   if (shard) options.shard = *shard;
   options.on_done = [&](const TrialResult& r) {
     progress.done(r.error.empty() && r.summary.result == "success");
@@ -210,7 +215,7 @@ int sweep(const SweepArgs& a) {
   write_file((fs::path(out) / "results.csv").string(),
              montecarlo::results_csv(s, done, world_path));
   write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
-  if (shard) write_manifest(s, a.file, world_path, *shard, done, {wall, jobs}, out);
+  if (shard) write_manifest(s, snapshot, world_path, *shard, done, {wall, jobs}, out);
   // The state machine with how many trials took each transition: where the skill fails.
   const TransitionCounts counts = montecarlo::transition_counts(done);
   const std::string states_dot = skill_dot(first.trial->skill, &counts);

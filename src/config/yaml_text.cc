@@ -134,8 +134,9 @@ std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& f
 }
 
 std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d,
-                                            std::string_view what) {
+                                            std::string_view what, files::FileSnapshot* snapshot) {
   try {
+    if (snapshot != nullptr) return snapshot->text(path, kMaxFileBytes, what);
     return files::read_regular_file(path, kMaxFileBytes, what);
   } catch (const files::ReadError& e) {
     std::string_view message(e.what());  // "PATH: reason": the path goes in the location

@@ -290,9 +290,9 @@ void read_swept_parameters(ValueReader& r, const YAML::Node& n, std::vector<Swep
 
 std::vector<ParamInfo> sweep_fields() { return config::field_infos(top_fields()); }
 
-SweepLoad load_sweep_file(const std::string& path) {
+SweepLoad load_sweep_file(const std::string& path, files::FileSnapshot* snapshot) {
   SweepLoad r;
-  const auto text = config::read_config_file(path, r.diagnostics, "a sweep file");
+  const auto text = config::read_config_file(path, r.diagnostics, "a sweep file", snapshot);
   return text ? load_sweep_text(*text, path) : r;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <thread>
 
@@ -30,12 +31,13 @@ Diagnostic trial_error(const SweepDefinition& s, const TrialValues& v, const Dia
 
 }  // namespace
 
-TrialLoad load_trial(const SweepDefinition& s, std::size_t index) {
+TrialLoad load_trial(const SweepDefinition& s, std::size_t index,
+                     files::FileSnapshot* snapshot) {
   TrialLoad out;
   TrialValues v = sample_trial(s, index);
   SplitOverrides sets;
   overrides_of(s, v, sets.skill, sets.world);
-  sim::RunFiles files = sim::load_run_files(s.skill, s.world, sets);
+  sim::RunFiles files = sim::load_run_files(s.skill, s.world, sets, snapshot);
   for (const Diagnostics* d :
        {&files.skill.diagnostics, files.world ? &files.world->diagnostics : nullptr}) {
     if (d == nullptr || !d->has_errors()) continue;
@@ -64,6 +66,12 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
   std::atomic<bool> refused{false};  // a trial did not load: no further trial starts
   std::mutex mutex;                  // guards run and on_done
   TrialRun run;
+  files::FileSnapshot own_files;
+  sim::ModelCache own_models;
+  files::FileSnapshot* const snapshot =
+      !options.reuse ? nullptr : options.files ? options.files : &own_files;
+  sim::ModelCache* const models =
+      !options.reuse ? nullptr : options.models ? options.models : &own_models;
   const auto stopped = [&] {
     return refused.load() || (options.stop != nullptr && *options.stop != 0);
   };
@@ -72,7 +80,8 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
       const std::size_t k = next++;
       if (k >= total) return;
       const std::size_t i = options.shard.trial(k);
-      TrialLoad load = load_trial(s, i);
+      const auto start = std::chrono::steady_clock::now();
+      TrialLoad load = load_trial(s, i, snapshot);
       if (!load.trial) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!run.refused || i < run.refused_trial) {  // the first in trial order
@@ -84,13 +93,20 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
       }
       TrialResult r;
       r.values = std::move(load.trial->values);
+      double physics = 0.0;  // s
       try {
-        sim::CellRun cell_run(std::move(load.trial->skill), load.trial->world);
+        sim::CellRun cell_run(std::move(load.trial->skill), load.trial->world, models);
+        cell_run.cell().set_profiling(options.profile);
         r.summary = cell_run.run(s.max_time);
+        physics = cell_run.cell().profile().mujoco_seconds;
       } catch (const std::exception& e) {
         r.error = e.what();
       }
+      const double took =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::lock_guard<std::mutex> lock(mutex);
+      run.trial_seconds += took;
+      run.physics_seconds += physics;
       if (options.on_done) options.on_done(r);
       run.results.push_back(std::move(r));
     }

@@ -47,13 +47,22 @@ std::optional<EvaluationCache> resume_cache(const TuneDefinition& tune, const st
   return cache;
 }
 
+// What every candidate of a tune shares: its skill and world files as first read, and the
+// compiled models (a candidate's skill parameters change no model).
+struct TuneReuse {
+  files::FileSnapshot files;
+  sim::ModelCache models;
+};
+
 // The candidate's trials, or nothing when Ctrl-C stopped them (or a trial did not load).
 std::optional<std::vector<TrialResult>> run_candidate(const SweepDefinition& sweep,
-                                                      const TuneRunOptions& o,
+                                                      const TuneRunOptions& o, TuneReuse& reuse,
                                                       std::optional<Diagnostic>& refused) {
   TrialRunOptions options;
   options.jobs = std::max(1, o.jobs);
   options.stop = o.stop;
+  options.files = &reuse.files;
+  options.models = &reuse.models;
   TrialRun run = run_trials(sweep, options);
   if (run.refused) {
     refused = std::move(run.refused);
@@ -89,13 +98,14 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   settings.max_evaluations = tune.budget.evaluations;
   settings.max_wall_s = tune.budget.wall_time;
 
+  TuneReuse reuse;
   std::vector<EvaluationRecord> records;  // as the search makes them, for tune.csv
   std::size_t from_cache = 0;
   std::optional<Diagnostic> refused;
   SearchCallbacks callbacks;
   callbacks.evaluate = [&](const std::vector<double>& x) {
     const SweepDefinition sweep = candidate_sweep(tune, tune.training, si_values(tune, x));
-    const auto results = run_candidate(sweep, o, refused);
+    const auto results = run_candidate(sweep, o, reuse, refused);
     if (!results) throw SearchStopped("stopped");
     const CandidateScore c = score(tune, *results, tune.training.max_time);
     return Evaluation{c.fitness, c.measures()};
@@ -166,7 +176,7 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
                           tune.held_out().total_trials(), tune.held_out_seed,
                           tune.held_out_seed + tune.held_out().total_trials() - 1));
   const SweepDefinition held = candidate_sweep(tune, tune.held_out(), s.best_values.si);
-  const auto held_results = run_candidate(held, o, refused);
+  const auto held_results = run_candidate(held, o, reuse, refused);
   if (refused) {
     outcome.refused = std::move(refused);
     return outcome;

@@ -14,6 +14,7 @@
 #include "site_wrench.h"
 #include "smp/sim/arm_servo.h"
 #include "smp/sim/friction_hold.h"
+#include "smp/sim/model_cache.h"
 #include "smp/sim/mujoco_model.h"
 
 namespace smp::sim {
@@ -26,7 +27,7 @@ double pin_force_limit(const WorldConfig& c, const PartGeometry& g) {
 
 }  // namespace
 
-Cell::Cell(const WorldConfig& config)
+Cell::Cell(const WorldConfig& config, ModelCache* models)
     : config_(config),
       layout_(make_layout(config)),
       tool_T_flange_(layout_.flange_T_tool.inverse()),
@@ -36,7 +37,8 @@ Cell::Cell(const WorldConfig& config)
                                                : nullptr),
       sensor_(config.sensor, config.seed),
       pin_(pin_force_limit(config, layout_.geometry), config.dsub.pin_friction_stiffness) {
-  MjModelPtr model = compile_mjcf(make_mjcf(config_, layout_));
+  MjModelPtr model =
+      models ? models->model(config_, layout_) : compile_mjcf(make_mjcf(config_, layout_));
   MjDataPtr data = make_data(model.get());
   m_ = model.release();
   d_ = data.release();

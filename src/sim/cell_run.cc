@@ -22,8 +22,8 @@ const WorldConfig& checked(const WorldConfig& world, const SkillDefinition& skil
 
 }  // namespace
 
-CellRun::CellRun(SkillDefinition skill, const WorldConfig& world)
-    : cell_(checked(world, skill)),
+CellRun::CellRun(SkillDefinition skill, const WorldConfig& world, ModelCache* models)
+    : cell_(checked(world, skill), models),
       sensing_(skill.sensing),
       skill_(std::move(skill)),
       cycle_(cell_, sensing_, skill_, kDefaultMaxSettle, world.supervisor) {}

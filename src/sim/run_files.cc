@@ -14,14 +14,15 @@ std::string default_world_path(const std::string& skill_path, const std::string&
 }
 
 RunFiles load_run_files(const std::string& skill_path, const std::string& world_path,
-                        const SplitOverrides& overrides) {
+                        const SplitOverrides& overrides, files::FileSnapshot* snapshot) {
   RunFiles files;
-  files.skill = load_skill_file(skill_path, overrides.skill);
+  files.skill = load_skill_file(skill_path, overrides.skill, snapshot);
   if (!files.skill.skill) return files;
   files.world_path =
       world_path.empty() ? default_world_path(skill_path, files.skill.skill->name) : world_path;
   std::error_code error;
-  if (world_path.empty() && !std::filesystem::exists(files.world_path, error)) {
+  const bool kept = snapshot != nullptr && snapshot->kept(files.world_path) != nullptr;
+  if (world_path.empty() && !kept && !std::filesystem::exists(files.world_path, error)) {
     files.world.emplace();
     files.world->diagnostics.error(
         {skill_path, 0, 0},
@@ -31,7 +32,7 @@ RunFiles load_run_files(const std::string& skill_path, const std::string& world_
                     files.world_path, files.skill.skill->name));
     return files;
   }
-  files.world = load_world_file(files.world_path, overrides.world);
+  files.world = load_world_file(files.world_path, overrides.world, snapshot);
   return files;
 }
 

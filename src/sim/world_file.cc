@@ -264,9 +264,10 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
   return out;
 }
 
-WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides) {
+WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides,
+                          files::FileSnapshot* snapshot) {
   WorldLoad r;
-  const auto text = config::read_config_file(path, r.diagnostics, "a world file");
+  const auto text = config::read_config_file(path, r.diagnostics, "a world file", snapshot);
   return text ? load_world_text(*text, path, overrides) : r;
 }
 

@@ -72,9 +72,10 @@ SkillLoad load_skill_text(std::string_view text, const std::string& file,
   return result;
 }
 
-SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides) {
+SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides,
+                          files::FileSnapshot* snapshot) {
   SkillLoad r;
-  const auto text = config::read_config_file(path, r.diagnostics);
+  const auto text = config::read_config_file(path, r.diagnostics, "a skill file", snapshot);
   return text ? load_skill_text(*text, path, overrides) : r;
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "smp/diagnostics/diagnostics.h"
+#include "smp/files/file_snapshot.h"
 
 namespace smp::config {
 
@@ -23,9 +24,11 @@ std::optional<YAML::Node> parse_yaml(std::string_view text, const std::string& f
 // A configuration file's text: only a regular file (a folder or a device is refused before a
 // byte is read) of at most kMaxFileBytes; nothing, and the reason at `path` ("is a directory,
 // not a world file", "10500575 bytes, more than the 1048576 bytes a skill file may have",
-// "cannot read it (No such file or directory)"), when it cannot be read.
+// "cannot read it (No such file or directory)"), when it cannot be read. With a snapshot, the
+// text it keeps for that path (read into it the first time: files/file_snapshot.h).
 std::optional<std::string> read_config_file(const std::string& path, Diagnostics& d,
-                                            std::string_view what = "a skill file");
+                                            std::string_view what = "a skill file",
+                                            files::FileSnapshot* snapshot = nullptr);
 
 // Where a node starts, 1-based.
 Location at(const std::string& file, const YAML::Node& node);

@@ -11,6 +11,7 @@
 #include "smp/config/params.h"
 #include "smp/config/value_reader.h"
 #include "smp/diagnostics/diagnostics.h"
+#include "smp/files/file_snapshot.h"
 
 namespace smp::montecarlo {
 
@@ -71,7 +72,8 @@ struct SweepLoad {
 
 // `file` names the text in messages and is the base of relative skill and world paths.
 SweepLoad load_sweep_text(const std::string& text, const std::string& file);
-SweepLoad load_sweep_file(const std::string& path);
+// From the snapshot's text when one is given (files/file_snapshot.h).
+SweepLoad load_sweep_file(const std::string& path, files::FileSnapshot* snapshot = nullptr);
 
 // The sweep file's top-level keys beside `parameters:` (name, unit, range, default, meaning).
 std::vector<ParamInfo> sweep_fields();

@@ -1,9 +1,11 @@
 #pragma once
 // A sweep's trials in the simulated cell on several threads: what `smp sweep` runs, and what a
-// tuner or the Python bindings call. Each worker samples and loads the next trial's skill and
-// world when it reaches it (sweep/sampling.h: the values are a function of the trial's index),
-// runs it through sim::CellRun and drops it, so memory grows with the jobs and the results, not
-// with the trials, and the first trial starts at once. The results are the same whatever the
+// tuner or the Python bindings call. The skill and world files are read once (a snapshot of
+// their texts); each worker samples and loads the next trial's skill and world from those texts
+// when it reaches it (sweep/sampling.h: the values are a function of the trial's index), runs it
+// through sim::CellRun on a model from the run's cache (compiled once per geometry, the start
+// pose written in: sim/model_cache.h) and drops it, so memory grows with the jobs and the
+// results, not with the trials, and the first trial starts at once. The results are the same whatever the
 // jobs. Setup and reporting code: strings, allocation and threads are fine here.
 #include <csignal>
 #include <cstddef>
@@ -14,6 +16,8 @@
 
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_shard.h"
+#include "smp/files/file_snapshot.h"
+#include "smp/sim/model_cache.h"
 #include "smp/sim/world_config.h"
 #include "smp/skill/definition.h"
 
@@ -35,7 +39,10 @@ struct TrialLoad {
   std::optional<Diagnostic> error;
   std::vector<Diagnostic> warnings;  // the loaders' warnings about this trial's files and values
 };
-TrialLoad load_trial(const SweepDefinition& sweep, std::size_t index);
+// The skill and world texts from `files` when given (a sweep's snapshot: every trial loads the
+// texts its first trial read), else read from disk.
+TrialLoad load_trial(const SweepDefinition& sweep, std::size_t index,
+                     files::FileSnapshot* files = nullptr);
 
 struct TrialRunOptions {
   int jobs = 1;  // trials run at once, each on its own thread (at least 1)
@@ -46,12 +53,27 @@ struct TrialRunOptions {
   std::function<void(const TrialResult&)> on_done;
   // Only this shard's trials (trial_shard.h); the default: every trial.
   TrialShard shard;
+  // The sweep's files as read once (may be null: the run reads them once into its own). Give
+  // the snapshot that loaded trial 0 to record the digests of what the trials ran.
+  files::FileSnapshot* files = nullptr;
+  // Compiled models shared by the trials (may be null: the run keeps its own; model_cache.h).
+  sim::ModelCache* models = nullptr;
+  // false: each trial reads its files from disk and compiles its model, as before the snapshot
+  // and the cache (the same results, bit for bit: for the tests and benchmarks that show it).
+  bool reuse = true;
+  // Time each trial's load and run, and the physics' share (TrialRun's seconds; benchmarks).
+  bool profile = false;
 };
 
 struct TrialRun {
   std::vector<TrialResult> results;   // the trials that ran, in trial order
   std::optional<Diagnostic> refused;  // the first trial that did not load: the sweep stopped
   std::size_t refused_trial = 0;      // its index, when refused
+  // With TrialRunOptions::profile, summed over the trials (s of wall time, each on its
+  // thread): from the sampling of its values to its summary, and the part of that inside
+  // MuJoCo's step functions (sim::Cell::Profile).
+  double trial_seconds = 0.0;
+  double physics_seconds = 0.0;
 };
 
 // Runs sweep.total_trials() trials (only the shard's, with options.shard) of sweep.max_time (s,

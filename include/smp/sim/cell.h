@@ -38,6 +38,7 @@ struct mjData_;
 namespace smp::sim {
 
 class ArmServo;
+class ModelCache;
 
 // The ground truth of the plug in the receptacle at one instant (Cell::truth()), all from the
 // same pose: the trace's truth columns and a summary's seated and depth.
@@ -52,9 +53,10 @@ struct CellTruth {
 
 class Cell final : public SimulatedRobot, public Haltable {
  public:
-  // Builds and loads the model; throws std::invalid_argument for a bad config and
-  // std::runtime_error if MuJoCo refuses the model.
-  explicit Cell(const WorldConfig& config);
+  // Builds and loads the model (from `models` when given: model_cache.h; the same model);
+  // throws std::invalid_argument for a bad config and std::runtime_error if MuJoCo refuses the
+  // model.
+  explicit Cell(const WorldConfig& config, ModelCache* models = nullptr);
   ~Cell() override;
   Cell(const Cell&) = delete;
   Cell& operator=(const Cell&) = delete;

@@ -17,8 +17,9 @@ namespace smp::sim {
 class CellRun {
  public:
   // @throw std::invalid_argument when the skill's control period is not the world's, or what
-  // Cell and SkillMachine throw for a bad world or skill.
-  CellRun(SkillDefinition skill, const WorldConfig& world);
+  // Cell and SkillMachine throw for a bad world or skill. `models` (may be null): the cell's
+  // model from that cache (a sweep's trials share one).
+  CellRun(SkillDefinition skill, const WorldConfig& world, ModelCache* models = nullptr);
   CellRun(const CellRun&) = delete;
   CellRun& operator=(const CellRun&) = delete;
 

@@ -22,8 +22,9 @@ struct RunFiles {
   bool ok() const noexcept { return skill.skill && world && world->world; }
 };
 
-// world_path empty: the skill's default world.
+// world_path empty: the skill's default world. Both texts from the snapshot when one is given
+// (a sweep's: files/file_snapshot.h).
 RunFiles load_run_files(const std::string& skill_path, const std::string& world_path,
-                        const SplitOverrides& overrides);
+                        const SplitOverrides& overrides, files::FileSnapshot* snapshot = nullptr);
 
 }  // namespace smp::sim

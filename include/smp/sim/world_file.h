@@ -25,6 +25,8 @@ std::vector<ParamInfo> world_header_fields();
 
 WorldLoad load_world_text(const std::string& text, const std::string& file,
                           const std::vector<Override>& overrides = {});
-WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides = {});
+// From the snapshot's text when one is given (files/file_snapshot.h).
+WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides = {},
+                          files::FileSnapshot* snapshot = nullptr);
 
 }  // namespace smp::sim

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "smp/files/file_snapshot.h"
 #include "smp/skill/definition.h"
 
 namespace smp {
@@ -28,7 +29,9 @@ struct SkillLoad {
 // `file` names the text in messages.
 SkillLoad load_skill_text(std::string_view text, const std::string& file,
                            const std::vector<Override>& overrides = {});
-// Reads the file first (an unreadable file is an error like any other).
-SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides = {});
+// Reads the file first (an unreadable file is an error like any other); from the snapshot's
+// text when one is given (files/file_snapshot.h).
+SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides = {},
+                          files::FileSnapshot* snapshot = nullptr);
 
 }  // namespace smp

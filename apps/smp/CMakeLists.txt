@@ -2,7 +2,7 @@
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
 add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc render.cc replay.cc run.cc
-                       sweep.cc sweep_rerun.cc tune.cc validate.cc)
+                       sweep.cc sweep_compare.cc sweep_rerun.cc tune.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo smp::render CLI11::CLI11 fmt::fmt Threads::Threads)
@@ -130,6 +130,11 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(smp_sweep_rerun_reproduces_a_trial check_sweep_rerun.cmake
                 SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/rerun.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_rerun)
+  # `smp sweep compare`: a run is no different from itself; runs of other trials are refused.
+  smp_cli_check(smp_sweep_compare check_sweep_compare.cmake
+                SWEEP=${PROJECT_SOURCE_DIR}/tests/sweep_files/compare.yaml
+                OTHER=${PROJECT_SOURCE_DIR}/tests/sweep_files/rerun.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_compare)
   # `smp tune` (docs/tuning.md): a tiny tune run whole, stopped by SIGINT and resumed to the same
   # result, an infeasible one (exit 1) and a bad tune file (exit 2).
   add_test(NAME smp_tune_cli

@@ -16,6 +16,7 @@
 #include "run.h"
 #include "smp/files/write_file.h"
 #include "sweep.h"
+#include "sweep_compare.h"
 #include "sweep_merge.h"
 #include "sweep_rerun.h"
 #include "tune.h"
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep_rerun = smp::cli::add_sweep_rerun(*sweep, sweep_rerun_args);
   smp::cli::SweepMergeArgs sweep_merge_args;
   CLI::App* sweep_merge = smp::cli::add_sweep_merge(*sweep, sweep_merge_args);
+  smp::cli::SweepCompareArgs sweep_compare_args;
+  CLI::App* sweep_compare = smp::cli::add_sweep_compare(*sweep, sweep_compare_args);
 
   smp::cli::TuneArgs tune_args;
   CLI::App* tune = smp::cli::add_tune(app, tune_args);
@@ -109,6 +112,8 @@ int main(int argc, char** argv) {
     return guarded("sweep rerun", [&] { return smp::cli::sweep_rerun(sweep_rerun_args); });
   if (sweep_merge->parsed())
     return guarded("sweep merge", [&] { return smp::cli::sweep_merge(sweep_merge_args); });
+  if (sweep_compare->parsed())
+    return guarded("sweep compare", [&] { return smp::cli::sweep_compare(sweep_compare_args); });
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);

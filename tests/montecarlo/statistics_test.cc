@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 namespace smp::montecarlo {
 namespace {
@@ -33,6 +35,61 @@ TEST(Statistics, QuantileInterpolatesBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 1.0), 5.0);
   EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+TEST(Statistics, KolmogorovTailMatchesTheTabledCriticalValues) {
+  // Smirnov's table of the limiting distribution: Q(1.2238) = 0.10, Q(1.3581) = 0.05,
+  // Q(1.6276) = 0.01.
+  EXPECT_NEAR(kolmogorov_tail(1.2238), 0.10, 1e-4);
+  EXPECT_NEAR(kolmogorov_tail(1.3581), 0.05, 1e-4);
+  EXPECT_NEAR(kolmogorov_tail(1.6276), 0.01, 1e-4);
+  EXPECT_DOUBLE_EQ(kolmogorov_tail(0.0), 1.0);
+  EXPECT_LT(kolmogorov_tail(5.0), 1e-20);
+}
+
+TEST(Statistics, KolmogorovSmirnovStatisticIsTheLargestGapOfTheTwoDistributions) {
+  // F_a steps by 1/4 at 0.1 ... 0.4, F_b by 1/2 at 0.25 and 0.35: the gap is 1/2 at 0.2.
+  EXPECT_DOUBLE_EQ(kolmogorov_smirnov({0.4, 0.1, 0.3, 0.2}, {0.35, 0.25}).statistic, 0.5);
+  const TwoSampleTest apart = kolmogorov_smirnov({1, 2, 3, 4, 5, 6}, {7, 8, 9, 10, 11, 12});
+  EXPECT_DOUBLE_EQ(apart.statistic, 1.0);
+  EXPECT_LT(apart.p_value, 0.01);
+  const TwoSampleTest same = kolmogorov_smirnov({1, 2, 2, 3}, {3, 2, 1, 2});  // ties together
+  EXPECT_DOUBLE_EQ(same.statistic, 0.0);
+  EXPECT_DOUBLE_EQ(same.p_value, 1.0);
+  EXPECT_DOUBLE_EQ(kolmogorov_smirnov({NAN, 1.0}, {1.0}).statistic, 0.0);  // NaN left out
+  EXPECT_DOUBLE_EQ(kolmogorov_smirnov({}, {1.0}).p_value, 1.0);
+}
+
+TEST(Statistics, KolmogorovSmirnovRejectsOneSampleIn20AtFivePercentWhenBothAreAlike) {
+  // Two samples of 100 from one distribution, 2000 times: the test's size is its level.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(3.0, 0.5);
+  int rejected = 0;
+  for (int k = 0; k < 2000; ++k) {
+    std::vector<double> a(100), b(100);
+    for (double& x : a) x = normal(rng);
+    for (double& x : b) x = normal(rng);
+    rejected += kolmogorov_smirnov(a, b).p_value < 0.05;
+  }
+  EXPECT_GT(rejected, 60);   // 3 %
+  EXPECT_LT(rejected, 140);  // 7 %
+  // A shift of one standard deviation is found nearly always at this size.
+  int found = 0;
+  for (int k = 0; k < 200; ++k) {
+    std::vector<double> a(100), b(100);
+    for (double& x : a) x = normal(rng);
+    for (double& x : b) x = normal(rng) + 0.5;
+    found += kolmogorov_smirnov(a, b).p_value < 0.05;
+  }
+  EXPECT_GT(found, 180);
+}
+
+TEST(Statistics, McNemarExactIsTwiceTheBinomialTail) {
+  EXPECT_DOUBLE_EQ(mcnemar_exact(0, 0), 1.0);
+  EXPECT_NEAR(mcnemar_exact(0, 6), 2.0 / 64.0, 1e-12);       // 2 (1/2)^6
+  EXPECT_NEAR(mcnemar_exact(9, 1), 2.0 * 11.0 / 1024.0, 1e-12);  // 2 (1 + 10) / 2^10
+  EXPECT_DOUBLE_EQ(mcnemar_exact(5, 5), 1.0);
+  EXPECT_LT(mcnemar_exact(0, 2000), 1e-300 + 1e-100);
 }
 
 }  // namespace

@@ -85,3 +85,22 @@ refused("${OUT}/sweep/trials has no results.csv, not a sweep's output folder (it
 refused("no folder ${OUT}/nothing (sweep output folders there: ${OUT}/sweep)"
         sweep rerun ${OUT}/nothing 0)
 refused("file is required" sweep)
+# TRIAL is a plain whole number: an empty one is not trial 0, -1 is not 18446744073709551615.
+execute_process(COMMAND ${SMP} sweep rerun ${OUT}/sweep "" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE out)  # (refused() would drop the empty argument)
+if(NOT rc EQUAL 2 OR NOT out MATCHES "trial '' is not a whole number 0 or more")
+  message(FATAL_ERROR "smp sweep rerun OUT '': exit ${rc}, expected 2:\n${out}")
+endif()
+refused("trial '-1' is not a whole number 0 or more" sweep rerun ${OUT}/sweep -1)
+refused("trial '2x' is not a whole number 0 or more" sweep rerun ${OUT}/sweep 2x)
+# A rerun cell edited to another seed, or another drawn value, is not the trial's command.
+file(READ ${OUT}/sweep/results.csv csv)
+string(REPLACE "--seed 42 " "--seed 777 " edited "${csv}")
+file(MAKE_DIRECTORY ${OUT}/edited)
+file(WRITE ${OUT}/edited/results.csv "${edited}")
+refused("the rerun command is not the trial's: --seed 777, the row's seed is 42"
+        sweep rerun ${OUT}/edited 2)
+string(REPLACE "'approach_speed=6 mm/s'" "'approach_speed=7 mm/s'" edited "${csv}")
+file(WRITE ${OUT}/edited/results.csv "${edited}")
+refused("the rerun command is not the trial's: --set approach_speed=7 mm/s, the row drew"
+        sweep rerun ${OUT}/edited 2)

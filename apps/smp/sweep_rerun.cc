@@ -3,14 +3,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "cli_support.h"
 #include "run.h"
+#include "smp/files/read_file.h"
 #include "smp/montecarlo/results_table.h"
+#include "smp/montecarlo/sweep_file.h"
 #include "smp/trace/json.h"
 #include "smp/trace/trace_header.h"
 
@@ -20,11 +22,12 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kCommand = "sweep rerun";
 
-std::string text_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+constexpr std::uintmax_t kMaxResultsBytes = std::uintmax_t{1} << 30;  // ~1 million rows
+constexpr std::uintmax_t kMaxSummaryBytes = 16 << 20;
+
+// Through the one bounded reader: a device, a pipe or too large a file is refused.
+std::string text_of(const fs::path& path, std::uintmax_t max_bytes, std::string_view what) {
+  return files::read_regular_file(path.string(), max_bytes, what);
 }
 
 // What a folder holds, for a message: "a, b, c" (at most `most` names, sorted), "nothing".
@@ -62,6 +65,66 @@ std::string summary_text(const json::Json& s, const char* key) {
   return s[key].is_string() ? s[key].get<std::string>() : s[key].dump();
 }
 
+// TRIAL as given: digits only ("", "-1", "+3", "0x10", " 2" are not trials).
+std::optional<std::size_t> trial_index(const std::string& text) {
+  std::size_t n = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, n);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) ||
+      error != std::errc() || at != end)
+    return std::nullopt;
+  return n;
+}
+
+// The SI number of a --set's value as the loaders read it ("6 mm/s": 0.006), else nothing.
+std::optional<double> si_of(const std::string& value) {
+  const auto n = montecarlo::written_number(value);
+  return n ? std::optional<double>(n->si) : std::nullopt;
+}
+
+// How the rerun command differs from what the row and the sweep ran ("" when it does not): its
+// seed, each drawn value (results.csv's columns between seed and result), no --set beyond
+// them, and the sweep's time limit, skill and world (summary.json, when the folder has one).
+std::string command_mismatch(const montecarlo::ResultsTable& table,
+                             const std::vector<std::string>& cells, const RunArgs& r,
+                             const std::optional<json::Json>& sweep_summary) {
+  const auto cell = [&](const std::string& column) {
+    return cells[static_cast<std::size_t>(table.index(column))];
+  };
+  if (table.index("seed") >= 0 && fmt::format("{}", r.seed) != cell("seed"))
+    return fmt::format("--seed {}, the row's seed is {}", r.seed, cell("seed"));
+  const int first = table.index("seed") + 1, last = table.index("result");
+  std::size_t matched = 0;
+  for (int c = first; c < last && first > 0; ++c) {
+    const std::string& name = table.columns[static_cast<std::size_t>(c)];
+    const std::string& drawn = cells[static_cast<std::size_t>(c)];
+    const auto set = std::find_if(r.sets.begin(), r.sets.end(), [&](const std::string& s) {
+      return s.rfind(name + "=", 0) == 0;
+    });
+    if (set == r.sets.end()) return fmt::format("no --set {}=..., the row drew {}", name, drawn);
+    const std::string value = set->substr(name.size() + 1);
+    const auto si = si_of(value), row = si_of(drawn);
+    if (!(value == drawn || (si && row && *si == *row)))
+      return fmt::format("--set {}={}, the row drew {}", name, value, drawn);
+    ++matched;
+  }
+  if (matched != r.sets.size())
+    return fmt::format("{} --set, the row drew {} values", r.sets.size(), matched);
+  if (sweep_summary) {
+    const json::Json& s = *sweep_summary;
+    if (s.contains("max_time_s") && s["max_time_s"].is_number() &&
+        s["max_time_s"].get<double>() != r.max_time)
+      return fmt::format("--max-time {}, the sweep's is {} s", r.max_time,
+                         s["max_time_s"].get<double>());
+    if (summary_text(s, "skill") != "" && summary_text(s, "skill") != r.skill)
+      return fmt::format("the skill {}, the sweep's is {}", r.skill, summary_text(s, "skill"));
+    if (summary_text(s, "world") != "" && summary_text(s, "world") != r.world)
+      return fmt::format("--world {}, the sweep's is {}", r.world, summary_text(s, "world"));
+  }
+  return "";
+}
+
+
 }  // namespace
 
 CLI::App* add_sweep_rerun(CLI::App& sweep, SweepRerunArgs& a) {
@@ -90,7 +153,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
                                       a.sweep_out, listing(dir)));
     return kExitBadInput;
   }
-  const montecarlo::ResultsTable table = montecarlo::parse_results_csv(text_of(csv), csv.string());
+  const montecarlo::ResultsTable table = montecarlo::parse_results_csv(
+      text_of(csv, kMaxResultsBytes, "a sweep's results.csv"), csv.string());
   const int rerun = table.index("rerun");
   if (rerun < 0) {
     print_error(kCommand, fmt::format("{} has no rerun column: written by an older smp sweep, run "
@@ -98,9 +162,16 @@ int sweep_rerun(const SweepRerunArgs& a) {
                                       csv.string()));
     return kExitBadInput;
   }
-  const std::optional<std::size_t> row = table.find_trial(a.trial);
+  const std::optional<std::size_t> trial = trial_index(a.trial);
+  if (!trial) {
+    print_error(kCommand, fmt::format("trial '{}' is not a whole number 0 or more (the trials of "
+                                      "{}: {})",
+                                      a.trial, csv.string(), table.trial_ranges()));
+    return kExitBadInput;
+  }
+  const std::optional<std::size_t> row = table.find_trial(*trial);
   if (!row) {
-    print_error(kCommand, fmt::format("trial {} is not in {} (trials {})", a.trial, csv.string(),
+    print_error(kCommand, fmt::format("trial {} is not in {} (trials {})", *trial, csv.string(),
                                       table.trial_ranges()));
     return kExitBadInput;
   }
@@ -128,10 +199,24 @@ int sweep_rerun(const SweepRerunArgs& a) {
       return kExitBadInput;
     }
   }
-  r.out = a.out.empty() ? (dir / "trials" / fmt::format("{:03}", a.trial)).string() : a.out;
+  // It must be the command of what the row ran: an edited cell would reproduce something else.
+  std::optional<json::Json> sweep_summary;
+  if (fs::is_regular_file(dir / "summary.json")) {
+    try {
+      sweep_summary = json::Json::parse(
+          text_of(dir / "summary.json", kMaxSummaryBytes, "a sweep's summary.json"));
+    } catch (const std::exception&) {  // (an unreadable summary: the row alone is checked)
+    }
+  }
+  const std::string mismatch = command_mismatch(table, cells, r, sweep_summary);
+  if (!mismatch.empty()) {
+    print_error(kCommand, fmt::format("{}: the rerun command is not the trial's: {}", at, mismatch));
+    return kExitBadInput;
+  }
+  r.out = a.out.empty() ? (dir / "trials" / fmt::format("{:03}", *trial)).string() : a.out;
   r.quiet = a.quiet;
   r.video = a.video;
-  if (!a.quiet) fmt::print("trial {}: {}\n", a.trial, command);
+  if (!a.quiet) fmt::print("trial {}: {}\n", *trial, command);
   std::fflush(stdout);
   const int rc = run(r);
 
@@ -144,7 +229,7 @@ int sweep_rerun(const SweepRerunArgs& a) {
   if (cell("result") == "error") {
     print_warning(kCommand, fmt::format("trial {} could not run in the sweep ({}): nothing to "
                                         "compare",
-                                        a.trial, cell("error")));
+                                        *trial, cell("error")));
     return rc;
   }
   if (!fs::exists(summary_path)) {
@@ -152,7 +237,7 @@ int sweep_rerun(const SweepRerunArgs& a) {
                 fmt::format("the rerun wrote no {} (exit {})", summary_path.string(), rc));
     return rc == 0 ? kExitFailure : rc;
   }
-  const json::Json s = json::Json::parse(text_of(summary_path));
+  const json::Json s = json::Json::parse(text_of(summary_path, kMaxSummaryBytes, "a run's summary.json"));
   const double sim_time = s.value("sim_time_s", -1.0);
   const std::string sweep_time = cell("sim_time_s");
   const bool same = summary_text(s, "result") == cell("result") &&
@@ -162,12 +247,12 @@ int sweep_rerun(const SweepRerunArgs& a) {
     print_error(kCommand,
                 fmt::format("trial {} not reproduced: {} has {} in '{}' after {} s, the rerun {} "
                             "in '{}' after {} s",
-                            a.trial, at, cell("result"), cell("final_state"), sweep_time,
+                            *trial, at, cell("result"), cell("final_state"), sweep_time,
                             summary_text(s, "result"), summary_text(s, "final_state"),
                             summary_text(s, "sim_time_s")));
     return kExitFailure;
   }
-  fmt::print("trial {} reproduced: {} in '{}' after {} s, as in {}\n", a.trial, cell("result"),
+  fmt::print("trial {} reproduced: {} in '{}' after {} s, as in {}\n", *trial, cell("result"),
              cell("final_state"), summary_text(s, "sim_time_s"), csv.string());
   return rc;
 }

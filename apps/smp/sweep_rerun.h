@@ -4,7 +4,9 @@
 // `smp run` itself: trace, summary and figures into DIR (default OUT/trials/<trial>/). Then checks
 // that the run reproduced the trial: its result, final state and simulated time equal the row's.
 // Exit 0 when the rerun succeeded as the trial did, 1 when it failed as the trial did or did not
-// reproduce it, 2 for a missing OUT or results.csv, a trial not in it (messages say what exists).
+// reproduce it, 2 for a missing OUT or results.csv, a trial not in it (messages say what exists),
+// a TRIAL that is not a plain whole number, or a rerun cell whose command is not the row's (its
+// seed, a drawn value, the time limit, the skill or world of the sweep's summary.json).
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <string>
@@ -13,7 +15,7 @@ namespace smp::cli {
 
 struct SweepRerunArgs {
   std::string sweep_out;  // the sweep's output folder, holding results.csv
-  std::size_t trial = 0;  // the trial's index, results.csv's `trial` column
+  std::string trial;      // the trial's index, results.csv's `trial` column (digits only)
   std::string out;        // empty: <sweep_out>/trials/<trial>
   bool video = false;     // passed on to smp run's --video
   bool quiet = false;     // only the result lines

@@ -10,6 +10,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "smp/config/yaml_text.h"
+#include "smp/files/read_file.h"
 #include "smp/report/gnuplot.h"
 #include "smp/trace/json.h"
 
@@ -19,11 +21,14 @@ namespace {
 namespace fs = std::filesystem;
 using json::number;
 
+// The skill's or world's text as its loader reads it (the one bounded reader, the loaders'
+// bound); "" when it cannot be read (then the loader has said why).
 std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return files::read_regular_file(path, config::kMaxFileBytes, "a skill or world file");
+  } catch (const files::ReadError&) {
+    return "";
+  }
 }
 
 // FNV-1a, 64 bits: a fingerprint of a file's bytes (not a security hash).

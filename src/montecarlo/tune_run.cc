@@ -4,9 +4,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "smp/config/yaml_text.h"
+#include "smp/files/read_file.h"
 #include "smp/files/write_file.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "smp/skill/loader.h"
@@ -16,23 +16,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+constexpr std::uintmax_t kMaxCheckpointBytes = 1 << 20;  // checkpoint.json: a few hundred bytes
+constexpr std::uintmax_t kMaxTuneCsvBytes = 256 << 20;   // tune.csv: ~1 kB an evaluation
+
+// A file of the folder through the one bounded reader (a device, a pipe or too large a file is
+// refused before it is read whole); nothing and the reason in `error` when it cannot be read.
+std::optional<std::string> read_resumed(const std::string& dir, const char* name,
+                                        std::uintmax_t max_bytes, std::string_view what,
+                                        std::string& error) {
+  const fs::path path = fs::path(dir) / name;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    error = fmt::format("--resume {}: no checkpoint.json and tune.csv there", dir);
+    return std::nullopt;
+  }
+  try {
+    return files::read_regular_file(path.string(), max_bytes, what);
+  } catch (const files::ReadError& e) {
+    error = fmt::format("--resume {}: {}", dir, e.what());
+    return std::nullopt;
+  }
 }
 
 // A stopped run's evaluations, when its folder holds this search's checkpoint and tune.csv.
 std::optional<EvaluationCache> resume_cache(const TuneDefinition& tune, const std::string& dir,
                                             std::string& error) {
-  const auto checkpoint = read_text(fs::path(dir) / "checkpoint.json");
-  const auto csv = read_text(fs::path(dir) / "tune.csv");
-  if (!checkpoint || !csv) {
-    error = fmt::format("--resume {}: no checkpoint.json and tune.csv there", dir);
-    return std::nullopt;
-  }
+  const auto checkpoint =
+      read_resumed(dir, "checkpoint.json", kMaxCheckpointBytes, "a tune's checkpoint", error);
+  if (!checkpoint) return std::nullopt;
+  const auto csv = read_resumed(dir, "tune.csv", kMaxTuneCsvBytes, "a tune.csv", error);
+  if (!csv) return std::nullopt;
   const auto signature = checkpoint_signature(*checkpoint);
   if (!signature || *signature != search_signature(tune)) {
     error = fmt::format(
@@ -153,9 +166,13 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   const CandidateScore best_score = CandidateScore::from(best.result.measures, best.result.fitness);
   outcome.feasible = best_score.feasible;
 
-  // best.yaml: the skill's own text, the searched values replaced; it must load.
+  // best.yaml: the skill's own text as the candidates read it (their snapshot), the searched
+  // values replaced; it must load.
   s.best_values = written_values(tune, si_values(tune, best.x));
-  const auto skill_text = read_text(tune.skill);
+  const std::string* kept = reuse.files.kept(tune.skill);
+  Diagnostics unread;
+  const auto skill_text =
+      kept ? std::optional<std::string>(*kept) : config::read_config_file(tune.skill, unread);
   if (!skill_text) throw std::runtime_error(tune.skill + ": cannot read it again");
   const std::string best_text = best_skill_text(tune, *skill_text, s.best_values.texts);
   const std::string best_path = (out / "best.yaml").string();

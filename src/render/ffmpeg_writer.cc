@@ -11,19 +11,27 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "smp/files/read_file.h"
 extern char** environ;
 
 namespace smp::render {
 namespace {
 
 // The last `lines` lines of a text file (ffmpeg's messages), joined by "; ".
+constexpr std::uintmax_t kMaxLogBytes = 16 << 20;  // ffmpeg at -loglevel error writes a few lines
+
 std::string tail_of(const std::string& path, std::size_t lines) {
-  std::ifstream in(path);
+  std::string text;
+  try {
+    text = files::read_regular_file(path, kMaxLogBytes, "ffmpeg's log");
+  } catch (const files::ReadError& e) {
+    return e.what();
+  }
+  std::istringstream in(text);
   std::vector<std::string> all;
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) all.push_back(line);

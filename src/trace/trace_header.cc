@@ -5,17 +5,25 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "smp/files/read_file.h"
 #include "smp/version.h"
 
 namespace smp {
 namespace {
 
+constexpr std::uintmax_t kMaxHeaderFileBytes = 1 << 20;  // the skill and world files' own bound
+
 void add_file(std::vector<std::string>& out, const std::string& key, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path + " for the trace's header");
+  std::string text;
+  try {
+    text = files::read_regular_file(path, kMaxHeaderFileBytes, "a skill or world file");
+  } catch (const files::ReadError& e) {
+    throw std::runtime_error(std::string(e.what()) + " (for the trace's header)");
+  }
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -165,6 +166,30 @@ TEST_F(TuneRun, ResumedAfterAStopReachesTheUninterruptedResultAndRefusesAnotherS
   EXPECT_NE(refused.error.find("its checkpoint is of another search"), std::string::npos)
       << refused.error;
   EXPECT_TRUE(refused.evaluations.empty());
+}
+
+// --resume reads its checkpoint.json and tune.csv through the one bounded reader: a symlink to
+// /dev/zero (which grew to 23.8 GB before) and a FIFO (which hung, deaf to SIGTERM) are refused
+// for what they are, before anything runs.
+TEST(TuneResume, ADeviceOrAPipeInTheFolderIsRefusedNotRead) {
+  const TuneDefinition t = tune_of();
+  const fs::path dir = folder("resume_devices");
+  fs::create_directories(dir);
+  std::ofstream(dir / "tune.csv") << "";
+  fs::create_symlink("/dev/zero", dir / "checkpoint.json");
+  const TuneOutcome zero = run(t, folder("resume_out"), 1, dir.string());
+  EXPECT_NE(zero.error.find("checkpoint.json: is a character device, not a tune's checkpoint"),
+            std::string::npos)
+      << zero.error;
+  EXPECT_TRUE(zero.evaluations.empty());
+  fs::remove(dir / "checkpoint.json");
+  std::ofstream(dir / "checkpoint.json") << "{}";
+  fs::remove(dir / "tune.csv");
+  ASSERT_EQ(::mkfifo((dir / "tune.csv").c_str(), 0600), 0);
+  const TuneOutcome fifo = run(t, folder("resume_out"), 1, dir.string());
+  EXPECT_NE(fifo.error.find("tune.csv: is a pipe, not a tune.csv"), std::string::npos)
+      << fifo.error;
+  fs::remove_all(dir);
 }
 
 TEST(TuneRunInfeasible, ReportsTheBestFoundAsInfeasible) {

@@ -11,6 +11,7 @@
 #include "file_digest.h"
 #include "progress.h"
 #include "run.h"
+#include "smp/montecarlo/sampling.h"
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "sweep_shard.h"
@@ -137,6 +138,12 @@ int sweep(const SweepArgs& a) {
     print_error("sweep", fmt::format("--trials {} makes {} trials with the {} grid points, more "
                                      "than {}", a.trials, total, s.grid_points(),
                                      montecarlo::kMaxTrials));
+    return kExitBadInput;
+  }
+  if (montecarlo::SeedRange{s.seed, total}.wraps()) {
+    print_error("sweep", fmt::format("--trials {} makes {} trials from seed {}, past the last seed "
+                                     "2^64 - 1 (they would wrap onto seeds 0, 1, ...)",
+                                     a.trials, total, s.seed));
     return kExitBadInput;
   }
   std::optional<montecarlo::TrialShard> shard;

@@ -24,6 +24,15 @@ double SplitMix64::normal() noexcept {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
+std::string SeedRange::text() const {
+  if (count == 0) return "none";
+  return wraps() ? fmt::format("{}..(past 2^64 - 1)", first) : fmt::format("{}..{}", first, last());
+}
+
+bool overlap(const SeedRange& a, const SeedRange& b) noexcept {
+  return a.count > 0 && b.count > 0 && a.first <= b.last() && b.first <= a.last();
+}
+
 namespace {
 std::uint64_t mix(std::uint64_t x) noexcept { return SplitMix64(x).next(); }
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "smp/montecarlo/sampling.h"
 #include "smp/config/field_reader.h"
 #include "smp/config/yaml_text.h"
 #include "smp/config/units.h"
@@ -252,6 +253,11 @@ SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
     if (!d.has_errors()) d.error(whole, missing_text(key));
   }
   if (!d.has_errors() && s.total_trials() > kMaxTrials) d.error(whole, "more than 10,000,000 trials");
+  if (!d.has_errors() && SeedRange{s.seed, s.total_trials()}.wraps())
+    d.error(r.loc((*root)["seed"]),
+            fmt::format("seed: {} trials from seed {} pass the last seed, 2^64 - 1, and would "
+                        "wrap onto seeds 0, 1, ...",
+                        s.total_trials(), s.seed));
   if (!d.has_errors()) {
     if (const std::string problem = folder_name_problem(s.name); !problem.empty())
       d.error(r.loc((*root)["sweep"]), fmt::format("sweep: '{}' {}", s.name, problem));

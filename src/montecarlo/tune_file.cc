@@ -9,6 +9,7 @@
 #include "smp/config/field_reader.h"
 #include "smp/config/units.h"
 #include "smp/config/yaml_text.h"
+#include "smp/montecarlo/sampling.h"
 #include "tune_skill_check.h"
 
 namespace smp::montecarlo {
@@ -145,7 +146,7 @@ class TuneReader {
     if (d_.has_errors()) return std::nullopt;
     t.held_out_trials = h.trials;
     t.held_out_seed = h.seed;
-    check_seeds(held_out->value, t);
+    check_seeds(*training, held_out->value, t);
     check_search_against_skill(t, d_);
     if (d_.has_errors()) return std::nullopt;
     return t;
@@ -333,15 +334,29 @@ class TuneReader {
     }
   }
 
-  void check_seeds(const YAML::Node& held_out, const TuneDefinition& t) {
-    const std::uint64_t a = t.training.seed, n = t.training.total_trials();
-    const std::uint64_t b = t.held_out_seed, m = static_cast<std::uint64_t>(t.held_out_trials) *
-                                                 t.training.grid_points();
-    if (a < b + m && b < a + n)
-      r_.error(held_out["seed"].IsDefined() ? held_out["seed"] : held_out,
-               fmt::format("held_out: seeds {}..{} overlap the training seeds {}..{}: the held-out "
+  // Neither range wraps past 2^64 - 1 (onto seeds 0, 1, ...), and they share no seed: the
+  // held-out trials must be ones the search never saw.
+  void check_seeds(const MapEntry& training, const YAML::Node& held_out, const TuneDefinition& t) {
+    const SeedRange train{t.training.seed, t.training.total_trials()};
+    const SeedRange held{t.held_out_seed,
+                         static_cast<std::uint64_t>(t.held_out_trials) * t.training.grid_points()};
+    const YAML::Node held_seed = held_out["seed"].IsDefined() ? held_out["seed"] : held_out;
+    const YAML::Node train_seed =
+        training.value["seed"].IsDefined() ? training.value["seed"] : training.value;
+    if (train.wraps())
+      r_.error(train_seed, fmt::format("training: {} trials from seed {} pass the last seed, "
+                                       "2^64 - 1, and wrap onto seeds 0, 1, ...",
+                                       train.count, train.first));
+    if (held.wraps())
+      r_.error(held_seed, fmt::format("held_out: {} trials from seed {} pass the last seed, "
+                                      "2^64 - 1, and wrap onto seeds 0, 1, ... (the training "
+                                      "seeds {})",
+                                      held.count, held.first, train.text()));
+    if (!train.wraps() && !held.wraps() && overlap(train, held))
+      r_.error(held_seed,
+               fmt::format("held_out: seeds {} overlap the training seeds {}: the held-out "
                            "trials must be ones the search never saw",
-                           b, b + m - 1, a, a + n - 1));
+                           held.text(), train.text()));
   }
 
   std::string file_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "smp/montecarlo/out_folder.h"
+#include "smp/montecarlo/sampling.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "smp/montecarlo/tune_candidate.h"
 
@@ -33,12 +34,18 @@ std::optional<std::string> apply_tune_overrides(TuneDefinition& t, const TuneOve
         "--evaluations {} is fewer than the start and one generation of the population's {} (at "
         "least {})",
         t.budget.evaluations, t.optimizer.population, t.optimizer.population + 1);
-  const std::uint64_t training_end = t.training.seed + t.training.total_trials();
-  const std::uint64_t held_out_end = t.held_out_seed + t.held_out().total_trials();
-  if ((o.trials || o.held_out) && t.held_out_seed < training_end && t.training.seed < held_out_end)
+  const SeedRange training{t.training.seed, t.training.total_trials()};
+  const SeedRange held{t.held_out_seed, t.held_out().total_trials()};
+  if (!(o.trials || o.held_out)) return std::nullopt;  // (the file's own were checked)
+  for (const auto& [range, what] : {std::pair{training, "training"}, std::pair{held, "held-out"}})
+    if (range.wraps())
+      return fmt::format("--trials or --held-out make {} {} trials from seed {}, past the last "
+                         "seed 2^64 - 1 (they would wrap onto seeds 0, 1, ...)",
+                         range.count, what, range.first);
+  if (overlap(training, held))
     return fmt::format(
-        "--trials or --held-out make the training seeds {}..{} overlap the held-out seeds {}..{}",
-        t.training.seed, training_end - 1, t.held_out_seed, held_out_end - 1);
+        "--trials or --held-out make the training seeds {} overlap the held-out seeds {}",
+        training.text(), held.text());
   return std::nullopt;
 }
 

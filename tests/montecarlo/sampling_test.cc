@@ -88,5 +88,19 @@ TEST(Sampling, OverrideTextsAreTheSkillsThenTheWorldsAsSmpRunTakesThem) {
                                       "start.position_error.x=1 mm"}));
 }
 
+TEST(SeedRange, WrapsOnlyPastTheLastSeedAndOverlapsOnlyWhereTheyShareOne) {
+  EXPECT_FALSE((SeedRange{UINT64_MAX - 3, 4}.wraps()));  // the last four seeds
+  EXPECT_TRUE((SeedRange{UINT64_MAX - 3, 5}.wraps()));
+  EXPECT_TRUE((SeedRange{UINT64_MAX, 2}.wraps()));
+  EXPECT_FALSE((SeedRange{UINT64_MAX, 0}.wraps()));
+  EXPECT_EQ((SeedRange{UINT64_MAX - 3, 4}.last()), UINT64_MAX);
+  EXPECT_EQ((SeedRange{7, 3}.text()), "7..9");
+  EXPECT_TRUE(overlap({100, 4}, {103, 1}));
+  EXPECT_FALSE(overlap({100, 4}, {104, 8}));
+  EXPECT_FALSE(overlap({100, 4}, {100, 0}));
+  EXPECT_TRUE(overlap({0, 10}, {UINT64_MAX - 9, 10}) == false);
+  EXPECT_TRUE(overlap({UINT64_MAX - 9, 10}, {UINT64_MAX, 1}));
+}
+
 }  // namespace
 }  // namespace smp::montecarlo

@@ -91,15 +91,27 @@ TEST(SweepFile, ANameThatIsNotAFolderNameIsRefused) {
   EXPECT_TRUE(load_sweep_text("sweep: de9-goal_v2.1\nskill: a.yaml\ntrials: 1\n", "s.yaml").sweep);
 }
 
+TEST(SweepFile, SeedsThatWouldWrapPastTheLastSeedAreRefused) {
+  const SweepLoad wraps =
+      load_sweep_text("sweep: s\nskill: a.yaml\ntrials: 3\nseed: 18446744073709551614\n", "s.yaml");
+  ASSERT_FALSE(wraps.sweep);
+  EXPECT_EQ(wraps.diagnostics.all()[0].text(),
+            "s.yaml:4:7: error: seed: 3 trials from seed 18446744073709551614 pass the last seed, "
+            "2^64 - 1, and would wrap onto seeds 0, 1, ...");
+  EXPECT_TRUE(
+      load_sweep_text("sweep: s\nskill: a.yaml\ntrials: 2\nseed: 18446744073709551614\n", "s.yaml")
+          .sweep);
+}
+
 TEST(SweepFile, TheTopLevelKeysAreReadByTheirTable) {
   const SweepLoad l = load_sweep_text(
-      "sweep: s\nskill: a.yaml\nworld: w/b.yaml\ntrials: 2\nseed: 18446744073709551615\n"
+      "sweep: s\nskill: a.yaml\nworld: w/b.yaml\ntrials: 1\nseed: 18446744073709551615\n"
       "max_time: 2 min\n",
       "d/s.yaml");
   ASSERT_TRUE(l.sweep) << l.diagnostics.text();
   EXPECT_EQ(l.sweep->skill, "d/a.yaml");
   EXPECT_EQ(l.sweep->world, "d/w/b.yaml");
-  EXPECT_EQ(l.sweep->seed, 18446744073709551615u);  // every 64-bit seed
+  EXPECT_EQ(l.sweep->seed, 18446744073709551615u);  // every 64-bit seed (one trial: no wrap)
   EXPECT_DOUBLE_EQ(l.sweep->max_time, 120.0);
 
   const SweepLoad bad =

@@ -161,6 +161,24 @@ TEST(TuneFile, RefusesHeldOutSeedsThatOverlapTheTrainingSeeds) {
             "held-out trials must be ones the search never saw");
 }
 
+TEST(TuneFile, RefusesSeedRangesThatWrapPastTheLastSeed) {
+  // 4 held-out trials from 2^64 - 2 would run seeds 2^64 - 2, 2^64 - 1, 0, 1: it printed
+  // "seeds 18446744073709551614..1" and ran.
+  EXPECT_EQ(only_error(with_line(13, "held_out: {trials: 4, seed: 18446744073709551614}")),
+            ":13:29: error: held_out: 4 trials from seed 18446744073709551614 pass the last seed, "
+            "2^64 - 1, and wrap onto seeds 0, 1, ... (the training seeds 100..103)");
+  // Training from 2^64 - 1 wraps onto seed 0, 1, 2 (and the held-out seed 0).
+  const std::string training = with_line(9, "  seed: 18446744073709551615");
+  std::string text = training;
+  text.replace(text.find("seed: 5000"), 10, "seed: 0");
+  EXPECT_EQ(only_error(text),
+            ":9:9: error: training: 4 trials from seed 18446744073709551615 pass the last seed, "
+            "2^64 - 1, and wrap onto seeds 0, 1, ...");
+  // The last 4 seeds, 2^64 - 4 .. 2^64 - 1, are a range like any other.
+  const TuneLoad last = load_tune_text(with_line(9, "  seed: 18446744073709551612"), kFile);
+  EXPECT_TRUE(last.tune) << last.diagnostics.text();
+}
+
 TEST(TuneFile, RefusesUnknownKeysWithTheClosest) {
   const std::string top = only_error(with_line(16, "budgt: {evaluations: 25}"));
   EXPECT_EQ(top.rfind(":16:1: error: ", 0), 0u) << top;

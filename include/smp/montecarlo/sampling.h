@@ -29,6 +29,20 @@ void overrides_of(const SweepDefinition& sweep, const TrialValues& values,
 // The same as `smp run --set` values, "name=value": the skill's, then the world's.
 std::vector<std::string> override_texts(const SweepDefinition& sweep, const TrialValues& values);
 
+// The seeds of `count` trials from `first` (trial i: first + i). A range that would pass
+// 2^64 - 1 wraps onto seeds 0, 1, ...: those of other trials (a tune's training seeds), so it
+// is refused wherever seeds are named.
+struct SeedRange {
+  std::uint64_t first = 0;
+  std::uint64_t count = 0;
+  bool wraps() const noexcept { return count > 0 && first > UINT64_MAX - (count - 1); }
+  std::uint64_t last() const noexcept { return first + (count - 1); }  // (count > 0)
+  // "first..last"; for a range that wraps "first..(2^64 - 1 and on past it)".
+  std::string text() const;
+};
+// Both ranges hold a seed in common (neither wraps, each holds one or more).
+bool overlap(const SeedRange& a, const SeedRange& b) noexcept;
+
 // A small, fast, portable generator (SplitMix64): the same numbers on every platform, unlike
 // the standard distributions.
 class SplitMix64 {

@@ -53,6 +53,11 @@ refused("--size: '641x480' is not WxH" run ${SKILL} --out ${OUT}/odd --video
 if(EXISTS ${OUT}/odd/trace.csv)
   message(FATAL_ERROR "a bad --size was refused only after the run")
 endif()
+# A side past 2^32 wrapped to 640 through sscanf's %d; signs and spaces are not digits.
+foreach(size 4294967936x480 640x4294967776 +640x480 "640x 480" 640x480x2)
+  refused("--size: '${size}' is not WxH" render ${OUT}/trace.csv --out ${OUT}/wrapped.mp4
+                 --size ${size})
+endforeach()
 refused("no-such.csv" render ${OUT}/no-such.csv)
 execute_process(COMMAND ${SMP} replay ${OUT}/trace.csv --out ${OUT}/replay.csv --quiet
                 RESULT_VARIABLE rc)

@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "cli_support.h"
 #include "smp/trace/trace_header.h"
@@ -23,17 +26,27 @@ void add_video_options(CLI::App& command, VideoArgs& a) {
 
 std::optional<render::VideoOptions> video_options(const char* command, const VideoArgs& a) {
   render::VideoOptions o;
-  int w = 0, h = 0;
-  char end = 0;
-  if (std::sscanf(a.size.c_str(), "%dx%d%c", &w, &h, &end) != 2 || w < 16 || h < 16 || w > 4096 ||
-      h > 4096 || w % 2 != 0 || h % 2 != 0) {
+  // WxH, each side plain digits read whole (sscanf's %d wrapped 4294967936 to 640).
+  const auto side = [](std::string_view text) -> long long {
+    long long n = -1;
+    const auto [at, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+    return (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0])) &&
+            error == std::errc() && at == text.data() + text.size())
+               ? n
+               : -1;
+  };
+  const std::string_view size(a.size);
+  const std::size_t x = size.find('x');
+  const long long w = x == std::string_view::npos ? -1 : side(size.substr(0, x));
+  const long long h = x == std::string_view::npos ? -1 : side(size.substr(x + 1));
+  if (w < 16 || h < 16 || w > 4096 || h > 4096 || w % 2 != 0 || h % 2 != 0) {
     print_error(command, fmt::format("--size: '{}' is not WxH in px with even sides from 16 to "
                                      "4096 (640x480, 1280x720)",
                                      a.size));
     return std::nullopt;
   }
-  o.format.width = w;
-  o.format.height = h;
+  o.format.width = static_cast<int>(w);
+  o.format.height = static_cast<int>(h);
   o.format.fps = a.fps;
   o.camera = a.camera == "closeup" ? render::CameraView::kCloseup : render::CameraView::kOverview;
   return o;

@@ -33,6 +33,24 @@ std::int64_t frame_count(double trace_duration_s, int fps) noexcept {
   return static_cast<std::int64_t>(std::floor(trace_duration_s * fps + 1e-9)) + 1;
 }
 
+void check_video_times(const Trace& trace, int fps) {
+  const std::vector<double>& t = trace.column("t");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (std::isfinite(t[i]) && t[i] >= 0.0 && (i == 0 || t[i] >= t[i - 1])) continue;
+    throw std::runtime_error(fmt::format(
+        "{}:{}: t = {} s is not a time a video can show (finite, 0 or more, not before the row "
+        "above{})",
+        trace.path, trace.row_lines[i], t[i], i == 0 ? "" : fmt::format(": {} s", t[i - 1])));
+  }
+  if (t.empty() || fps < 1) return;
+  const double frames = std::floor(t.back() * fps + 1e-9) + 1.0;  // frame_count, in doubles
+  if (frames > static_cast<double>(kMaxVideoFrames))
+    throw std::runtime_error(fmt::format(
+        "{}: a video of its {:g} s at {} fps would have {:.0f} frames, more than the {} a video "
+        "may have (an hour at 30 fps): render a trace of a shorter run",
+        trace.path, t.back(), fps, frames, kMaxVideoFrames));
+}
+
 void check_video_columns(const Trace& trace) {
   std::string missing;
   for (const char* c : kPoseColumns)
@@ -70,6 +88,7 @@ VideoReport render_trace_video(const Trace& trace, const sim::WorldConfig& world
                                const std::string& caption, const VideoProgress& progress) {
   check_video_columns(trace);
   if (trace.rows() == 0) throw std::runtime_error(trace.path + ": the trace has no rows");
+  check_video_times(trace, options.format.fps);
   const auto start = std::chrono::steady_clock::now();
   const Columns col(trace);
   const std::size_t rows = trace.rows();

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "smp/sim/cell_run.h"
@@ -118,6 +120,33 @@ TEST_F(TraceVideo, ATraceWithoutThePosesIsRefusedSayingWhatIsMissing) {
   EXPECT_FALSE(world.world);
   ASSERT_FALSE(world.diagnostics.all().empty());
   EXPECT_NE(world.diagnostics.all().front().text().find("stores no world file"), std::string::npos);
+}
+
+// A last time of 1e6 s started 3e7 frames; 1e18, NaN or a negative time wrote an empty video
+// and exited 0. Each is refused before a frame is drawn, at its row.
+TEST_F(TraceVideo, TimesThatCannotBeShownAreRefusedAtTheirRow) {
+  const auto refusal = [&](double last, int fps = 30) {
+    Trace t = *trace_;
+    t.values[static_cast<std::size_t>(t.index("t"))].back() = last;
+    try {
+      check_video_times(t, fps);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal(1.5), "");
+  const std::string line = std::to_string(trace_->row_lines.back());
+  for (const double bad : {std::nan(""), -1.0, 0.5, std::numeric_limits<double>::infinity()}) {
+    const std::string m = refusal(bad);
+    EXPECT_NE(m.find(":" + line + ": t = "), std::string::npos) << bad << ": " << m;
+    EXPECT_NE(m.find("is not a time a video can show"), std::string::npos) << m;
+  }
+  const std::string long_run = refusal(1e6);
+  EXPECT_NE(long_run.find("would have 30000001 frames, more than the 108000"), std::string::npos)
+      << long_run;
+  EXPECT_NE(refusal(1e18).find("more than the 108000"), std::string::npos);
+  EXPECT_EQ(refusal(3599.9), "");  // an hour at 30 fps is the most
 }
 
 TEST_F(TraceVideo, TheWorldOfATraceIsTheRecordedWorldWithItsSets) {

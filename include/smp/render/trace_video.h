@@ -38,6 +38,16 @@ std::int64_t frame_count(double trace_duration_s, int fps) noexcept;
 // why (a replay's trace has no ground truth; a trace older than the pose columns).
 void check_video_columns(const Trace& trace);
 
+// The most frames a video may have: an hour at 30 fps (a real-time run on a robot of an hour
+// shown whole; a trace's last time of 1e6 s would otherwise start 3e7 frames).
+inline constexpr std::int64_t kMaxVideoFrames = 108'000;
+
+// The trace's times can be shown: each finite, 0 or more and not before the row above, and the
+// video of the last at `fps` at most kMaxVideoFrames frames.
+// @throw std::runtime_error "TRACE:LINE: t = nan ..." at the first row that is not, or saying
+// how many frames the video would have against the cap.
+void check_video_times(const Trace& trace, int fps);
+
 // The world the trace was recorded in: its header's stored world file (`world-file:` lines)
 // with the run's world --set overrides, as `smp replay` reads it. A relative MJCF path in it is
 // from the recorded world file's folder. Diagnostics when it does not load (or when the trace

@@ -153,6 +153,10 @@ if(SMP_BUILD_TESTS)
                    ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_full_disk)
   set_tests_properties(smp_run_full_disk PROPERTIES SKIP_RETURN_CODE 77)
   # SIGTERM, SIGINT and SIGKILL during a run: the trace reads back whole, seq without a gap.
+  # `smp render`: an --out like an ffmpeg option or URL is a file; SIGTERM/SIGINT leave nothing.
+  add_test(NAME smp_render_interrupted
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_render_interrupt.sh $<TARGET_FILE:smp_cli>
+                   ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/render_interrupted)
   add_test(NAME smp_run_interrupted
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:smp_cli>
                    ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted ${CMAKE_COMMAND})

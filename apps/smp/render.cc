@@ -56,6 +56,7 @@ int render_video(const char* command, const Trace& trace, const std::string& pat
                  const render::VideoOptions& options, bool quiet) {
   try {
     render::check_video_columns(trace);
+    render::check_video_times(trace, options.format.fps);
   } catch (const std::exception& e) {
     print_error(command, e.what());
     return kExitBadInput;
@@ -82,7 +83,12 @@ int render_video(const char* command, const Trace& trace, const std::string& pat
   };
   render::VideoReport r;
   try {
-    r = render::render_trace_video(trace, *world.world, path, options, caption, progress);
+    // Ctrl-C or SIGTERM: the frame being drawn is the last, ffmpeg is stopped and its partial
+    // file and log are removed (a SIGKILL leaves them: nothing can run then).
+    const StopSignals signals;
+    render::VideoOptions stoppable = options;
+    stoppable.stop = StopSignals::flag();
+    r = render::render_trace_video(trace, *world.world, path, stoppable, caption, progress);
   } catch (const std::exception& e) {
     if (tty && shown >= 0 && !quiet) fmt::print(stderr, "\n");
     print_error(command, fmt::format("no video: {}", e.what()));

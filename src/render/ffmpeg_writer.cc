@@ -66,7 +66,10 @@ FfmpegWriter::FfmpegWriter(const std::string& path, const VideoFormat& format,
                                    "-r",   rate,       "-i",           "pipe:0"};
   if (format.bottom_up) args.insert(args.end(), {"-vf", "vflip"});
   args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-pix_fmt",
-                           "yuv420p", "-movflags", "+faststart", "-f", "mp4", part_path_});
+                           "yuv420p", "-movflags", "+faststart", "-f", "mp4",
+                           // "file:" makes ffmpeg take the path as a file's whatever it looks
+                           // like (an --out of "-y" or "http:x.mp4" is no option or URL).
+                           "file:" + part_path_});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -3,6 +3,7 @@
 // at each frame's time from the recorded poses (the tool as read, the part's true pose), drawn
 // by MuJoCo's renderer headless, with the time, the state and the sensed force, encoded by
 // ffmpeg. No physics runs: the trace holds every pose.
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -17,6 +18,9 @@ struct VideoOptions {
   VideoFormat format;  // 640 x 480 at 30 fps
   CameraView camera = CameraView::kOverview;
   std::string ffmpeg = "ffmpeg";  // the program
+  // Nonzero (may be null; set by a signal handler): no further frame is drawn, the video is
+  // abandoned (ffmpeg stopped, its partial file and log removed) and render_trace_video throws.
+  const volatile std::sig_atomic_t* stop = nullptr;
 };
 
 struct VideoReport {

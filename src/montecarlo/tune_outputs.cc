@@ -148,9 +148,19 @@ std::string checkpoint_json(const TuneDefinition& tune, const CheckpointState& s
                         {"generation", state.generation},
                         {"evaluations", state.evaluations},
                         {"resume", state.resume_command},
-                        {"signature", search_signature(tune)}};
+                        {"signature", search_signature(tune)},
+                        {"tune_csv", state.tune_csv}};
   return json::text(j);
 }
+
+std::optional<std::string> checkpoint_tune_csv(const std::string& json_text) {
+  const json::Json j = json::Json::parse(json_text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("tune_csv") || !j["tune_csv"].is_string())
+    return std::nullopt;
+  return j["tune_csv"].get<std::string>();
+}
+
+std::string tune_csv_fingerprint(const std::string& text) { return fingerprint(text); }
 
 std::optional<std::string> checkpoint_signature(const std::string& json_text) {
   const json::Json j = json::Json::parse(json_text, nullptr, false);

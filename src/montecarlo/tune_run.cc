@@ -54,6 +54,16 @@ std::optional<EvaluationCache> resume_cache(const TuneDefinition& tune, const st
         dir);
     return std::nullopt;
   }
+  const auto recorded = checkpoint_tune_csv(*checkpoint);
+  if (!recorded || *recorded != tune_csv_fingerprint(*csv)) {
+    error = fmt::format(
+        "--resume {}: tune.csv is not the one its checkpoint.json was written with ({}): its "
+        "evaluations would not be this search's",
+        dir,
+        recorded ? "edited, or copied from another tune"
+                 : "the checkpoint records none: written by an older smp, run the tune again");
+    return std::nullopt;
+  }
   std::string why;
   auto cache = read_tune_csv(tune, *csv, &why);
   if (!cache) error = fmt::format("--resume {}: tune.csv: {}", dir, why);
@@ -123,14 +133,22 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
     const CandidateScore c = score(tune, *results, tune.training.max_time);
     return Evaluation{c.fitness, c.measures()};
   };
+  // The checkpoint is written after every tune.csv, with its fingerprint, so that a resume finds
+  // the two agreeing whenever the run stopped.
+  CheckpointState checkpoint{0, 0, o.resume_command, ""};
   callbacks.on_evaluation = [&](const EvaluationRecord& r) {
     records.push_back(r);
     if (r.from_cache) ++from_cache;
-    files::write_file_atomically(csv_path, tune_csv(tune, records));
+    const std::string csv = tune_csv(tune, records);
+    files::write_file_atomically(csv_path, csv);
+    checkpoint.evaluations = records.size();
+    checkpoint.tune_csv = tune_csv_fingerprint(csv);
+    files::write_file_atomically(checkpoint_path, checkpoint_json(tune, checkpoint));
   };
   callbacks.on_generation = [&](const GenerationReport& g) {
-    CheckpointState state{g.generation, g.evaluations, o.resume_command};
-    files::write_file_atomically(checkpoint_path, checkpoint_json(tune, state));
+    checkpoint.generation = g.generation;
+    checkpoint.evaluations = g.evaluations;
+    files::write_file_atomically(checkpoint_path, checkpoint_json(tune, checkpoint));
     if (!o.on_generation) return;
     TuneProgress p{g.generation, g.evaluations, from_cache, std::nullopt, g.wall_s};
     if (!records.empty()) {
@@ -155,9 +173,14 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   }
   if (search.end == SearchEnd::kStopped) {
     outcome.stopped = true;
-    files::write_file_atomically(
-        checkpoint_path,
-        checkpoint_json(tune, {search.generations, search.evaluations.size(), o.resume_command}));
+    // (A resumed run stopped before its first evaluation left the tune.csv it read, and its
+    // checkpoint, as they were.)
+    if (!records.empty() || o.resume.empty()) {
+      checkpoint.generation = search.generations;
+      checkpoint.evaluations = search.evaluations.size();
+      checkpoint.tune_csv = tune_csv_fingerprint(tune_csv(tune, records));
+      files::write_file_atomically(checkpoint_path, checkpoint_json(tune, checkpoint));
+    }
     return outcome;
   }
   if (search.evaluations.empty()) return outcome;

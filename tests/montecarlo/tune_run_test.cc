@@ -192,6 +192,32 @@ TEST(TuneResume, ADeviceOrAPipeInTheFolderIsRefusedNotRead) {
   fs::remove_all(dir);
 }
 
+// A tune.csv that is not the one its checkpoint was written with is refused: an edited fitness
+// (0.01 made the slowest candidate the best) or one copied from another tune.
+TEST_F(TuneRun, AResumeRefusesATuneCsvItsCheckpointWasNotWrittenWith) {
+  const fs::path dir = folder("edited");
+  fs::create_directories(dir);
+  fs::copy_file(one_ / "checkpoint.json", dir / "checkpoint.json");
+  std::string csv = read(one_ / "tune.csv");
+  const std::size_t row = csv.find('\n') + 1;  // the first evaluation's row
+  const std::size_t comma = csv.find(',', row);
+  ASSERT_NE(comma, std::string::npos);
+  csv.insert(comma + 1, "0");  // a digit more in its second cell
+  std::ofstream(dir / "tune.csv") << csv;
+  const TuneOutcome edited = run(*tune_, folder("edited_out"), 1, dir.string());
+  EXPECT_NE(edited.error.find("tune.csv is not the one its checkpoint.json was written with "
+                              "(edited, or copied from another tune)"),
+            std::string::npos)
+      << edited.error;
+  EXPECT_TRUE(edited.evaluations.empty());
+  fs::copy_file(one_ / "tune.csv", dir / "tune.csv", fs::copy_options::overwrite_existing);
+  std::string old = read(dir / "checkpoint.json");  // an older smp's checkpoint: no tune_csv
+  old.replace(old.find("\"tune_csv\""), 10, "\"tune_cs_\"");
+  std::ofstream(dir / "checkpoint.json") << old;
+  const TuneOutcome older = run(*tune_, folder("edited_out"), 1, dir.string());
+  EXPECT_NE(older.error.find("written by an older smp"), std::string::npos) << older.error;
+}
+
 TEST(TuneRunInfeasible, ReportsTheBestFoundAsInfeasible) {
   // No trial seats within max_time 0.1 s: 12 mm at the range's top, 100 mm/s, takes 0.135 s.
   TuneDefinition t = tune_of();

@@ -31,10 +31,19 @@ struct CheckpointState {
   int generation = 0;
   std::size_t evaluations = 0;
   std::string resume_command;  // "smp tune FILE --resume DIR"
+  // tune_csv_fingerprint() of the tune.csv written with it: a resume refuses another tune.csv
+  // (one copied from another tune, a fitness edited).
+  std::string tune_csv = "";
 };
 std::string checkpoint_json(const TuneDefinition& tune, const CheckpointState& state);
 // The signature a checkpoint.json was written with; nothing if it has none.
 std::optional<std::string> checkpoint_signature(const std::string& json_text);
+// The tune.csv fingerprint a checkpoint.json was written with; nothing if it has none (an older
+// smp's).
+std::optional<std::string> checkpoint_tune_csv(const std::string& json_text);
+// A fingerprint of a tune.csv's text (FNV-1a, 64 bits, as hex): what the checkpoint records of
+// the evaluations so far. Not a security hash: it tells an edited or other file, not a forged one.
+std::string tune_csv_fingerprint(const std::string& text);
 
 // The searched values as best.yaml writes them: 4 significant digits in the tune file's unit
 // ("12.35 mm/s"), and their SI numbers as the skill loader reads that text.

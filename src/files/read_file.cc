@@ -20,20 +20,28 @@ const char* kind_of(mode_t mode) {
   return "not a regular file";
 }
 
+ReadError too_large(const std::string& path, std::uintmax_t bytes, std::string_view at_least,
+                    std::uintmax_t max_bytes, std::string_view what) {
+  return ReadError(fmt::format("{}: {}{} bytes, more than the {} bytes {} may have", path,
+                               at_least, bytes, max_bytes, what));
+}
+
 }  // namespace
 
-std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes,
-                              std::string_view what) {
+std::uintmax_t check_regular_file(const std::string& path, std::uintmax_t max_bytes,
+                                  std::string_view what) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     throw ReadError(fmt::format("{}: cannot read it ({})", path, std::strerror(errno)));
   if (!S_ISREG(st.st_mode)) throw ReadError(fmt::format("{}: is {}, not {}", path, kind_of(st.st_mode), what));
   const auto size = static_cast<std::uintmax_t>(st.st_size);
-  const auto too_large = [&](std::uintmax_t bytes, std::string_view at_least) {
-    return ReadError(fmt::format("{}: {}{} bytes, more than the {} bytes {} may have", path,
-                                 at_least, bytes, max_bytes, what));
-  };
-  if (size > max_bytes) throw too_large(size, "");
+  if (size > max_bytes) throw too_large(path, size, "", max_bytes, what);
+  return size;
+}
+
+std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes,
+                              std::string_view what) {
+  const std::uintmax_t size = check_regular_file(path, max_bytes, what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ReadError(fmt::format("{}: cannot read it ({})", path, std::strerror(errno)));
   // Read in blocks and stop past the bound: a file that grew since stat() is bounded too.
@@ -42,7 +50,7 @@ std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes,
   char block[65536];
   while (in.read(block, sizeof block) || in.gcount() > 0) {
     text.append(block, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_bytes) throw too_large(text.size(), "at least ");
+    if (text.size() > max_bytes) throw too_large(path, text.size(), "at least ", max_bytes, what);
   }
   if (in.bad()) throw ReadError(fmt::format("{}: cannot read it ({})", path, std::strerror(errno)));
   return text;

@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
+#include "mjcf_files.h"
 #include "mujoco_load.h"
 #include "smp/config/params.h"
 #include "smp/diagnostics/diagnostics.h"
-#include "smp/files/read_file.h"
 #include "smp/spatial/pose.h"
 
 namespace smp::sim {
@@ -82,16 +82,21 @@ std::string one_line(const std::string& text) {
 
 LoadedModel load(const std::string& file, const std::string& field) {
   if (file.empty()) refuse("{}: name the MJCF file of the part (part.kind: mjcf)", field);
-  try {  // a folder, a device, a pipe or a huge file is refused before MuJoCo opens it
-    files::read_regular_file(file, kMaxMjcfPartBytes, "an MJCF file");
-  } catch (const files::ReadError& e) {
-    refuse("{}: {}", field, e.what());
-  }
+  // A folder, a device, a pipe or a huge file, as the model, an include or an asset, and too many
+  // geoms are refused before MuJoCo opens any of them.
+  check_mjcf_files(file, field);
   char error[1024] = "";
   LoadedModel out;
   out.file = file;
   out.m.reset(load_xml_serialized(file.c_str(), nullptr, error, sizeof error));
   if (!out.m) refuse("{}: {}: not an MJCF model MuJoCo loads ({})", field, file, one_line(error));
+  if (out.m->nmesh > kMaxPartMeshes)
+    refuse("{}: {} has {} meshes, more than the {} a part may have", field, file, out.m->nmesh,
+           kMaxPartMeshes);
+  if (out.m->nmeshvert > kMaxPartMeshVertices)
+    refuse("{}: {}'s meshes have {} vertices, more than the {} a part may have (each contact "
+           "with a mesh costs the cell's step: decimate it)",
+           field, file, out.m->nmeshvert, kMaxPartMeshVertices);
   out.d.reset(mj_makeData(out.m.get()));
   if (!out.d) refuse("{}: {}: MuJoCo cannot allocate its data", field, file);
   mj_kinematics(out.m.get(), out.d.get());

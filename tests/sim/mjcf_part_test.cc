@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -290,6 +291,55 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
   }
   const WorldLoad good = load_part_world(dir, "  file: good.xml\n" + ok);
   EXPECT_TRUE(good.world) << good.diagnostics.text();
+}
+
+// What the model names is checked before MuJoCo opens it: a FIFO as a mesh or an include hung
+// `smp validate`, an include of any size bypassed the model's 16 MiB, 100,000 geoms took more
+// than a minute inside MuJoCo's loader.
+TEST(MjcfPart, WhatTheModelNamesIsCheckedBeforeMuJoCoOpensIt) {
+  const auto dir = test_dir();
+  const std::string at = (dir / "w.yaml").string(), in = dir.string();
+  const std::string ok = "  depth: 5 mm\n  hole_radius: 2 mm\n";
+  std::filesystem::remove(dir / "pipe.stl");  // (left by an earlier run)
+  std::filesystem::remove(dir / "pipe.xml");
+  ASSERT_EQ(::mkfifo((dir / "pipe.stl").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((dir / "pipe.xml").c_str(), 0600), 0);
+  write(dir / "mesh_pipe.xml",
+        "<mujoco>\n  <compiler meshdir=\"\"/>\n  <asset><mesh name=\"m\" file=\"pipe.stl\"/></asset>\n"
+        "  <worldbody>\n    <body name=\"plug\"><site name=\"tip\"/><geom type=\"mesh\" "
+        "mesh=\"m\"/></body>\n  </worldbody>\n</mujoco>\n");
+  write(dir / "include_pipe.xml", "<mujoco>\n  <include file=\"pipe.xml\"/>\n</mujoco>\n");
+  {  // 17 MiB of spaces: past the model's 16 MiB with the file that includes it
+    std::ofstream big(dir / "big.xml");
+    big << "<mujoco>" << std::string(17u << 20, ' ') << "</mujoco>\n";
+  }
+  write(dir / "include_big.xml", "<mujoco>\n  <include file=\"big.xml\"/>\n</mujoco>\n");
+  write(dir / "include_absolute.xml",
+        "<mujoco>\n  <include file=\"" + (dir / "good.xml").string() + "\"/>\n</mujoco>\n");
+  std::string many;
+  for (int k = 0; k < 2001; ++k) many += "      <geom type=\"sphere\" size=\"0.001\"/>\n";
+  write(dir / "many.xml", small_model(many, ""));
+  write(dir / "good.xml", small_model("", ""));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"mesh_pipe.xml", fmt::format("5:9: error: mjcf.file: {}/pipe.stl: is a pipe, not an MJCF "
+                                    "asset", in)},
+      {"include_pipe.xml",
+       fmt::format("5:9: error: mjcf.file: {}/pipe.xml: is a pipe, not an MJCF file", in)},
+      {"include_big.xml", fmt::format("5:9: error: mjcf.file: {}/big.xml: 17825810 bytes, more "
+                                      "than the 16777216 bytes an MJCF file may have", in)},
+      {"include_absolute.xml",
+       fmt::format("5:9: error: mjcf.file: {0}/include_absolute.xml: <include file=\"{0}/good.xml\"> "
+                   "is absolute: MuJoCo 2.2 reads an include from the model's folder", in)},
+      {"many.xml", fmt::format("5:9: error: mjcf.file: {}/many.xml has 2003 geoms (with its "
+                               "includes), more than the 2000 a part may have", in)},
+  };
+  for (const auto& [file, message] : cases) {
+    const WorldLoad w = load_part_world(dir, "  file: " + file + "\n" + ok);
+    EXPECT_FALSE(w.world) << file;
+    EXPECT_TRUE(first_error(w).starts_with(at + ":" + message)) << first_error(w) << "\nwanted\n"
+                                                                << at << ":" << message;
+  }
+  EXPECT_TRUE(load_part_world(dir, "  file: good.xml\n" + ok).world);
 }
 
 }  // namespace

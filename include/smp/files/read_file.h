@@ -22,4 +22,9 @@ class ReadError : public std::runtime_error {
 std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes,
                               std::string_view what);
 
+// read_regular_file's checks without the read, for a file another library will open (an MJCF
+// part's meshes): its size in bytes. @throw ReadError as read_regular_file.
+std::uintmax_t check_regular_file(const std::string& path, std::uintmax_t max_bytes,
+                                  std::string_view what);
+
 }  // namespace smp::files

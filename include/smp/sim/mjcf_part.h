@@ -10,13 +10,24 @@
 // visual and left out. Not read: masses (part.mass), friction and contact parameters (part.friction
 // and physics:, as for every part), joints of the plug or fixture body itself (the cell holds the
 // plug and fixes the fixture). The fixture stands on the table by its lowest point.
+#include <cstddef>
+
 #include "smp/sim/part_config.h"
 #include "smp/sim/part_geometry.h"
 
 namespace smp::sim {
 
-// The most bytes an MJCF file of a part may have (its meshes are files of their own).
+// The most bytes an MJCF file of a part may have, with its includes (its meshes are files of
+// their own: each at most kMaxMjcfAssetBytes).
 inline constexpr unsigned long kMaxMjcfPartBytes = 16ul << 20;
+inline constexpr unsigned long kMaxMjcfAssetBytes = 64ul << 20;  // a binary STL of ~1.3 M faces
+// What a part may hold, counted before MuJoCo compiles it (geoms, in the text) and after (meshes
+// and their vertices). The largest shipped part, the round peg's hole, has 112 geoms and
+// compiles in about 4 ms; 20,000 geoms took MuJoCo 2 s to load, 100,000 more than 60 s. Each
+// contact of the part costs the cell's step (docs/parts.md: what a part can afford).
+inline constexpr std::size_t kMaxPartGeoms = 2000;
+inline constexpr int kMaxPartMeshes = 200;
+inline constexpr int kMaxPartMeshVertices = 200'000;
 
 // Throws std::invalid_argument whose message begins with the field at fault ("mjcf.tip_site:
 // parts/hex.xml has no site named 'tipp' (did you mean 'tip'?)"): a file that cannot be read or

@@ -35,8 +35,19 @@ void raise_if_errors(const Diagnostics& d);
 std::vector<std::string> set_texts(const py::handle& overrides);
 std::vector<Override> parse_set_texts(const std::vector<std::string>& sets);  // @throw ValueError
 
-// A path from a str or an os.PathLike.
-std::string path_text(const py::handle& path);
+// A path from a str or an os.PathLike (bytes too, as os.fspath takes them).
+// @throw TypeError "NAME: expected a path (str or os.PathLike), got int", ValueError "NAME: the
+// path has a NUL character" (the operating system would read it cut there).
+std::string path_text(const py::handle& path, const char* name = "path");
+
+// A whole number argument: a Python int (or a NumPy integer), not a bool, str or float, in
+// [low, high], checked as Python's own integer before any cast (2**63 is refused, not wrapped).
+// @throw TypeError "NAME: expected a whole number, got str '7'", ValueError "NAME: 2**63 ... is
+// not a whole number from LOW to HIGH".
+long long whole_argument(const py::handle& value, const char* name, long long low, long long high);
+
+// `shard` as (K, N): a tuple or list of two whole numbers. @throw TypeError naming it.
+std::pair<long long, long long> shard_argument(const py::handle& value);
 
 // JSON text (summary.json's) as Python objects, through Python's json module.
 py::object json_object(const std::string& text);

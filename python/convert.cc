@@ -103,8 +103,54 @@ std::vector<Override> parse_set_texts(const std::vector<std::string>& sets) {
   return std::move(*parsed);
 }
 
-std::string path_text(const py::handle& path) {
-  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+namespace {
+
+std::string type_name(const py::handle& v) {
+  return py::str(py::type::of(v).attr("__name__")).cast<std::string>();
+}
+
+}  // namespace
+
+std::string path_text(const py::handle& path, const char* name) {
+  py::object p;
+  try {
+    p = py::module_::import("os").attr("fspath")(path);
+  } catch (const py::error_already_set&) {
+    throw py::type_error(std::string(name) + ": expected a path (str or os.PathLike), got " +
+                         type_name(path));
+  }
+  if (py::isinstance<py::bytes>(p)) p = py::module_::import("os").attr("fsdecode")(p);
+  const std::string text = p.cast<std::string>();
+  if (text.find('\0') != std::string::npos)
+    throw py::value_error(std::string(name) + ": the path " + py::repr(p).cast<std::string>() +
+                          " has a NUL character (the system would read it cut there)");
+  return text;
+}
+
+long long whole_argument(const py::handle& value, const char* name, long long low,
+                         long long high) {
+  const bool integer = !py::isinstance<py::bool_>(value) && py::hasattr(value, "__index__") &&
+                       !py::isinstance<py::float_>(value);
+  if (!integer)
+    throw py::type_error(std::string(name) + ": expected a whole number, got " + type_name(value) +
+                         " " + py::repr(value).cast<std::string>());
+  const py::int_ n = py::module_::import("operator").attr("index")(value);
+  if (n < py::int_(low) || n > py::int_(high))
+    throw py::value_error(std::string(name) + ": " + py::repr(n).cast<std::string>() +
+                          " is not a whole number from " + std::to_string(low) + " to " +
+                          std::to_string(high));
+  return n.cast<long long>();
+}
+
+std::pair<long long, long long> shard_argument(const py::handle& value) {
+  const bool pair = (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) &&
+                    py::len(value) == 2;
+  if (!pair)
+    throw py::type_error("shard: expected (K, N), two whole numbers (shard K of N), got " +
+                         type_name(value) + " " + py::repr(value).cast<std::string>());
+  const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
+  constexpr long long kMost = 1'000'000'000;
+  return {whole_argument(s[0], "shard's K", 1, kMost), whole_argument(s[1], "shard's N", 1, kMost)};
 }
 
 py::object json_object(const std::string& text) {

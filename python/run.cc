@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 
 #include "bindings.h"
 #include "smp/sim/cell_run.h"
@@ -23,16 +24,18 @@ py::tuple run(const py::object& skill, const py::object& world, const py::object
     skill_path = skill.attr("path").cast<std::string>();
     sets = skill.attr("overrides").cast<std::vector<std::string>>();
   } else {
-    skill_path = path_text(skill);
+    skill_path = path_text(skill, "skill");
   }
   for (std::string& s : set_texts(overrides)) sets.push_back(std::move(s));
   if (!std::isfinite(max_time) || max_time <= 0)
     throw py::value_error("max_time: " + py::repr(py::float_(max_time)).cast<std::string>() +
                           " is not a time in seconds above 0");
-  const std::int64_t seed_value = seed.is_none() ? -1 : seed.cast<std::int64_t>();
-  if (!seed.is_none() && seed_value < 0) throw py::value_error("seed: must be 0 or more");
+  // As `smp run --seed`: a whole number from 0 to 2^63 - 1.
+  const std::int64_t seed_value =
+      seed.is_none() ? -1
+                     : whole_argument(seed, "seed", 0, std::numeric_limits<std::int64_t>::max());
 
-  sim::RunFiles files = sim::load_run_files(skill_path, world.is_none() ? "" : path_text(world),
+  sim::RunFiles files = sim::load_run_files(skill_path, world.is_none() ? "" : path_text(world, "world"),
                                             split_overrides(parse_set_texts(sets)));
   raise_if_errors(files.skill.diagnostics);
   raise_if_errors(files.world->diagnostics);

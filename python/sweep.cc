@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -51,7 +52,7 @@ py::object results_column(const montecarlo::ResultsTable& table, std::size_t c) 
 // shard=(K, N): the trials i with i % N == K - 1, as `smp sweep --shard K/N` runs them.
 montecarlo::TrialShard shard_of(const py::object& shard, std::size_t total) {
   if (shard.is_none()) return {};
-  const auto kn = shard.cast<std::pair<long long, long long>>();
+  const auto kn = shard_argument(shard);
   if (kn.first < 1 || kn.first > kn.second)
     throw py::value_error("shard: (" + std::to_string(kn.first) + ", " + std::to_string(kn.second) +
                           ") is not (K, N) with 1 <= K <= N");
@@ -65,18 +66,19 @@ montecarlo::TrialShard shard_of(const py::object& shard, std::size_t total) {
 
 py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::object& trials,
                 const py::object& shard_arg) {
-  const std::string path = path_text(file);
+  const std::string path = path_text(file, "file");
+  // Every argument is checked before anything is read or run.
+  const long long jobs_asked = jobs_arg.is_none() ? 0 : whole_argument(jobs_arg, "jobs", 1, 1024);
+  const std::optional<long long> trials_asked =
+      trials.is_none() ? std::nullopt
+                       : std::optional<long long>(whole_argument(
+                             trials, "trials", 1, static_cast<long long>(montecarlo::kMaxTrials)));
+  if (!shard_arg.is_none()) (void)shard_argument(shard_arg);
   files::FileSnapshot snapshot;  // the files read once, as `smp sweep` reads them
   montecarlo::SweepLoad loaded = montecarlo::load_sweep_file(path, &snapshot);
   raise_if_errors(loaded.diagnostics);
   montecarlo::SweepDefinition& s = *loaded.sweep;
-  if (!trials.is_none()) {
-    const long long n = trials.cast<long long>();
-    if (n < 1 || static_cast<std::size_t>(n) > montecarlo::kMaxTrials)
-      throw py::value_error("trials: " + std::to_string(n) + " is not a whole number from 1 to " +
-                            std::to_string(montecarlo::kMaxTrials));
-    s.trials = static_cast<std::size_t>(n);
-  }
+  if (trials_asked) s.trials = static_cast<int>(*trials_asked);
   const std::size_t total = s.total_trials();
   if (total > montecarlo::kMaxTrials)
     throw py::value_error("trials: " + std::to_string(total) + " trials with the " +
@@ -89,8 +91,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
   const std::string world_path = first.trial->world_path;
   // Jobs: as asked (or every core), but no more than there are trials to run at once.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const long long asked = jobs_arg.is_none() ? cores : jobs_arg.cast<long long>();
-  if (asked < 1) throw py::value_error("jobs: must be 1 or more");
+  const long long asked = jobs_asked > 0 ? jobs_asked : cores;
   const int jobs =
       static_cast<int>(std::min<long long>(asked, static_cast<long long>(shard.trials(total))));
 

@@ -89,30 +89,37 @@ py::object held_out_dict(const std::optional<montecarlo::HeldOutCheck>& h) {
   return d;
 }
 
-// An optional whole number from Python (None: not given).
-std::optional<long long> whole(const py::object& v) {
+// An optional whole number from Python (None: not given), checked as `smp tune`'s option of
+// that name is (apply_tune_overrides checks its range again with the tune's own bounds).
+std::optional<long long> whole(const py::object& v, const char* name) {
   if (v.is_none()) return std::nullopt;
-  return v.cast<long long>();
+  return whole_argument(v, name, std::numeric_limits<long long>::min(),
+                        std::numeric_limits<long long>::max());
 }
 
 py::dict tune(const py::object& file, const py::object& jobs_arg, const py::object& out_arg,
               const py::object& resume_arg, const py::object& trials, const py::object& evaluations,
               const py::object& held_out, bool figures, const py::object& progress) {
-  const std::string path = path_text(file);
+  const std::string path = path_text(file, "file");
+  // Every argument is checked before anything runs.
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress: expected a function called with a dict each generation, got " +
+                         py::str(py::type::of(progress).attr("__name__")).cast<std::string>());
+  const long long jobs_asked = jobs_arg.is_none() ? 0 : whole_argument(jobs_arg, "jobs", 1, 1024);
+  const std::string resume = resume_arg.is_none() ? "" : path_text(resume_arg, "resume");
+  const std::string out_asked = out_arg.is_none() ? "" : path_text(out_arg, "out");
   montecarlo::TuneLoad loaded = montecarlo::load_tune_file(path);
   raise_if_errors(loaded.diagnostics);
   montecarlo::TuneDefinition& t = *loaded.tune;
-  const montecarlo::TuneOverrides overrides{whole(trials), whole(evaluations), whole(held_out)};
+  const montecarlo::TuneOverrides overrides{whole(trials, "trials"), whole(evaluations, "evaluations"),
+                                            whole(held_out, "held_out")};
   if (const auto refused = montecarlo::apply_tune_overrides(t, overrides))
     throw py::value_error(*refused);
   // The first training trial, with the skill's own values, is checked before anything is written.
   if (const auto error = montecarlo::first_training_trial_error(t)) raise_error(*error);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const long long jobs = jobs_arg.is_none() ? cores : jobs_arg.cast<long long>();
-  if (jobs < 1) throw py::value_error("jobs: must be 1 or more");
-  const std::string resume = resume_arg.is_none() ? "" : path_text(resume_arg);
-  const std::string out =
-      montecarlo::tune_out_folder(t, out_arg.is_none() ? "" : path_text(out_arg), resume);
+  const long long jobs = jobs_asked > 0 ? jobs_asked : cores;
+  const std::string out = montecarlo::tune_out_folder(t, out_asked, resume);
 
   volatile std::sig_atomic_t stop = 0;
   montecarlo::TuneRunOptions options;

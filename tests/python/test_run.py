@@ -103,3 +103,16 @@ def test_bad_arguments_are_refused(root):
         smp.run(root / SKILL, world=root / WORLD, seed=-1)
     with pytest.raises(smp.SkillError):
         smp.run(root / "no_such_skill.yaml")
+    # Each checked at the call, with a message that names it (pybind11's cast said only "Unable
+    # to cast Python instance to C++ type"; a path with a NUL ran the path cut there).
+    with pytest.raises(ValueError, match="seed: 9223372036854775808 is not a whole number from 0 "
+                                         "to 9223372036854775807"):
+        smp.run(root / SKILL, world=root / WORLD, seed=2**63)
+    with pytest.raises(TypeError, match="seed: expected a whole number, got str '7'"):
+        smp.run(root / SKILL, world=root / WORLD, seed="7")
+    with pytest.raises(TypeError, match="seed: expected a whole number, got float 1.5"):
+        smp.run(root / SKILL, world=root / WORLD, seed=1.5)
+    with pytest.raises(TypeError, match="seed: expected a whole number, got bool True"):
+        smp.run(root / SKILL, world=root / WORLD, seed=True)
+    with pytest.raises(ValueError, match="skill: the path .* has a NUL character"):
+        smp.run(str(root / SKILL) + "\0.bak", world=root / WORLD)

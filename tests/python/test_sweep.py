@@ -5,6 +5,7 @@ import json
 import math
 
 import numpy as np
+import pytest
 
 import smp
 
@@ -84,3 +85,18 @@ def test_shards_hold_the_whole_sweeps_rows(cli, tmp_path):
             assert "shard: " in str(e)
         else:
             raise AssertionError(f"shard={bad} ran")
+
+
+def test_bad_arguments_are_refused_at_the_call_naming_them(root):
+    with pytest.raises(ValueError, match="jobs: 100000000000000000000 is not a whole number from "
+                                         "1 to 1024"):
+        smp.sweep(root / SWEEP, jobs=10**20, trials=1)
+    with pytest.raises(TypeError, match=r"shard: expected \(K, N\), two whole numbers \(shard K of "
+                                        r"N\), got tuple \(1,\)"):
+        smp.sweep(root / SWEEP, shard=(1,), trials=1)
+    with pytest.raises(TypeError, match="shard: expected .* got str '1/3'"):
+        smp.sweep(root / SWEEP, shard="1/3", trials=1)
+    with pytest.raises(TypeError, match="shard's K: expected a whole number, got float 1.0"):
+        smp.sweep(root / SWEEP, shard=(1.0, 3), trials=1)
+    with pytest.raises(TypeError, match="trials: expected a whole number, got str '4'"):
+        smp.sweep(root / SWEEP, trials="4")

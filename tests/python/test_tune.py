@@ -113,8 +113,25 @@ def test_overrides_are_refused_with_the_librarys_message(tmp_path):
         smp.tune(TUNE, evaluations=5, out=out)
     with pytest.raises(ValueError, match="--held-out: 0 is not a whole number from 1 to"):
         smp.tune(TUNE, held_out=0, out=out)
-    with pytest.raises(ValueError, match="jobs: must be 1 or more"):
+    with pytest.raises(ValueError, match="jobs: 0 is not a whole number from 1 to 1024"):
         smp.tune(TUNE, jobs=0, out=out)
+    assert not out.exists()
+
+
+def test_bad_arguments_are_refused_at_the_call_naming_them(tmp_path):
+    # progress=5 was refused only after a generation had run; a float or str trial count and a
+    # path with a NUL raised pybind11's "Unable to cast Python instance to C++ type".
+    out = tmp_path / "out"
+    with pytest.raises(TypeError, match="progress: expected a function called with a dict"):
+        smp.tune(TUNE, progress=5, out=out)
+    with pytest.raises(TypeError, match="trials: expected a whole number, got float 1.5"):
+        smp.tune(TUNE, trials=1.5, out=out)
+    with pytest.raises(TypeError, match="evaluations: expected a whole number, got str '7'"):
+        smp.tune(TUNE, evaluations="7", out=out)
+    with pytest.raises(ValueError, match="out: the path .* has a NUL character"):
+        smp.tune(TUNE, out=str(out) + "\0x")
+    with pytest.raises(TypeError, match="file: expected a path"):
+        smp.tune(7, out=out)
     assert not out.exists()
 
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <map>
 
 #include "smp/config/fields.h"
@@ -134,6 +135,16 @@ std::optional<int> ValueReader::integer(const YAML::Node& n0, const std::string&
     int v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec == std::errc() && end == s.data() + s.size()) return v;
+    if (ec == std::errc::result_out_of_range && end == s.data() + s.size()) {
+      // A whole number, but too large a one: say so, not "expected a whole number".
+      const bool negative = s[0] == '-';
+      error(n0, fmt::format("{}: {} is too {} a whole number (at {} {}){}", what, s,
+                            negative ? "small" : "large", negative ? "least" : "most",
+                            negative ? std::numeric_limits<int>::min()
+                                     : std::numeric_limits<int>::max(),
+                            via));
+      return std::nullopt;
+    }
   }
   error(n0, fmt::format("{}: expected a whole number, got {}{}", what, kind_of(*n), via));
   return std::nullopt;

@@ -207,6 +207,13 @@ TEST(TuneFile, RefusesABudgetSmallerThanOneGeneration) {
             "the population's 6 (at least 7)");
 }
 
+TEST(TuneFile, ABudgetPastTheLargestWholeNumberSaysSo) {
+  // It said "expected a whole number" of 1000000000000.
+  EXPECT_EQ(only_error(with_line(16, "budget: {evaluations: 1000000000000}")),
+            ":16:23: error: budget.evaluations: 1000000000000 is too large a whole number (at "
+            "most 2147483647)");
+}
+
 TEST(TuneFile, RefusesAHeldOutSetWithoutItsOwnSeed) {
   EXPECT_EQ(only_error(with_line(13, "held_out: {trials: 8}")),
             ":13:1: error: held_out: missing 'seed: S' (seeds disjoint from the training's)");

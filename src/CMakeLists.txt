@@ -5,8 +5,9 @@
 #   smp::sim         sim/: the MuJoCo cell (src/sim/CMakeLists.txt)
 #   smp::render      render/: videos of runs, from their traces (MuJoCo's renderer, EGL, ffmpeg)
 #   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
-#                    statistics and reports, and the tuner of skill parameters (pagmo2's
-#                    CMA-ES, private)
+#                    statistics and reports, a sweep's shards and their merge (OpenSSL's
+#                    libcrypto for the digests, private), and the tuner of skill parameters
+#                    (pagmo2's CMA-ES, private)
 # Sources mirror include/smp/ folder by folder.
 set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -48,7 +49,10 @@ find_package(mujoco 2.2.2 REQUIRED CONFIG)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 smp_library(render render PUBLIC smp::sim smp::smp PRIVATE mujoco::mujoco OpenGL::EGL fmt::fmt)
 find_package(Pagmo REQUIRED)  # libpagmo-dev: CMA-ES for `smp tune` (montecarlo/cmaes_search.cc)
-smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp PRIVATE fmt::fmt Pagmo::pagmo)
+# libssl-dev: the SHA-256 digests a sweep shard records in shard.json (montecarlo/file_digest.cc)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+smp_library(montecarlo montecarlo PUBLIC smp::sim smp::report smp::smp
+            PRIVATE fmt::fmt Pagmo::pagmo OpenSSL::Crypto)
 # pagmo's cmaes holds Eigen vectors that libpagmo allocates and our inline destructor frees: both
 # must agree that malloc is aligned, as Debian's libpagmo was built (glibc, x86_64). Eigen assumes
 # the opposite under -fsanitize=address, and ASan then reports the free as an overflow.

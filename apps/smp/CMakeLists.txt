@@ -2,7 +2,7 @@
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
 add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc render.cc replay.cc run.cc
-                       sweep.cc sweep_compare.cc sweep_rerun.cc tune.cc validate.cc)
+                       sweep.cc sweep_compare.cc sweep_merge.cc sweep_rerun.cc tune.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
 target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo smp::render CLI11::CLI11 fmt::fmt Threads::Threads)
@@ -159,10 +159,8 @@ if(SMP_BUILD_TESTS)
 endif()
 
 # Sharded sweeps (issue 17's scale-out, docs/scale-out.md): `smp sweep --shard K/N|slurm|k8s`
-# and `smp sweep merge`, the shard's digests through OpenSSL's libcrypto (libssl-dev).
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_sources(smp_cli PRIVATE file_digest.cc sweep_merge.cc sweep_shard.cc)
-target_link_libraries(smp_cli PRIVATE OpenSSL::Crypto)
+# and `smp sweep merge`; the shards, their manifests and digests and the merge are
+# smp::montecarlo's (shard_manifest.h, sweep_merge.h, file_digest.h).
 if(SMP_BUILD_TESTS)
   # A sweep run whole and as three shards (K/N, a Slurm array task's and a Kubernetes pod's
   # environment), merged: the same results.csv, states.dot and summary.json; then what the merge

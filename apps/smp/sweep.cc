@@ -8,12 +8,12 @@
 #include <thread>
 
 #include "cli_support.h"
-#include "file_digest.h"
 #include "progress.h"
 #include "run.h"
+#include "smp/montecarlo/shard_choice.h"
+#include "smp/montecarlo/sweep_outputs.h"
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_runner.h"
-#include "sweep_shard.h"
 
 namespace smp::cli {
 namespace {
@@ -59,40 +59,6 @@ bool write_traces(const montecarlo::SweepDefinition& s, const std::string& world
     }
   }
   return same;
-}
-
-// The digest of the text the sweep read of `path` (what its trials ran), "" if it read none.
-std::string snapshot_sha256(const files::FileSnapshot& snapshot, const std::string& path) {
-  const std::string* text = snapshot.kept(path);
-  return text ? sha256_hex(*text) : "";
-}
-
-// What `smp sweep merge` checks of this shard (sweep_shard.h), into OUT/shard.json: the sweep,
-// skill and world files as the sweep read them when it started (not as they may be now).
-void write_manifest(const montecarlo::SweepDefinition& s, const files::FileSnapshot& snapshot,
-                    const std::string& world_path, const montecarlo::TrialShard& shard,
-                    const std::vector<TrialResult>& done, const montecarlo::SweepTiming& timing,
-                    const fs::path& out) {
-  ShardManifest m;
-  m.file = s.file;
-  const std::string* sweep_text = snapshot.kept(s.file);
-  m.sweep_text = sweep_text ? *sweep_text : "";
-  m.file_sha256 = sha256_hex(m.sweep_text);
-  m.skill = s.skill;
-  m.skill_sha256 = snapshot_sha256(snapshot, s.skill);
-  m.world = world_path;
-  m.world_sha256 = snapshot_sha256(snapshot, world_path);
-  m.seed = s.seed;
-  m.trials = s.trials;
-  m.grid_points = s.grid_points();
-  m.total_trials = s.total_trials();
-  m.build = build_id();
-  m.shard = shard;
-  m.trials_run = done.size();
-  m.jobs = timing.jobs;
-  m.wall_time_s = timing.wall_time_s;
-  m.transitions = montecarlo::transition_counts(done);
-  write_file((out / "shard.json").string(), json::text(manifest_json(m)));
 }
 
 }  // namespace
@@ -142,8 +108,8 @@ int sweep(const SweepArgs& a) {
   std::optional<montecarlo::TrialShard> shard;
   std::string shard_source;
   if (!a.shard.empty()) {
-    const ShardChoice c =
-        choose_shard(a.shard, total, [](const char* v) { return std::getenv(v); });
+    const montecarlo::ShardChoice c =
+        montecarlo::choose_shard(a.shard, total, [](const char* v) { return std::getenv(v); });
     if (!c.shard) {
       print_error("sweep", c.error);
       return kExitBadInput;
@@ -177,8 +143,8 @@ int sweep(const SweepArgs& a) {
     fmt::print(
         "sweep {} shard {} ({}): {} of {} trials of {} ({} grid points): trials {} (seed "
         "{} + trial), {} at once, output in {}\n",
-        s.name, shard_name(*shard), shard_source, share, total, s.skill, s.grid_points(),
-        shard_trials_text(*shard, total), s.seed, jobs, out);
+        s.name, montecarlo::shard_name(*shard), shard_source, share, total, s.skill,
+        s.grid_points(), montecarlo::shard_trials_text(*shard, total), s.seed, jobs, out);
     std::fflush(stdout);
   } else if (!a.quiet) {
     // Without -j, say where the number of jobs came from.
@@ -212,26 +178,18 @@ int sweep(const SweepArgs& a) {
 
   const std::vector<TrialResult>& done = ran.results;
   const bool interrupted = done.size() < share;
-  write_file((fs::path(out) / "results.csv").string(),
-             montecarlo::results_csv(s, done, world_path));
-  write_file((fs::path(out) / "summary.json").string(), montecarlo::summary_json(s, done, {wall, jobs}));
-  if (shard) write_manifest(s, snapshot, world_path, *shard, done, {wall, jobs}, out);
-  // The state machine with how many trials took each transition: where the skill fails.
-  const TransitionCounts counts = montecarlo::transition_counts(done);
-  const std::string states_dot = skill_dot(first.trial->skill, &counts);
-  write_file((fs::path(out) / "states.dot").string(), states_dot);
-  if (a.figures && !done.empty()) {
-    try {
-      montecarlo::write_success_plots(s, done, out);
-    } catch (const std::exception& e) {
-      print_warning("sweep", fmt::format("no plots: {}", e.what()));
-    }
-    try {
-      render_dot(states_dot, fs::path(out) / "states.png", "png");
-    } catch (const GraphvizError& e) {
-      print_warning("sweep", fmt::format("no state graph: {}", e.what()));
-    }
-  }
+  // results.csv, summary.json, states.dot and a shard's shard.json: its digests are those of the
+  // texts the trials ran (the snapshot), not of the files as they may be now.
+  montecarlo::SweepOutputOptions outputs;
+  outputs.timing = {wall, jobs};
+  outputs.world_path = world_path;
+  outputs.skill = &first.trial->skill;
+  outputs.shard = shard;
+  outputs.snapshot = &snapshot;
+  const std::string states_dot = montecarlo::write_sweep_outputs(s, done, outputs, out);
+  if (a.figures)
+    for (const std::string& w : montecarlo::write_sweep_figures(s, done, states_dot, out))
+      print_warning("sweep", w);
 
   const montecarlo::SweepTally t = montecarlo::tally(done);
   const std::size_t successes = t.successes, errors = t.errors;

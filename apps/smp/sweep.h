@@ -3,14 +3,16 @@
 // trials (docs/sweeps.md) in the simulated cell on N threads (default: every core) with a
 // progress line, and writes results.csv, summary.json and success_vs_<parameter>.png into DIR
 // (default runs/<sweep>-<timestamp>/). The trials run through montecarlo::run_trials
-// (sim/trial_runner.h), each loaded as a worker reaches it: the first trial's values are checked
-// before anything is written, a later trial's bad value stops the sweep when it is reached (exit
-// 2). The results are the same whatever N is. --traces then runs the failed (or all) trials
-// again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran (whatever
-// their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the trials
-// done are written) or a trial run again ended otherwise, 2 for bad input.
-// `--shard K/N` (or slurm, k8s) runs only the trials i with i % N == K - 1 and writes shard.json
-// beside them (sweep_shard.h); `smp sweep merge OUT SHARD_OUT...` combines the shards
+// (montecarlo/trial_runner.h), each loaded as a worker reaches it: the first trial's values are
+// checked before anything is written, a later trial's bad value stops the sweep when it is
+// reached (exit 2). The results are the same whatever N is. --traces then runs the failed (or
+// all) trials again, as `smp run` would, into DIR/trials/<trial>/. Exit 0 when every trial ran
+// (whatever their results), 1 when a trial could not run, the sweep was interrupted (Ctrl-C: the
+// trials done are written) or a trial run again ended otherwise, 2 for bad input.
+// The outputs are montecarlo::write_sweep_outputs's and write_sweep_figures's
+// (montecarlo/sweep_outputs.h). `--shard K/N` (or slurm, k8s: montecarlo/shard_choice.h) runs
+// only the trials i with i % N == K - 1 and writes shard.json beside them
+// (montecarlo/shard_manifest.h); `smp sweep merge OUT SHARD_OUT...` combines the shards
 // (sweep_merge.h, docs/scale-out.md).
 // `smp sweep rerun OUT TRIAL` runs one trial again from results.csv's rerun column (sweep_rerun.h).
 #include <CLI/CLI.hpp>
@@ -28,7 +30,7 @@ struct SweepArgs {
   bool figures = true;
   bool quiet = false;
   std::string traces = "none";  // none, failed, all: trials run again with their trace
-  std::string shard;            // empty: every trial; else K/N, slurm or k8s (sweep_shard.h)
+  std::string shard;            // empty: every trial; else K/N, slurm or k8s (shard_choice.h)
 };
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& args);

@@ -8,6 +8,8 @@
 // folder that is not a shard's, shards of different builds, seeds, trial counts, sweep, skill or
 // world files or splits, a shard given twice, a missing or an incomplete shard, and rows that are
 // not their shard's. Exit 0 when every trial ran, 1 when one could not (as `smp sweep`).
+// The merge is the library's (montecarlo/sweep_merge.h), and so is the writing of its outputs
+// (montecarlo/sweep_outputs.h): this command reads its arguments, calls them and prints.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 // differ by at most one. A shard's trials are independent of the others' (trial i's values and
 // seed are a function of i alone, sampling.h), so the shards can run anywhere, in any order.
 #include <cstddef>
+#include <string>
 
 namespace smp::montecarlo {
 
@@ -19,5 +20,10 @@ struct TrialShard {
   // Its k-th trial's index (k < trials(total)).
   std::size_t trial(std::size_t k) const noexcept { return index + k * count; }
 };
+
+// "K/N" (1-based K), for messages.
+std::string shard_name(const TrialShard& shard);
+// Its trials of `total`, for a message: "1, 5, 9" (three at most), "1, 5, ..., 97", "none".
+std::string shard_trials_text(const TrialShard& shard, std::size_t total);
 
 }  // namespace smp::montecarlo

@@ -1,37 +1,15 @@
-#include "file_digest.h"
+#include "smp/montecarlo/build_id.h"
 
 #include <elf.h>
 #include <fmt/format.h>
 #include <link.h>
-#include <openssl/evp.h>
 
-#include <fstream>
-#include <iterator>
-#include <memory>
-#include <stdexcept>
+#include <string_view>
 
+#include "smp/montecarlo/file_digest.h"
 #include "smp/version.h"
 
-namespace smp::cli {
-
-std::string sha256_hex(std::string_view bytes) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int size = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), digest, &size, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("SHA-256 failed (OpenSSL)");
-  std::string out;
-  for (unsigned int i = 0; i < size; ++i) out += fmt::format("{:02x}", digest[i]);
-  return out;
-}
-
-std::optional<std::string> file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return std::nullopt;
-  return sha256_hex(bytes);
-}
-
+namespace smp::montecarlo {
 namespace {
 
 // The linker's GNU build ID of the executable (ld --build-id, Debian's default): a hash of its
@@ -78,4 +56,4 @@ const std::string& build_id() {
   return id;
 }
 
-}  // namespace smp::cli
+}  // namespace smp::montecarlo

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
+
+#include "smp/files/read_file.h"
 
 namespace smp::montecarlo {
 
@@ -20,11 +20,12 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::optional<std::string> file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return std::nullopt;
-  return sha256_hex(bytes);
+  constexpr std::uintmax_t kMaxDigestedBytes = std::uintmax_t{4} << 30;  // (an executable)
+  try {
+    return sha256_hex(files::read_regular_file(path, kMaxDigestedBytes, "a file to digest"));
+  } catch (const files::ReadError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace smp::montecarlo

@@ -41,6 +41,7 @@ ShardManifest shard_manifest(const SweepDefinition& sweep, const files::FileSnap
   m.jobs = timing.jobs;
   m.wall_time_s = timing.wall_time_s;
   m.transitions = transition_counts(results);
+  m.results_sha256 = sha256_hex(results_csv(sweep, results, world_path));
   return m;
 }
 
@@ -68,6 +69,7 @@ json::Json manifest_json(const ShardManifest& m) {
     const auto& [from, to, event] = key;
     taken.push_back({{"from", from}, {"to", to}, {"event", event}, {"trials", count}});
   }
+  j["results_sha256"] = m.results_sha256;
   j["sweep_text"] = m.sweep_text;
   return j;
 }
@@ -108,6 +110,7 @@ ShardManifest manifest_of(const json::Json& j, const std::string& name) {
           field(t, "trials").get<std::size_t>();
     }
     m.transitions.trials = m.trials_run;
+    m.results_sha256 = field(j, "results_sha256").get<std::string>();
     m.sweep_text = field(j, "sweep_text").get<std::string>();
     return m;
   } catch (const json::Json::exception& e) {  // a field of the wrong type

@@ -3,9 +3,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
+#include "smp/files/read_file.h"
 #include "smp/montecarlo/file_digest.h"
 #include "smp/montecarlo/results_rows.h"
 
@@ -16,10 +15,17 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void refuse_shard(const std::string& message) { throw MergeRefused(message); }
 
-// The file's whole text ("" when it cannot be read).
-std::string shard_file_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+constexpr std::uintmax_t kMaxManifestBytes = 64 << 20;  // the sweep's text and the transitions
+constexpr std::uintmax_t kMaxResultsBytes = std::uintmax_t{1} << 30;  // ~1 million rows
+
+// The file's whole text through the one bounded reader (a device, a pipe or too large a file
+// is refused as the merge refuses any shard it cannot take).
+std::string shard_file_text(const fs::path& path, std::uintmax_t max_bytes, std::string_view what) {
+  try {
+    return files::read_regular_file(path.string(), max_bytes, what);
+  } catch (const files::ReadError& e) {
+    refuse_shard(e.what());
+  }
 }
 
 }  // namespace
@@ -32,7 +38,7 @@ ShardOutput read_shard_output(const std::string& folder) {
     refuse_shard(fmt::format("{} has no shard.json: not the output of smp sweep --shard", folder));
   json::Json j;
   try {
-    j = json::Json::parse(shard_file_text(manifest));
+    j = json::Json::parse(shard_file_text(manifest, kMaxManifestBytes, "a shard's shard.json"));
   } catch (const json::Json::parse_error& e) {
     refuse_shard(fmt::format("{}: not JSON: {}", manifest.string(), e.what()));
   }
@@ -59,7 +65,7 @@ SweepDefinition sweep_of_shard(const ShardOutput& shard) {
 ShardRows read_shard_rows(const SweepDefinition& sweep, const ShardOutput& shard) {
   const fs::path csv = fs::path(shard.folder) / "results.csv";
   if (!fs::is_regular_file(csv)) refuse_shard(fmt::format("{} has no results.csv", shard.folder));
-  const std::string text = shard_file_text(csv);
+  const std::string text = shard_file_text(csv, kMaxResultsBytes, "a shard's results.csv");
   ShardRows rows;
   rows.table = parse_results_csv(text, csv.string());
   rows.results = trial_results_of(sweep, rows.table, csv.string());
@@ -76,6 +82,12 @@ ShardRows read_shard_rows(const SweepDefinition& sweep, const ShardOutput& shard
   for (const auto& row : rows.table.rows) again += csv_line(row);
   if (again != text)
     refuse_shard(fmt::format("{}: its rows do not write back to the same bytes (edited by hand?)",
+                             csv.string()));
+  // Rows that read and write back well may still have been edited (a result, a peak force).
+  if (sha256_hex(text) != shard.manifest.results_sha256)
+    refuse_shard(fmt::format("{} is not the results.csv its shard.json records (its sha256 "
+                             "differs): its rows were edited or replaced since the shard wrote "
+                             "them",
                              csv.string()));
   return rows;
 }

@@ -64,9 +64,11 @@ double mcnemar_exact(std::size_t b, std::size_t c) {
   if (n == 0) return 1.0;
   // P(X <= k) = sum_i C(n, i) / 2^n, in logs (n may be thousands).
   double p = 0.0;
+  const double nn = static_cast<double>(n);
   for (std::size_t i = 0; i <= k; ++i) {
-    const double log_term = std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
-                            static_cast<double>(n) * std::log(2.0);
+    const double ii = static_cast<double>(i);
+    const double log_term = std::lgamma(nn + 1.0) - std::lgamma(ii + 1.0) -
+                            std::lgamma(nn - ii + 1.0) - nn * std::log(2.0);
     p += std::exp(log_term);
   }
   return std::min(1.0, 2.0 * p);

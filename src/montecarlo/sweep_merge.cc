@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 #include "smp/montecarlo/results_rows.h"
 #include "smp/montecarlo/shard_checks.h"
@@ -22,6 +23,14 @@ MergedSweep merge_shards(const std::vector<std::string>& folders, const std::str
     if (fs::exists(out) && fs::equivalent(out, s.folder, ec))
       throw MergeRefused(
           fmt::format("{} is the shard {}'s folder: merge into another", out, s.folder));
+  // Another command's outputs would be overwritten (a tune's summary.json, a run's): refused.
+  for (const auto& [file, whose] :
+       {std::pair{"tune.csv", "a tune's (smp tune)"}, std::pair{"checkpoint.json", "a tune's"},
+        std::pair{"trace.csv", "a run's (smp run)"}, std::pair{"shard.json", "a shard's"}}) {
+    if (fs::exists(fs::path(out) / file, ec))
+      throw MergeRefused(fmt::format("{} holds {}, {} output: merge into a folder of its own", out,
+                                     file, whose));
+  }
   for (const ShardOutput& s : shards) check_same_run(shards.front(), s);
   check_shards_cover(shards);
 

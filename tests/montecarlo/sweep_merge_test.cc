@@ -10,6 +10,8 @@
 
 #include <optional>
 
+#include "smp/montecarlo/results_rows.h"
+#include "smp/montecarlo/results_table.h"
 #include "smp/montecarlo/shard_output.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "sweep_test_folders.h"
@@ -178,6 +180,55 @@ TEST_F(SweepMerge, RefusesAResultsCsvEditedByHand) {
   EXPECT_EQ(refusal({shard_folder(0), shard_folder(1), edited.string()}),
             fmt::format("{}: its rows do not write back to the same bytes (edited by hand?)",
                         (edited / "results.csv").string()));
+}
+
+// A result or a peak force edited by hand reads back as well as the original: the shard's
+// digest of its rows tells them apart (it merged as "1/6 succeeded" with exit 0).
+TEST_F(SweepMerge, RefusesAResultOrAPeakForceEditedByHand) {
+  for (const char* column : {"result", "peak_force_n"}) {
+    const fs::path edited = *folder_ / (std::string("edited_") + column);
+    fs::copy(shard(1), edited);
+    const ResultsTable t =
+        parse_results_csv(test::text_of_file(edited / "results.csv"), "results.csv");
+    std::vector<std::vector<std::string>> rows = t.rows;
+    std::vector<std::string>& row = rows[0];
+    const auto cell = [&](const char* c) -> std::string& {
+      return row[static_cast<std::size_t>(t.index(c))];
+    };
+    if (column == std::string("result")) {  // the other way, its goal cell to match
+      const bool success = cell("result") == "success";
+      cell("result") = success ? "failure" : "success";
+      cell("goal") = success ? (cell("seated") == "1" ? "fn" : "tn")
+                             : (cell("seated") == "1" ? "tp" : "fp");
+    } else {
+      cell(column) = "1.5";
+    }
+    std::string csv = csv_line(t.columns);
+    for (const auto& r : rows) csv += csv_line(r);
+    test::write_text_file(edited / "results.csv", csv);
+    EXPECT_NE(refusal({shard_folder(0), edited.string(), shard_folder(2)})
+                  .find("is not the results.csv its shard.json records"),
+              std::string::npos)
+        << column;
+  }
+}
+
+// A merge into a tune's folder overwrote its summary.json.
+TEST_F(SweepMerge, RefusesToMergeIntoAnotherCommandsFolder) {
+  const fs::path tune = *folder_ / "a_tune";
+  fs::create_directories(tune);
+  test::write_text_file(tune / "tune.csv", "evaluation,fitness\n");
+  test::write_text_file(tune / "summary.json", "{\"tune\": \"t\"}\n");
+  try {
+    merge_shards({shard_folder(0), shard_folder(1), shard_folder(2)}, tune.string());
+    FAIL() << "merged into a tune's folder";
+  } catch (const MergeRefused& e) {
+    EXPECT_EQ(std::string(e.what()),
+              fmt::format("{} holds tune.csv, a tune's (smp tune) output: merge into a folder of "
+                          "its own",
+                          tune.string()));
+  }
+  EXPECT_EQ(test::text_of_file(tune / "summary.json"), "{\"tune\": \"t\"}\n");
 }
 
 TEST_F(SweepMerge, RefusesToMergeIntoAShardsFolder) {

@@ -32,11 +32,15 @@ struct ShardManifest {
   int jobs = 1;                  // threads
   double wall_time_s = 0.0;      // s, its sweep's wall time
   TransitionCounts transitions;  // over its trials (states.dot's counts)
+  // Of the results.csv written beside it: the merge refuses rows edited since (a result or a
+  // peak force changed by hand reads back as well as the original).
+  std::string results_sha256;
 };
 
 // The manifest of a shard's run: the sweep, skill and world files as the sweep read them when it
 // started (`snapshot`'s texts, not the files as they may be now; a file it never read has the
-// digest ""), the running build, and the results' count and transitions.
+// digest ""), the running build, the results' count and transitions, and the digest of their
+// results.csv (as results_csv writes it with `world_path`).
 ShardManifest shard_manifest(const SweepDefinition& sweep, const files::FileSnapshot& snapshot,
                              const std::string& world_path, const TrialShard& shard,
                              const std::vector<TrialResult>& results, const SweepTiming& timing);

@@ -1,6 +1,7 @@
 // The conversions between the library's types and Python's, and smp.SkillError.
 #include <pybind11/numpy.h>
 
+#include <limits>
 #include <string>
 
 #include "bindings.h"
@@ -149,8 +150,11 @@ std::pair<long long, long long> shard_argument(const py::handle& value) {
     throw py::type_error("shard: expected (K, N), two whole numbers (shard K of N), got " +
                          type_name(value) + " " + py::repr(value).cast<std::string>());
   const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
-  constexpr long long kMost = 1'000'000'000;
-  return {whole_argument(s[0], "shard's K", 1, kMost), whole_argument(s[1], "shard's N", 1, kMost)};
+  // Whole numbers here; 1 <= K <= N is the sweep's to check, with the trials it has.
+  constexpr long long kLeast = std::numeric_limits<long long>::min();
+  constexpr long long kMost = std::numeric_limits<long long>::max();
+  return {whole_argument(s[0], "shard's K", kLeast, kMost),
+          whole_argument(s[1], "shard's N", kLeast, kMost)};
 }
 
 py::object json_object(const std::string& text) {

@@ -13,18 +13,18 @@ namespace smp::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char* kCommand = "sweep compare";
-constexpr std::uintmax_t kMaxResultsBytes = std::uintmax_t{1} << 30;  // 1 GiB: ~1 million rows
+constexpr const char* kCompare = "sweep compare";
+constexpr std::uintmax_t kMaxComparedBytes = std::uintmax_t{1} << 30;  // 1 GiB: ~1 million rows
 
 // DIR/results.csv read; nothing (and the reason printed) when DIR is not a sweep's output.
-std::optional<montecarlo::ResultsTable> results_of(const std::string& dir) {
+std::optional<montecarlo::ResultsTable> compared_results(const std::string& dir) {
   const fs::path csv = fs::path(dir) / "results.csv";
   try {
     return montecarlo::parse_results_csv(
-        files::read_regular_file(csv.string(), kMaxResultsBytes, "a sweep's results.csv"),
+        files::read_regular_file(csv.string(), kMaxComparedBytes, "a sweep's results.csv"),
         csv.string());
   } catch (const std::exception& e) {
-    print_error(kCommand, fmt::format("{} (name the output folder of a smp sweep)", e.what()));
+    print_error(kCompare, fmt::format("{} (name the output folder of a smp sweep)", e.what()));
     return std::nullopt;
   }
 }
@@ -43,16 +43,16 @@ CLI::App* add_sweep_compare(CLI::App& sweep, SweepCompareArgs& a) {
 }
 
 int sweep_compare(const SweepCompareArgs& a) {
-  const auto reference = results_of(a.reference);
+  const auto reference = compared_results(a.reference);
   if (!reference) return kExitBadInput;
   std::vector<montecarlo::SweepComparison> comparisons;
   for (const std::string& dir : a.others) {
-    const auto other = results_of(dir);
+    const auto other = compared_results(dir);
     if (!other) return kExitBadInput;
     try {
       comparisons.push_back(montecarlo::compare_runs(*reference, a.reference, *other, dir));
     } catch (const std::runtime_error& e) {
-      print_error(kCommand, e.what());
+      print_error(kCompare, e.what());
       return kExitBadInput;
     }
   }

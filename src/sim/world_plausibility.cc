@@ -28,8 +28,24 @@ double fixture_reach(const PartGeometry& g) {
 
 }  // namespace
 
+double converged_timestep(PartKind) noexcept {
+  // The study found 0.25 ms for the D-subs (DE-9, DB-25) and no coarser step for the round
+  // peg (its impact force falls with the step: the contacts' time constant is 2 steps).
+  return 0.25e-3;
+}
+
 std::vector<config::FieldProblem> world_plausibility_problems(const WorldConfig& c) {
   std::vector<config::FieldProblem> out;
+  if (c.physics.timestep > converged_timestep(c.part.kind) * (1.0 + 1e-9)) {
+    out.push_back(
+        {"physics.timestep",
+         fmt::format("physics.timestep = {} is coarser than the {} at which the timestep study "
+                     "found this part's results the same as at 0.125 ms (docs/results.md, "
+                     "\"Which timestep\"): goal times and peak forces shift (a 1 ms step made "
+                     "the fast DE-9's p95 goal time 2.49 s, not 2.99 s)",
+                     v(c.physics.timestep, Q::kTime),
+                     v(converged_timestep(c.part.kind), Q::kTime))});
+  }
   const double m = c.part.mass;
   const double weight = m * c.physics.gravity;  // N
   if (c.grasp.kind == GraspKind::kCompliant) {

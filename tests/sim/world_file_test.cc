@@ -394,5 +394,21 @@ TEST(WorldFile, EveryDefaultFitsItsTableAndTheTablesCoverEverySection) {
                                "physics.contact_dampratio", "physics.solver_tolerance"}));
 }
 
+TEST(WorldFile, AStepCoarserThanTheStudysConvergedOneIsWarnedCitingIt) {
+  const WorldLoad coarse = load_world_text(
+      "world: w\npart:\n  kind: dsub\nphysics: {control_period: 1 ms, timestep: 0.5 ms}\n", "w.yaml");
+  ASSERT_TRUE(coarse.world) << coarse.diagnostics.text();
+  EXPECT_NE(coarse.diagnostics.text().find(
+                "warning: physics.timestep = 0.0005 s is coarser than the 0.00025 s at which the "
+                "timestep study found this part's results the same as at 0.125 ms "
+                "(docs/results.md, \"Which timestep\")"),
+            std::string::npos)
+      << coarse.diagnostics.text();
+  const WorldLoad fine = load_world_text(
+      "world: w\npart:\n  kind: dsub\nphysics: {control_period: 1 ms, timestep: 0.125 ms}\n",
+      "w.yaml");
+  EXPECT_EQ(fine.diagnostics.text().find("timestep study"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace smp::sim

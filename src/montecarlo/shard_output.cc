@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 
 #include "smp/files/read_file.h"
 #include "smp/montecarlo/file_digest.h"
@@ -69,6 +70,15 @@ ShardRows read_shard_rows(const SweepDefinition& sweep, const ShardOutput& shard
   ShardRows rows;
   rows.table = parse_results_csv(text, csv.string());
   rows.results = trial_results_of(sweep, rows.table, csv.string());
+  // A row repeated is named, with the lines of both (the trial lists alone read the same).
+  std::map<std::size_t, std::size_t> line_of;  // trial -> its first row's line
+  for (std::size_t r = 0; r < rows.results.size(); ++r) {
+    const std::size_t trial = rows.results[r].values.index;
+    const auto [seen, first] = line_of.emplace(trial, rows.table.row_lines[r]);
+    if (!first)
+      refuse_shard(fmt::format("{}:{}: trial {} again (its row is also at line {})", csv.string(),
+                               rows.table.row_lines[r], trial, seen->second));
+  }
   const TrialShard& k = shard.manifest.shard;
   const std::size_t share = k.trials(sweep.total_trials());
   bool theirs = rows.results.size() == share;

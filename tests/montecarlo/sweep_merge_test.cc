@@ -169,6 +169,19 @@ TEST_F(SweepMerge, RefusesAResultsCsvRowThatIsNotItsShards) {
       fmt::format("{} holds trials 1, shard 3/3 is trials 2", (rows / "results.csv").string()));
 }
 
+// A duplicated row printed two identical trial lists without saying which row repeats.
+TEST_F(SweepMerge, RefusesARepeatedRowNamingBothLines) {
+  const fs::path repeated = *folder_ / "repeated";
+  fs::copy(shard(2), repeated);
+  std::string csv = test::text_of_file(repeated / "results.csv");
+  const std::size_t row = csv.find('\n') + 1;  // the first row, written twice
+  csv += csv.substr(row, csv.find('\n', row) + 1 - row);
+  test::write_text_file(repeated / "results.csv", csv);
+  EXPECT_EQ(refusal({shard_folder(0), shard_folder(1), repeated.string()}),
+            fmt::format("{}:3: trial 2 again (its row is also at line 2)",
+                        (repeated / "results.csv").string()));
+}
+
 TEST_F(SweepMerge, RefusesAResultsCsvEditedByHand) {
   const fs::path edited = *folder_ / "edited";
   fs::copy(shard(2), edited);

@@ -233,9 +233,12 @@ void RealtimeRunner::watch() noexcept {
     if (b != beat) {
       beat = b;
       beat_seen = now;
-    } else if (now - beat_seen >= timeout) {  // stop the robot first, end the run second
-      robot_.halt();
+    } else if (now - beat_seen >= timeout) {
+      // End the run, then stop the robot a store later: with the flag set first, the stuck
+      // cycle, once the halt frees it, is the last (halted first, a loaded machine could run
+      // one more cycle before the flag was seen). The halt overrides whatever it writes.
       halted_.store(true, std::memory_order_release);
+      robot_.halt();
       result_.watchdog_fired = true;
       result_.watchdog_cycle = b;
       break;

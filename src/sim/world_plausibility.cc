@@ -28,10 +28,11 @@ double fixture_reach(const PartGeometry& g) {
 
 }  // namespace
 
-double converged_timestep(PartKind) noexcept {
-  // The study found 0.25 ms for the D-subs (DE-9, DB-25) and no coarser step for the round
-  // peg (its impact force falls with the step: the contacts' time constant is 2 steps).
-  return 0.25e-3;
+double converged_timestep(PartKind kind) noexcept {
+  // The study: 0.25 ms for the D-subs (DE-9, DB-25), the round peg and the hex shaft (their
+  // impact force falls with the step: the contacts' time constant is 2 steps); the square peg
+  // the same at 0.5 ms as at 0.125 ms, in its goal and physics-drawn sweeps.
+  return kind == PartKind::kRectPeg ? 0.5e-3 : 0.25e-3;
 }
 
 std::vector<config::FieldProblem> world_plausibility_problems(const WorldConfig& c) {

@@ -408,6 +408,14 @@ TEST(WorldFile, AStepCoarserThanTheStudysConvergedOneIsWarnedCitingIt) {
       "world: w\npart:\n  kind: dsub\nphysics: {control_period: 1 ms, timestep: 0.125 ms}\n",
       "w.yaml");
   EXPECT_EQ(fine.diagnostics.text().find("timestep study"), std::string::npos);
+  // The square peg converged at 0.5 ms: warned only past it.
+  const std::string rect = "world: w\npart:\n  kind: rect_peg\nphysics: {control_period: 1 ms, ";
+  EXPECT_EQ(load_world_text(rect + "timestep: 0.5 ms}\n", "w.yaml").diagnostics.text().find(
+                "timestep study"),
+            std::string::npos);
+  EXPECT_NE(load_world_text(rect + "timestep: 1 ms}\n", "w.yaml").diagnostics.text().find(
+                "coarser than the 0.0005 s at which the timestep study"),
+            std::string::npos);
 }
 
 }  // namespace

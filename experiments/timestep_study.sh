@@ -5,7 +5,7 @@
 # compared with the finest by `smp sweep compare`, its table into OUT/<sweep>/compare.md.
 # Each sweep file is the shipped one with `physics.timestep` added as a fixed parameter at its
 # end (a parameter appended changes no other parameter's draws), written to OUT/sweeps/.
-# About an hour on 2 cores. `J=N` sets the trials run at once, `SMP=path` the smp binary,
+# About an hour and a half on 2 cores. `J=N` sets the trials run at once, `SMP=path` the smp binary,
 # `ONLY=name` runs one sweep of the list. Run from anywhere.
 set -eu
 cd "$(dirname "$0")/.."

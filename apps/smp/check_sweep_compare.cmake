@@ -1,4 +1,4 @@
-# `smp sweep compare REF OTHER...`: a sweep run twice on the same trials is no different from
+# `smp sweep compare REF OTHER...`: a sweep run twice on the same trials is the same as
 # itself (exit 0, the table written by --markdown); a run of other trials (other seeds) and a
 # folder that is not a sweep's output are refused (exit 2).
 # Run with -DSMP=<smp> -DSWEEP=<sweep file> -DOTHER=<another sweep file> -DOUT=<folder>.
@@ -17,9 +17,9 @@ execute_process(COMMAND ${SMP} sweep ${OTHER} -j 2 --out ${OUT}/other --no-figur
 execute_process(COMMAND ${SMP} sweep compare ${OUT}/a ${OUT}/b --markdown ${OUT}/compare.md
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
-if(NOT rc EQUAL 0 OR NOT out MATCHES "no different than [^\n]* over 4 trials \\(nothing drawn"
+if(NOT rc EQUAL 0 OR NOT out MATCHES "the same as [^\n]* over 4 trials \\(drawn differently: nothing\\)"
    OR NOT out MATCHES "\\| 100.0 % \\| 0 vs 0: p = 1 ")
-  message(FATAL_ERROR "a run compared with itself: exit ${rc}, not 'no different' over 4 trials")
+  message(FATAL_ERROR "a run compared with itself: exit ${rc}, not 'the same as' over 4 trials")
 endif()
 file(READ ${OUT}/compare.md table)
 if(NOT table MATCHES "^\\| run \\| success")

@@ -62,8 +62,8 @@ int sweep_compare(const SweepCompareArgs& a) {
   for (const montecarlo::SweepComparison& c : comparisons) {
     std::string columns;
     for (const std::string& n : c.differing_columns) columns += (columns.empty() ? "" : ", ") + n;
-    fmt::print("{}: {} than {} over {} trials ({} drawn differently): {}\n", c.other.name,
-               c.indistinguishable() ? "no different" : "DIFFERENT", a.reference, c.trials,
+    fmt::print("{}: {} {} over {} trials (drawn differently: {}): {}\n", c.other.name,
+               c.indistinguishable() ? "the same as" : "DIFFERS from", a.reference, c.trials,
                columns.empty() ? "nothing" : columns,
                c.indistinguishable()
                    ? "no test tells them apart at 5 %"

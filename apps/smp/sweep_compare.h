@@ -5,9 +5,9 @@
 // success with its interval, false goals, goal times and peak forces, the share of trials that
 // ended the same way, McNemar's test on the paired outcomes and Kolmogorov-Smirnov tests on the
 // goal times and peak forces, and which drawn values differ. Prints the table (Markdown) and a
-// verdict per run; --markdown also writes the table to FILE. Exit 0 when no run differs from the
-// reference at 5 %, 1 when one does, 2 for a folder that is not a sweep's output or runs of other
-// trials.
+// verdict per run (the same as the reference, or DIFFERS from it); --markdown also writes the
+// table to FILE. Exit 0 when no run differs from the reference at 5 %, 1 when one does, 2 for a
+// folder that is not a sweep's output or runs of other trials.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

@@ -64,8 +64,10 @@ void BM_SweepShare(benchmark::State& state, const std::string& name, int trials,
   state.counters["outside_physics_pct"] = 100.0 * (1.0 - physics / trial);
 }
 
-#define SMP_SWEEP_BENCH(kind, name, trials)                                                  \
-  BENCHMARK_CAPTURE(kind, name##_before, #name, trials, false)->Iterations(1)->Unit(benchmark::kSecond); \
+#define SMP_SWEEP_BENCH(kind, name, trials)                    \
+  BENCHMARK_CAPTURE(kind, name##_before, #name, trials, false) \
+      ->Iterations(1)                                          \
+      ->Unit(benchmark::kSecond);                              \
   BENCHMARK_CAPTURE(kind, name##_now, #name, trials, true)->Iterations(1)->Unit(benchmark::kSecond)
 
 SMP_SWEEP_BENCH(BM_SweepSpeed, dconnector_9pin_fast, 120);

@@ -128,8 +128,7 @@ std::string path_text(const py::handle& path, const char* name) {
   return text;
 }
 
-long long whole_argument(const py::handle& value, const char* name, long long low,
-                         long long high) {
+long long whole_argument(const py::handle& value, const char* name, long long low, long long high) {
   const bool integer = !py::isinstance<py::bool_>(value) && py::hasattr(value, "__index__") &&
                        !py::isinstance<py::float_>(value);
   if (!integer)
@@ -144,8 +143,8 @@ long long whole_argument(const py::handle& value, const char* name, long long lo
 }
 
 std::pair<long long, long long> shard_argument(const py::handle& value) {
-  const bool pair = (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) &&
-                    py::len(value) == 2;
+  const bool pair =
+      (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) && py::len(value) == 2;
   if (!pair)
     throw py::type_error("shard: expected (K, N), two whole numbers (shard K of N), got " +
                          type_name(value) + " " + py::repr(value).cast<std::string>());

@@ -35,8 +35,9 @@ py::tuple run(const py::object& skill, const py::object& world, const py::object
       seed.is_none() ? -1
                      : whole_argument(seed, "seed", 0, std::numeric_limits<std::int64_t>::max());
 
-  sim::RunFiles files = sim::load_run_files(skill_path, world.is_none() ? "" : path_text(world, "world"),
-                                            split_overrides(parse_set_texts(sets)));
+  sim::RunFiles files =
+      sim::load_run_files(skill_path, world.is_none() ? "" : path_text(world, "world"),
+                          split_overrides(parse_set_texts(sets)));
   raise_if_errors(files.skill.diagnostics);
   raise_if_errors(files.world->diagnostics);
   sim::WorldConfig& config = *files.world->world;

@@ -111,8 +111,8 @@ py::dict tune(const py::object& file, const py::object& jobs_arg, const py::obje
   montecarlo::TuneLoad loaded = montecarlo::load_tune_file(path);
   raise_if_errors(loaded.diagnostics);
   montecarlo::TuneDefinition& t = *loaded.tune;
-  const montecarlo::TuneOverrides overrides{whole(trials, "trials"), whole(evaluations, "evaluations"),
-                                            whole(held_out, "held_out")};
+  const montecarlo::TuneOverrides overrides{
+      whole(trials, "trials"), whole(evaluations, "evaluations"), whole(held_out, "held_out")};
   if (const auto refused = montecarlo::apply_tune_overrides(t, overrides))
     throw py::value_error(*refused);
   // The first training trial, with the skill's own values, is checked before anything is written.

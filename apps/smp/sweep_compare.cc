@@ -62,13 +62,14 @@ int sweep_compare(const SweepCompareArgs& a) {
   for (const montecarlo::SweepComparison& c : comparisons) {
     std::string columns;
     for (const std::string& n : c.differing_columns) columns += (columns.empty() ? "" : ", ") + n;
-    fmt::print("{}: {} {} over {} trials (drawn differently: {}): {}\n", c.other.name,
-               c.indistinguishable() ? "the same as" : "DIFFERS from", a.reference, c.trials,
-               columns.empty() ? "nothing" : columns,
-               c.indistinguishable()
-                   ? "no test tells them apart at 5 %"
-                   : fmt::format("success p = {:.3g}, goal times p = {:.3g}, peak forces p = {:.3g}",
-                                 c.success_p, c.goal_time.p_value, c.peak_force.p_value));
+    fmt::print(
+        "{}: {} {} over {} trials (drawn differently: {}): {}\n", c.other.name,
+        c.indistinguishable() ? "the same as" : "DIFFERS from", a.reference, c.trials,
+        columns.empty() ? "nothing" : columns,
+        c.indistinguishable()
+            ? "no test tells them apart at 5 %"
+            : fmt::format("success p = {:.3g}, goal times p = {:.3g}, peak forces p = {:.3g}",
+                          c.success_p, c.goal_time.p_value, c.peak_force.p_value));
     differs = differs || !c.indistinguishable();
   }
   if (!a.markdown.empty()) write_file(a.markdown, table);

@@ -15,9 +15,9 @@
 namespace smp::cli {
 
 struct SweepCompareArgs {
-  std::string reference;           // output folder
+  std::string reference;            // output folder
   std::vector<std::string> others;  // output folders
-  std::string markdown;            // empty: no file
+  std::string markdown;             // empty: no file
 };
 
 // Adds `compare` under the `sweep` subcommand.

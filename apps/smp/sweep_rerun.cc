@@ -70,8 +70,8 @@ std::optional<std::size_t> trial_index(const std::string& text) {
   std::size_t n = 0;
   const char* end = text.data() + text.size();
   const auto [at, error] = std::from_chars(text.data(), end, n);
-  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) ||
-      error != std::errc() || at != end)
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || error != std::errc() ||
+      at != end)
     return std::nullopt;
   return n;
 }
@@ -123,7 +123,6 @@ std::string command_mismatch(const montecarlo::ResultsTable& table,
   }
   return "";
 }
-
 
 }  // namespace
 
@@ -210,7 +209,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
   }
   const std::string mismatch = command_mismatch(table, cells, r, sweep_summary);
   if (!mismatch.empty()) {
-    print_error(kCommand, fmt::format("{}: the rerun command is not the trial's: {}", at, mismatch));
+    print_error(kCommand,
+                fmt::format("{}: the rerun command is not the trial's: {}", at, mismatch));
     return kExitBadInput;
   }
   r.out = a.out.empty() ? (dir / "trials" / fmt::format("{:03}", *trial)).string() : a.out;
@@ -237,7 +237,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
                 fmt::format("the rerun wrote no {} (exit {})", summary_path.string(), rc));
     return rc == 0 ? kExitFailure : rc;
   }
-  const json::Json s = json::Json::parse(text_of(summary_path, kMaxSummaryBytes, "a run's summary.json"));
+  const json::Json s =
+      json::Json::parse(text_of(summary_path, kMaxSummaryBytes, "a run's summary.json"));
   const double sim_time = s.value("sim_time_s", -1.0);
   const std::string sweep_time = cell("sim_time_s");
   const bool same = summary_text(s, "result") == cell("result") &&

@@ -8,8 +8,8 @@
 #include <map>
 
 #include "smp/config/fields.h"
-#include "smp/config/yaml_text.h"
 #include "smp/config/units.h"
+#include "smp/config/yaml_text.h"
 
 namespace smp::config {
 namespace {
@@ -138,11 +138,11 @@ std::optional<int> ValueReader::integer(const YAML::Node& n0, const std::string&
     if (ec == std::errc::result_out_of_range && end == s.data() + s.size()) {
       // A whole number, but too large a one: say so, not "expected a whole number".
       const bool negative = s[0] == '-';
-      error(n0, fmt::format("{}: {} is too {} a whole number (at {} {}){}", what, s,
-                            negative ? "small" : "large", negative ? "least" : "most",
-                            negative ? std::numeric_limits<int>::min()
-                                     : std::numeric_limits<int>::max(),
-                            via));
+      error(n0,
+            fmt::format(
+                "{}: {} is too {} a whole number (at {} {}){}", what, s,
+                negative ? "small" : "large", negative ? "least" : "most",
+                negative ? std::numeric_limits<int>::min() : std::numeric_limits<int>::max(), via));
       return std::nullopt;
     }
   }

@@ -22,8 +22,8 @@ const char* kind_of(mode_t mode) {
 
 ReadError too_large(const std::string& path, std::uintmax_t bytes, std::string_view at_least,
                     std::uintmax_t max_bytes, std::string_view what) {
-  return ReadError(fmt::format("{}: {}{} bytes, more than the {} bytes {} may have", path,
-                               at_least, bytes, max_bytes, what));
+  return ReadError(fmt::format("{}: {}{} bytes, more than the {} bytes {} may have", path, at_least,
+                               bytes, max_bytes, what));
 }
 
 }  // namespace

@@ -95,10 +95,11 @@ ShardRows read_shard_rows(const SweepDefinition& sweep, const ShardOutput& shard
                              csv.string()));
   // Rows that read and write back well may still have been edited (a result, a peak force).
   if (sha256_hex(text) != shard.manifest.results_sha256)
-    refuse_shard(fmt::format("{} is not the results.csv its shard.json records (its sha256 "
-                             "differs): its rows were edited or replaced since the shard wrote "
-                             "them",
-                             csv.string()));
+    refuse_shard(
+        fmt::format("{} is not the results.csv its shard.json records (its sha256 "
+                    "differs): its rows were edited or replaced since the shard wrote "
+                    "them",
+                    csv.string()));
   return rows;
 }
 

@@ -16,8 +16,8 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // The columns every results.csv has (sweep_report.h), between which the drawn values stand:
 // trial, seed, <values...>, result, ...
-const char* const kNeeded[] = {"trial", "seed", "result", "final_state", "goal", "goal_time_s",
-                               "peak_force_n"};
+const char* const kNeeded[] = {"trial", "seed",        "result",      "final_state",
+                               "goal",  "goal_time_s", "peak_force_n"};
 
 double number_or_nan(const std::string& cell) {
   double x = kNan;
@@ -77,7 +77,8 @@ std::vector<double> column_numbers(const std::vector<Row>& rows, const char* col
 }
 
 std::string percent(std::size_t k, std::size_t n) {
-  return n == 0 ? "-" : fmt::format("{:.1f} %", 100.0 * static_cast<double>(k) / static_cast<double>(n));
+  return n == 0 ? "-"
+                : fmt::format("{:.1f} %", 100.0 * static_cast<double>(k) / static_cast<double>(n));
 }
 
 std::string number_text(double x, const char* format) {
@@ -101,10 +102,10 @@ SweepComparison compare_runs(const ResultsTable& reference, const std::string& r
   if (other_rows.size() != other.rows.size())
     throw std::runtime_error(fmt::format("{}: a trial appears twice", other_name));
   if (reference.rows.size() != other.rows.size())
-    throw std::runtime_error(fmt::format("{} holds trials {}, {} holds {}: not runs of the same "
-                                         "trials",
-                                         reference_name, reference.trial_ranges(), other_name,
-                                         other.trial_ranges()));
+    throw std::runtime_error(
+        fmt::format("{} holds trials {}, {} holds {}: not runs of the same "
+                    "trials",
+                    reference_name, reference.trial_ranges(), other_name, other.trial_ranges()));
   SweepComparison c;
   const std::vector<std::string> ref_values = value_columns(reference);
   const std::vector<std::string> other_values = value_columns(other);
@@ -125,10 +126,10 @@ SweepComparison compare_runs(const ResultsTable& reference, const std::string& r
                                            other.trial_ranges()));
     const Row y{&other.rows[found->second], &other};
     if (x.cell("seed") != y.cell("seed"))
-      throw std::runtime_error(fmt::format("trial {} has seed {} in {} and {} in {}: not runs of "
-                                           "the same trials",
-                                           x.cell("trial"), x.cell("seed"), reference_name,
-                                           y.cell("seed"), other_name));
+      throw std::runtime_error(
+          fmt::format("trial {} has seed {} in {} and {} in {}: not runs of "
+                      "the same trials",
+                      x.cell("trial"), x.cell("seed"), reference_name, y.cell("seed"), other_name));
     for (const std::string& n : ref_values) {
       if (other.index(n) < 0 || std::find(differing.begin(), differing.end(), n) != differing.end())
         continue;
@@ -167,12 +168,11 @@ std::string comparison_markdown(const std::vector<SweepComparison>& comparisons)
       "| peak forces differ (KS D, p) | goal time difference p95 | verdict at 5 % |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto run_cells = [](const ComparedRun& r, std::size_t n) {
-    return fmt::format("| {} | {}/{} ({:.1f}-{:.1f} %) | {} | {} / {} s | {} / {} N ", r.name,
-                       r.successes, n, 100.0 * r.success.low, 100.0 * r.success.high,
-                       r.false_goals, number_text(r.goal_time_median, "{:.2f}"),
-                       number_text(r.goal_time_p95, "{:.2f}"),
-                       number_text(r.peak_force_median, "{:.1f}"),
-                       number_text(r.peak_force_max, "{:.1f}"));
+    return fmt::format(
+        "| {} | {}/{} ({:.1f}-{:.1f} %) | {} | {} / {} s | {} / {} N ", r.name, r.successes, n,
+        100.0 * r.success.low, 100.0 * r.success.high, r.false_goals,
+        number_text(r.goal_time_median, "{:.2f}"), number_text(r.goal_time_p95, "{:.2f}"),
+        number_text(r.peak_force_median, "{:.1f}"), number_text(r.peak_force_max, "{:.1f}"));
   };
   if (comparisons.empty()) return out;
   const SweepComparison& first = comparisons.front();

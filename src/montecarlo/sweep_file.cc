@@ -8,10 +8,10 @@
 #include <limits>
 #include <sstream>
 
-#include "smp/montecarlo/sampling.h"
 #include "smp/config/field_reader.h"
-#include "smp/config/yaml_text.h"
 #include "smp/config/units.h"
+#include "smp/config/yaml_text.h"
+#include "smp/montecarlo/sampling.h"
 
 namespace smp::montecarlo {
 namespace {

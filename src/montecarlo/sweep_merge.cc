@@ -28,8 +28,8 @@ MergedSweep merge_shards(const std::vector<std::string>& folders, const std::str
        {std::pair{"tune.csv", "a tune's (smp tune)"}, std::pair{"checkpoint.json", "a tune's"},
         std::pair{"trace.csv", "a run's (smp run)"}, std::pair{"shard.json", "a shard's"}}) {
     if (fs::exists(fs::path(out) / file, ec))
-      throw MergeRefused(fmt::format("{} holds {}, {} output: merge into a folder of its own", out,
-                                     file, whose));
+      throw MergeRefused(
+          fmt::format("{} holds {}, {} output: merge into a folder of its own", out, file, whose));
   }
   for (const ShardOutput& s : shards) check_same_run(shards.front(), s);
   check_shards_cover(shards);

@@ -31,8 +31,7 @@ Diagnostic trial_error(const SweepDefinition& s, const TrialValues& v, const Dia
 
 }  // namespace
 
-TrialLoad load_trial(const SweepDefinition& s, std::size_t index,
-                     files::FileSnapshot* snapshot) {
+TrialLoad load_trial(const SweepDefinition& s, std::size_t index, files::FileSnapshot* snapshot) {
   TrialLoad out;
   TrialValues v = sample_trial(s, index);
   SplitOverrides sets;
@@ -68,10 +67,12 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
   TrialRun run;
   files::FileSnapshot own_files;
   sim::ModelCache own_models;
-  files::FileSnapshot* const snapshot =
-      !options.reuse ? nullptr : options.files ? options.files : &own_files;
-  sim::ModelCache* const models =
-      !options.reuse ? nullptr : options.models ? options.models : &own_models;
+  files::FileSnapshot* const snapshot = !options.reuse  ? nullptr
+                                        : options.files ? options.files
+                                                        : &own_files;
+  sim::ModelCache* const models = !options.reuse   ? nullptr
+                                  : options.models ? options.models
+                                                   : &own_models;
   const auto stopped = [&] {
     return refused.load() || (options.stop != nullptr && *options.stop != 0);
   };

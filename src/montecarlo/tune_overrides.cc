@@ -39,9 +39,10 @@ std::optional<std::string> apply_tune_overrides(TuneDefinition& t, const TuneOve
   if (!(o.trials || o.held_out)) return std::nullopt;  // (the file's own were checked)
   for (const auto& [range, what] : {std::pair{training, "training"}, std::pair{held, "held-out"}})
     if (range.wraps())
-      return fmt::format("--trials or --held-out make {} {} trials from seed {}, past the last "
-                         "seed 2^64 - 1 (they would wrap onto seeds 0, 1, ...)",
-                         range.count, what, range.first);
+      return fmt::format(
+          "--trials or --held-out make {} {} trials from seed {}, past the last "
+          "seed 2^64 - 1 (they would wrap onto seeds 0, 1, ...)",
+          range.count, what, range.first);
   if (overlap(training, held))
     return fmt::format(
         "--trials or --held-out make the training seeds {} overlap the held-out seeds {}",

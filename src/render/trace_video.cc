@@ -105,8 +105,8 @@ VideoReport render_trace_video(const Trace& trace, const sim::WorldConfig& world
   std::size_t row = 0;
   for (std::int64_t k = 0; k < frames; ++k) {
     if (options.stop != nullptr && *options.stop != 0)  // (the writer's destructor cleans up)
-      throw std::runtime_error(fmt::format("interrupted at frame {} of {}: no video written", k,
-                                           frames));
+      throw std::runtime_error(
+          fmt::format("interrupted at frame {} of {}: no video written", k, frames));
     const double t = static_cast<double>(k) / fps;  // s
     while (row + 1 < rows && col.at(0, row + 1) <= t + 1e-9) ++row;
     const Pose tool(Vec3(col.at(1, row), col.at(2, row), col.at(3, row)),

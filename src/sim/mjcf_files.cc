@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sys/stat.h>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -37,8 +38,14 @@ std::vector<Tag> tags_of(std::string_view x) {
     i = at == std::string_view::npos ? x.size() : at + end.size();
   };
   while ((i = x.find('<', i)) != std::string_view::npos) {
-    if (x.substr(i, 4) == "<!--") { skip_to("-->"); continue; }
-    if (x.substr(i, 9) == "<![CDATA[") { skip_to("]]>"); continue; }
+    if (x.substr(i, 4) == "<!--") {
+      skip_to("-->");
+      continue;
+    }
+    if (x.substr(i, 9) == "<![CDATA[") {
+      skip_to("]]>");
+      continue;
+    }
     if (i + 1 < x.size() && (x[i + 1] == '?' || x[i + 1] == '!' || x[i + 1] == '/')) {
       skip_to(">");
       continue;
@@ -50,13 +57,25 @@ std::vector<Tag> tags_of(std::string_view x) {
     i = name_end;
     while (i < x.size() && x[i] != '>') {
       const std::size_t key = x.find_first_not_of(" \t\r\n/", i);
-      if (key == std::string_view::npos || x[key] == '>') { i = key; break; }
+      if (key == std::string_view::npos || x[key] == '>') {
+        i = key;
+        break;
+      }
       const std::size_t eq = x.find_first_of("=>", key);
-      if (eq == std::string_view::npos || x[eq] == '>') { i = eq; break; }
+      if (eq == std::string_view::npos || x[eq] == '>') {
+        i = eq;
+        break;
+      }
       const std::size_t quote = x.find_first_of("\"'", eq);
-      if (quote == std::string_view::npos) { i = x.size(); break; }
+      if (quote == std::string_view::npos) {
+        i = x.size();
+        break;
+      }
       const std::size_t close = x.find(x[quote], quote + 1);
-      if (close == std::string_view::npos) { i = x.size(); break; }
+      if (close == std::string_view::npos) {
+        i = x.size();
+        break;
+      }
       std::string k(x.substr(key, eq - key));
       while (!k.empty() && std::isspace(static_cast<unsigned char>(k.back()))) k.pop_back();
       t.values[lower(k)] = std::string(x.substr(quote + 1, close - quote - 1));

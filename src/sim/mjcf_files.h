@@ -12,9 +12,9 @@
 namespace smp::sim {
 
 struct MjcfFiles {
-  std::size_t xml_bytes = 0;        // the model's file and its includes, together
-  std::size_t geoms = 0;            // <geom> elements in them
-  std::vector<std::string> named;   // every file checked, as MuJoCo would open it
+  std::size_t xml_bytes = 0;       // the model's file and its includes, together
+  std::size_t geoms = 0;           // <geom> elements in them
+  std::vector<std::string> named;  // every file checked, as MuJoCo would open it
 };
 
 // `field` names the world file's key in messages ("mjcf.file").

@@ -94,9 +94,10 @@ LoadedModel load(const std::string& file, const std::string& field) {
     refuse("{}: {} has {} meshes, more than the {} a part may have", field, file, out.m->nmesh,
            kMaxPartMeshes);
   if (out.m->nmeshvert > kMaxPartMeshVertices)
-    refuse("{}: {}'s meshes have {} vertices, more than the {} a part may have (each contact "
-           "with a mesh costs the cell's step: decimate it)",
-           field, file, out.m->nmeshvert, kMaxPartMeshVertices);
+    refuse(
+        "{}: {}'s meshes have {} vertices, more than the {} a part may have (each contact "
+        "with a mesh costs the cell's step: decimate it)",
+        field, file, out.m->nmeshvert, kMaxPartMeshVertices);
   out.d.reset(mj_makeData(out.m.get()));
   if (!out.d) refuse("{}: {}: MuJoCo cannot allocate its data", field, file);
   mj_kinematics(out.m.get(), out.d.get());

@@ -97,7 +97,8 @@ MjModelPtr ModelCache::model(const WorldConfig& config, const CellLayout& layout
   MjModelPtr m = compile_mjcf(make_mjcf(config, layout));
   MjModelPtr kept = copy_of(m.get());
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (std::none_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; })) {
+  if (std::none_of(entries_.begin(), entries_.end(),
+                   [&](const Entry& e) { return e.key == key; })) {
     entries_.push_front(Entry{std::move(key), std::move(kept)});
     if (entries_.size() > capacity_) entries_.pop_back();
   }

@@ -86,7 +86,7 @@ TEST(Statistics, KolmogorovSmirnovRejectsOneSampleIn20AtFivePercentWhenBothAreAl
 
 TEST(Statistics, McNemarExactIsTwiceTheBinomialTail) {
   EXPECT_DOUBLE_EQ(mcnemar_exact(0, 0), 1.0);
-  EXPECT_NEAR(mcnemar_exact(0, 6), 2.0 / 64.0, 1e-12);       // 2 (1/2)^6
+  EXPECT_NEAR(mcnemar_exact(0, 6), 2.0 / 64.0, 1e-12);           // 2 (1/2)^6
   EXPECT_NEAR(mcnemar_exact(9, 1), 2.0 * 11.0 / 1024.0, 1e-12);  // 2 (1 + 10) / 2^10
   EXPECT_DOUBLE_EQ(mcnemar_exact(5, 5), 1.0);
   EXPECT_LT(mcnemar_exact(0, 2000), 1e-300 + 1e-100);

@@ -13,8 +13,8 @@ const std::string kHeader =
     "trial,seed,start.position_error.x,physics.timestep,result,final_state,from_state,goal,"
     "seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun\n";
 
-std::string row(int trial, const std::string& timestep, bool success, double goal_time,
-                double peak, const std::string& seed_offset = "") {
+std::string row(int trial, const std::string& timestep, bool success, double goal_time, double peak,
+                const std::string& seed_offset = "") {
   const std::string seed = std::to_string(100 + trial) + seed_offset;
   return success ? fmt::format("{},{},0.001,{},success,mated,seating,tp,1,0.006,{},{},{},,\n",
                                trial, seed, timestep, goal_time, goal_time, peak)
@@ -68,11 +68,12 @@ TEST(SweepCompare, FailuresOnlyOneRunHasAndSlowerGoalsAreFound) {
 TEST(SweepCompare, OtherTrialsOrSeedsAreNotRunsOfTheSameTrials) {
   const ResultsTable a = table(row(0, "1", true, 2, 50) + row(1, "1", true, 2, 50));
   EXPECT_THROW(compare_runs(a, "a", table(row(0, "1", true, 2, 50)), "b"), std::runtime_error);
-  EXPECT_THROW(compare_runs(a, "a", table(row(0, "1", true, 2, 50) + row(2, "1", true, 2, 50)), "b"),
-               std::runtime_error);
-  EXPECT_THROW(compare_runs(a, "a", table(row(0, "1", true, 2, 50) + row(1, "1", true, 2, 50, "9")),
-                            "b"),
-               std::runtime_error);
+  EXPECT_THROW(
+      compare_runs(a, "a", table(row(0, "1", true, 2, 50) + row(2, "1", true, 2, 50)), "b"),
+      std::runtime_error);
+  EXPECT_THROW(
+      compare_runs(a, "a", table(row(0, "1", true, 2, 50) + row(1, "1", true, 2, 50, "9")), "b"),
+      std::runtime_error);
   EXPECT_NO_THROW(compare_runs(a, "a", table(row(1, "1", true, 2, 50) + row(0, "1", true, 2, 50)),
                                "b"));  // any row order
   EXPECT_THROW(compare_runs(a, "a", parse_results_csv("trial,seed\n0,100\n1,101\n", "x"), "x"),

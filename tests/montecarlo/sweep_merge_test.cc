@@ -211,8 +211,8 @@ TEST_F(SweepMerge, RefusesAResultOrAPeakForceEditedByHand) {
     if (column == std::string("result")) {  // the other way, its goal cell to match
       const bool success = cell("result") == "success";
       cell("result") = success ? "failure" : "success";
-      cell("goal") = success ? (cell("seated") == "1" ? "fn" : "tn")
-                             : (cell("seated") == "1" ? "tp" : "fp");
+      cell("goal") =
+          success ? (cell("seated") == "1" ? "fn" : "tn") : (cell("seated") == "1" ? "tp" : "fp");
     } else {
       cell(column) = "1.5";
     }

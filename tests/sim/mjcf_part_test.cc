@@ -305,7 +305,8 @@ TEST(MjcfPart, WhatTheModelNamesIsCheckedBeforeMuJoCoOpensIt) {
   ASSERT_EQ(::mkfifo((dir / "pipe.stl").c_str(), 0600), 0);
   ASSERT_EQ(::mkfifo((dir / "pipe.xml").c_str(), 0600), 0);
   write(dir / "mesh_pipe.xml",
-        "<mujoco>\n  <compiler meshdir=\"\"/>\n  <asset><mesh name=\"m\" file=\"pipe.stl\"/></asset>\n"
+        "<mujoco>\n  <compiler meshdir=\"\"/>\n  <asset><mesh name=\"m\" "
+        "file=\"pipe.stl\"/></asset>\n"
         "  <worldbody>\n    <body name=\"plug\"><site name=\"tip\"/><geom type=\"mesh\" "
         "mesh=\"m\"/></body>\n  </worldbody>\n</mujoco>\n");
   write(dir / "include_pipe.xml", "<mujoco>\n  <include file=\"pipe.xml\"/>\n</mujoco>\n");
@@ -322,16 +323,21 @@ TEST(MjcfPart, WhatTheModelNamesIsCheckedBeforeMuJoCoOpensIt) {
   write(dir / "good.xml", small_model("", ""));
   const std::vector<std::pair<std::string, std::string>> cases{
       {"mesh_pipe.xml", fmt::format("5:9: error: mjcf.file: {}/pipe.stl: is a pipe, not an MJCF "
-                                    "asset", in)},
+                                    "asset",
+                                    in)},
       {"include_pipe.xml",
        fmt::format("5:9: error: mjcf.file: {}/pipe.xml: is a pipe, not an MJCF file", in)},
       {"include_big.xml", fmt::format("5:9: error: mjcf.file: {}/big.xml: 17825810 bytes, more "
-                                      "than the 16777216 bytes an MJCF file may have", in)},
+                                      "than the 16777216 bytes an MJCF file may have",
+                                      in)},
       {"include_absolute.xml",
-       fmt::format("5:9: error: mjcf.file: {0}/include_absolute.xml: <include file=\"{0}/good.xml\"> "
-                   "is absolute: MuJoCo 2.2 reads an include from the model's folder", in)},
+       fmt::format(
+           "5:9: error: mjcf.file: {0}/include_absolute.xml: <include file=\"{0}/good.xml\"> "
+           "is absolute: MuJoCo 2.2 reads an include from the model's folder",
+           in)},
       {"many.xml", fmt::format("5:9: error: mjcf.file: {}/many.xml has 2003 geoms (with its "
-                               "includes), more than the 2000 a part may have", in)},
+                               "includes), more than the 2000 a part may have",
+                               in)},
   };
   for (const auto& [file, message] : cases) {
     const WorldLoad w = load_part_world(dir, "  file: " + file + "\n" + ok);

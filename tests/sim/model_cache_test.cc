@@ -4,8 +4,8 @@
 #include "smp/sim/model_cache.h"
 
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 #include <mujoco/mjxmacro.h>
+#include <mujoco/mujoco.h>
 
 #include <cstring>
 #include <random>
@@ -24,9 +24,8 @@ std::string first_difference(const mjModel* a, const mjModel* b) {
   MJMODEL_INTS
 #undef X
   MJMODEL_POINTERS_PREAMBLE(a)
-#define X(type, name, nr, nc)                                                             \
-  if (std::memcmp(a->name, b->name, sizeof(type) * static_cast<std::size_t>(a->nr) * (nc)) != \
-      0)                                                                                  \
+#define X(type, name, nr, nc)                                                                    \
+  if (std::memcmp(a->name, b->name, sizeof(type) * static_cast<std::size_t>(a->nr) * (nc)) != 0) \
     return #name;
   MJMODEL_POINTERS
 #undef X

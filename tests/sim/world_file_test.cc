@@ -396,7 +396,8 @@ TEST(WorldFile, EveryDefaultFitsItsTableAndTheTablesCoverEverySection) {
 
 TEST(WorldFile, AStepCoarserThanTheStudysConvergedOneIsWarnedCitingIt) {
   const WorldLoad coarse = load_world_text(
-      "world: w\npart:\n  kind: dsub\nphysics: {control_period: 1 ms, timestep: 0.5 ms}\n", "w.yaml");
+      "world: w\npart:\n  kind: dsub\nphysics: {control_period: 1 ms, timestep: 0.5 ms}\n",
+      "w.yaml");
   ASSERT_TRUE(coarse.world) << coarse.diagnostics.text();
   EXPECT_NE(coarse.diagnostics.text().find(
                 "warning: physics.timestep = 0.0005 s is coarser than the 0.00025 s at which the "
@@ -410,11 +411,13 @@ TEST(WorldFile, AStepCoarserThanTheStudysConvergedOneIsWarnedCitingIt) {
   EXPECT_EQ(fine.diagnostics.text().find("timestep study"), std::string::npos);
   // The square peg converged at 0.5 ms: warned only past it.
   const std::string rect = "world: w\npart:\n  kind: rect_peg\nphysics: {control_period: 1 ms, ";
-  EXPECT_EQ(load_world_text(rect + "timestep: 0.5 ms}\n", "w.yaml").diagnostics.text().find(
-                "timestep study"),
+  EXPECT_EQ(load_world_text(rect + "timestep: 0.5 ms}\n", "w.yaml")
+                .diagnostics.text()
+                .find("timestep study"),
             std::string::npos);
-  EXPECT_NE(load_world_text(rect + "timestep: 1 ms}\n", "w.yaml").diagnostics.text().find(
-                "coarser than the 0.0005 s at which the timestep study"),
+  EXPECT_NE(load_world_text(rect + "timestep: 1 ms}\n", "w.yaml")
+                .diagnostics.text()
+                .find("coarser than the 0.0005 s at which the timestep study"),
             std::string::npos);
 }
 

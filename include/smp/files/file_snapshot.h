@@ -21,7 +21,7 @@ class FileSnapshot {
   const std::string* kept(const std::string& path) const;
 
  private:
-  mutable std::mutex mutex_;                 // guards texts_
+  mutable std::mutex mutex_;                  // guards texts_
   std::map<std::string, std::string> texts_;  // by path as named (node-based: stable references)
 };
 

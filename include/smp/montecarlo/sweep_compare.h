@@ -21,7 +21,7 @@ struct ComparedRun {
   Interval success;             // Wilson 95 %
   std::size_t false_goals = 0;  // goal declared with the part not seated (goal column fp)
   std::size_t errors = 0;       // trials that could not run
-  double goal_time_median = 0.0, goal_time_p95 = 0.0;  // s, of the trials with a goal (NaN: none)
+  double goal_time_median = 0.0, goal_time_p95 = 0.0;    // s, of the trials with a goal (NaN: none)
   double peak_force_median = 0.0, peak_force_max = 0.0;  // N, every trial that ran
 };
 
@@ -30,8 +30,8 @@ struct SweepComparison {
   std::size_t trials = 0;        // in both, matched by trial and seed
   std::size_t same_outcome = 0;  // the same result and final state in both
   std::size_t only_reference_succeeded = 0, only_other_succeeded = 0;
-  double success_p = 1.0;   // McNemar's exact test on those two counts
-  TwoSampleTest goal_time;  // the goal times of the trials with a goal, s
+  double success_p = 1.0;    // McNemar's exact test on those two counts
+  TwoSampleTest goal_time;   // the goal times of the trials with a goal, s
   TwoSampleTest peak_force;  // the peak forces, N
   // s: the 95th percentile of |goal time difference| over the trials with a goal in both
   double goal_time_difference_p95 = 0.0;

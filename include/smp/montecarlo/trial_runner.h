@@ -5,8 +5,8 @@
 // when it reaches it (sweep/sampling.h: the values are a function of the trial's index), runs it
 // through sim::CellRun on a model from the run's cache (compiled once per geometry, the start
 // pose written in: sim/model_cache.h) and drops it, so memory grows with the jobs and the
-// results, not with the trials, and the first trial starts at once. The results are the same whatever the
-// jobs. Setup and reporting code: strings, allocation and threads are fine here.
+// results, not with the trials, and the first trial starts at once. The results are the same
+// whatever the jobs. Setup and reporting code: strings, allocation and threads are fine here.
 #include <csignal>
 #include <cstddef>
 #include <functional>
@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "smp/files/file_snapshot.h"
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_shard.h"
-#include "smp/files/file_snapshot.h"
 #include "smp/sim/model_cache.h"
 #include "smp/sim/world_config.h"
 #include "smp/skill/definition.h"

@@ -8,7 +8,7 @@
 #include "bindings.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/run_files.h"
-#include "smp/sim/truth_columns.h"
+#include "smp/sim/run_columns.h"
 #include "smp/trace/summary.h"
 #include "smp/trace/trace_recorder.h"
 #include "trace_dict.h"
@@ -44,10 +44,10 @@ py::tuple run(const py::object& skill, const py::object& world, const py::object
   if (seed_value >= 0) config.seed = static_cast<std::uint64_t>(seed_value);
   sim::CellRun cell_run(std::move(*files.skill.skill),
                         config);  // std::invalid_argument: ValueError
-  sim::TruthColumns truth;        // the trace's ground truth columns, as `smp run` records them
+  sim::RunColumns run_columns(config);  // the columns `smp run` records: truth, the arm's
   TraceRecorder::Options options;
   options.memory_rows = settling ? TraceRows::kAll : TraceRows::kSkill;
-  TraceRecorder trace(cell_run.skill(), truth.columns(), std::move(options));
+  TraceRecorder trace(cell_run.skill(), run_columns.columns(), std::move(options));
   volatile std::sig_atomic_t stop = 0;
   RunSummary summary;
   run_interruptible(
@@ -55,7 +55,7 @@ py::tuple run(const py::object& skill, const py::object& world, const py::object
         summary = cell_run.run(
             max_time,
             [&](const ControlCycle& c, const sim::Cell& cell) {
-              truth.update(cell);
+              run_columns.update(c, cell);
               trace.record(c);
             },
             &stop);

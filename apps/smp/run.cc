@@ -13,10 +13,9 @@
 #include "smp/files/write_file.h"
 #include "smp/report/figures.h"
 #include "smp/report/live_transitions.h"
-#include "smp/sim/arm_columns.h"
+#include "smp/sim/run_columns.h"
 #include "smp/sim/cell_run.h"
 #include "smp/sim/run_files.h"
-#include "smp/sim/truth_columns.h"
 #include "smp/trace/summary.h"
 #include "smp/trace/trace_header.h"
 #include "smp/trace/trace_recorder.h"
@@ -68,12 +67,8 @@ int run(const RunArgs& a) {
   }
   fs::create_directories(out);
   const SkillMachine& skill = run->skill();
-  sim::TruthColumns truth;  // the trace's ground truth columns
-  sim::ArmColumns arm;      // and the arm's joints, with robot: puma560
-  std::vector<std::pair<std::string, const double*>> extra = truth.columns();
-  if (world.robot == sim::RobotKind::kPuma560) {
-    for (auto& column : arm.columns()) extra.push_back(std::move(column));
-  }
+  sim::RunColumns run_columns(world);  // ground truth, and the arm's joints with robot: puma560
+  std::vector<std::pair<std::string, const double*>> extra = run_columns.columns();
   std::unique_ptr<TraceRecorder> trace;
   try {
     TraceRecorder::Options options;
@@ -93,8 +88,7 @@ int run(const RunArgs& a) {
   if (!a.quiet) live = std::make_unique<LiveTransitions>(skill);
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
-    truth.update(cell);
-    arm.update(c.robot_state());
+    run_columns.update(c, cell);
     trace->record(c);
     if (live) live->publish(c);
   };

@@ -116,3 +116,15 @@ def test_bad_arguments_are_refused(root):
         smp.run(root / SKILL, world=root / WORLD, seed=True)
     with pytest.raises(ValueError, match="skill: the path .* has a NUL character"):
         smp.run(str(root / SKILL) + "\0.bak", world=root / WORLD)
+
+
+def test_an_arms_run_has_the_arm_columns_the_cli_records(root, cli, tmp_path):
+    # On the PUMA 560 arm, smp.run had no arm.* columns though `smp run` records them.
+    world = "worlds/dconnector_9pin_puma560.yaml"
+    cli("run", SKILL, "--world", world, "--seed", 3, "--out", tmp_path, "--quiet", "--no-figures",
+        "--max-time", 0.5)
+    _, trace = smp.run(root / SKILL, world=root / world, seed=3, max_time=0.5)
+    arm = ["arm.q1", "arm.q2", "arm.q3", "arm.q4", "arm.q5", "arm.q6", "arm.manipulability",
+           "arm.damping"]
+    assert all(name in trace for name in arm), list(trace)
+    expect_columns_equal(trace, read_csv(tmp_path / "trace.csv"))

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "cli_support.h"
-#include "smp/files/read_file.h"
+#include "smp/montecarlo/results_table.h"
 #include "smp/montecarlo/sweep_compare.h"
 
 namespace smp::cli {
@@ -14,15 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kCompare = "sweep compare";
-constexpr std::uintmax_t kMaxComparedBytes = std::uintmax_t{1} << 30;  // 1 GiB: ~1 million rows
 
 // DIR/results.csv read; nothing (and the reason printed) when DIR is not a sweep's output.
 std::optional<montecarlo::ResultsTable> compared_results(const std::string& dir) {
-  const fs::path csv = fs::path(dir) / "results.csv";
   try {
-    return montecarlo::parse_results_csv(
-        files::read_regular_file(csv.string(), kMaxComparedBytes, "a sweep's results.csv"),
-        csv.string());
+    return montecarlo::read_results_csv((fs::path(dir) / "results.csv").string());
   } catch (const std::exception& e) {
     print_error(kCompare, fmt::format("{} (name the output folder of a smp sweep)", e.what()));
     return std::nullopt;

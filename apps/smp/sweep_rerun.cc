@@ -22,13 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kCommand = "sweep rerun";
 
-constexpr std::uintmax_t kMaxResultsBytes = std::uintmax_t{1} << 30;  // ~1 million rows
-constexpr std::uintmax_t kMaxSummaryBytes = 16 << 20;
-
-// Through the one bounded reader: a device, a pipe or too large a file is refused.
-std::string text_of(const fs::path& path, std::uintmax_t max_bytes, std::string_view what) {
-  return files::read_regular_file(path.string(), max_bytes, what);
-}
+constexpr std::uintmax_t kMaxSummaryBytes = 16 << 20;  // a summary.json: a few kB
 
 // What a folder holds, for a message: "a, b, c" (at most `most` names, sorted), "nothing".
 std::string listing(const fs::path& dir, std::size_t most = 8) {
@@ -152,8 +146,7 @@ int sweep_rerun(const SweepRerunArgs& a) {
                                       a.sweep_out, listing(dir)));
     return kExitBadInput;
   }
-  const montecarlo::ResultsTable table = montecarlo::parse_results_csv(
-      text_of(csv, kMaxResultsBytes, "a sweep's results.csv"), csv.string());
+  const montecarlo::ResultsTable table = montecarlo::read_results_csv(csv.string());
   const int rerun = table.index("rerun");
   if (rerun < 0) {
     print_error(kCommand, fmt::format("{} has no rerun column: written by an older smp sweep, run "
@@ -202,8 +195,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
   std::optional<json::Json> sweep_summary;
   if (fs::is_regular_file(dir / "summary.json")) {
     try {
-      sweep_summary = json::Json::parse(
-          text_of(dir / "summary.json", kMaxSummaryBytes, "a sweep's summary.json"));
+      sweep_summary = json::Json::parse(files::read_regular_file(
+          (dir / "summary.json").string(), kMaxSummaryBytes, "a sweep's summary.json"));
     } catch (const std::exception&) {  // (an unreadable summary: the row alone is checked)
     }
   }
@@ -237,8 +230,8 @@ int sweep_rerun(const SweepRerunArgs& a) {
                 fmt::format("the rerun wrote no {} (exit {})", summary_path.string(), rc));
     return rc == 0 ? kExitFailure : rc;
   }
-  const json::Json s =
-      json::Json::parse(text_of(summary_path, kMaxSummaryBytes, "a run's summary.json"));
+  const json::Json s = json::Json::parse(
+      files::read_regular_file(summary_path.string(), kMaxSummaryBytes, "a run's summary.json"));
   const double sim_time = s.value("sim_time_s", -1.0);
   const std::string sweep_time = cell("sim_time_s");
   const bool same = summary_text(s, "result") == cell("result") &&

@@ -6,6 +6,8 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "smp/files/read_file.h"
+
 namespace smp::montecarlo {
 namespace {
 
@@ -108,6 +110,11 @@ ResultsTable parse_results_csv(std::string_view text, const std::string& name) {
     t.row_lines.push_back(lines[r]);
   }
   return t;
+}
+
+ResultsTable read_results_csv(const std::string& path) {
+  return parse_results_csv(
+      files::read_regular_file(path, kMaxResultsCsvBytes, "a sweep's results.csv"), path);
 }
 
 }  // namespace smp::montecarlo

@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 [[noreturn]] void refuse_shard(const std::string& message) { throw MergeRefused(message); }
 
 constexpr std::uintmax_t kMaxManifestBytes = 64 << 20;  // the sweep's text and the transitions
-constexpr std::uintmax_t kMaxResultsBytes = std::uintmax_t{1} << 30;  // ~1 million rows
 
 // The file's whole text through the one bounded reader (a device, a pipe or too large a file
 // is refused as the merge refuses any shard it cannot take).
@@ -66,7 +65,7 @@ SweepDefinition sweep_of_shard(const ShardOutput& shard) {
 ShardRows read_shard_rows(const SweepDefinition& sweep, const ShardOutput& shard) {
   const fs::path csv = fs::path(shard.folder) / "results.csv";
   if (!fs::is_regular_file(csv)) refuse_shard(fmt::format("{} has no results.csv", shard.folder));
-  const std::string text = shard_file_text(csv, kMaxResultsBytes, "a shard's results.csv");
+  const std::string text = shard_file_text(csv, kMaxResultsCsvBytes, "a shard's results.csv");
   ShardRows rows;
   rows.table = parse_results_csv(text, csv.string());
   rows.results = trial_results_of(sweep, rows.table, csv.string());

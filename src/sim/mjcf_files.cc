@@ -4,10 +4,12 @@
 #include <sys/stat.h>
 
 #include <cctype>
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
 
 #include "smp/files/read_file.h"
 #include "smp/sim/mjcf_part.h"
@@ -119,14 +121,14 @@ class Checker {
     } catch (const files::ReadError& e) {
       throw std::invalid_argument(fmt::format("{}: {}", field_, e.what()));
     }
-    out_.named.push_back(path);
-    out_.xml_bytes += text.size();
-    if (out_.xml_bytes > kMaxMjcfPartBytes)
+    named_.push_back(path);
+    xml_bytes_ += text.size();
+    if (xml_bytes_ > kMaxMjcfPartBytes)
       throw std::invalid_argument(fmt::format(
           "{}: {} with its includes is {} bytes, more than the {} bytes an MJCF part may have",
-          field_, out_.named.front(), out_.xml_bytes, kMaxMjcfPartBytes));
+          field_, named_.front(), xml_bytes_, kMaxMjcfPartBytes));
     for (const Tag& t : tags_of(text)) {
-      if (t.name == "geom") ++out_.geoms;
+      if (t.name == "geom") ++geoms_;
       if (t.name == "compiler") {
         if (t.values.count("meshdir")) mesh_dir_ = t.values.at("meshdir");
         if (t.values.count("texturedir")) texture_dir_ = t.values.at("texturedir");
@@ -141,7 +143,7 @@ class Checker {
               "model's folder ({}), so name it relative to that folder",
               field_, path, named, model_dir_));
         const std::string included = model_dir_ + named;
-        for (const std::string& seen : out_.named)
+        for (const std::string& seen : named_)
           if (seen == included) return;  // (MuJoCo refuses a repeated include itself)
         xml(included);
       }
@@ -150,17 +152,16 @@ class Checker {
     }
   }
 
-  MjcfFiles finish() {
+  void finish() {
     // An asset is looked for where MuJoCo would: in meshdir or texturedir, or beside the model.
     for (const std::string& asset : assets_)
       for (const std::string& dir : {mesh_dir_, texture_dir_, std::string()})
         check_asset(full_name(model_dir_, dir, asset));
-    if (out_.geoms > kMaxPartGeoms)
+    if (geoms_ > kMaxPartGeoms)
       throw std::invalid_argument(fmt::format(
           "{}: {} has {} geoms (with its includes), more than the {} a part may have: the cell "
           "could not step it in real time",
-          field_, out_.named.front(), out_.geoms, kMaxPartGeoms));
-    return out_;
+          field_, named_.front(), geoms_, kMaxPartGeoms));
   }
 
  private:
@@ -174,22 +175,24 @@ class Checker {
     } catch (const files::ReadError& e) {
       throw std::invalid_argument(fmt::format("{}: {}", field_, e.what()));
     }
-    out_.named.push_back(path);
+    named_.push_back(path);
   }
 
   std::string field_;
   std::string model_dir_;
   std::string mesh_dir_, texture_dir_;
   std::vector<std::string> assets_;
-  MjcfFiles out_;
+  std::vector<std::string> named_;  // every file checked, as MuJoCo would open it
+  std::size_t xml_bytes_ = 0;       // the model's file and its includes, together
+  std::size_t geoms_ = 0;           // <geom> elements in them
 };
 
 }  // namespace
 
-MjcfFiles check_mjcf_files(const std::string& file, const std::string& field) {
+void check_mjcf_files(const std::string& file, const std::string& field) {
   Checker c(file, field);
   c.xml(file);
-  return c.finish();
+  c.finish();
 }
 
 }  // namespace smp::sim

@@ -5,21 +5,13 @@
 // would hang MuJoCo's loader (it opens them itself), and an include of any size would bypass
 // the model's bound. The geoms are counted in the text, so that a model too large for the cell
 // is refused in milliseconds, not after a minute in MuJoCo's compiler. Setup only.
-#include <cstddef>
 #include <string>
-#include <vector>
 
 namespace smp::sim {
-
-struct MjcfFiles {
-  std::size_t xml_bytes = 0;       // the model's file and its includes, together
-  std::size_t geoms = 0;           // <geom> elements in them
-  std::vector<std::string> named;  // every file checked, as MuJoCo would open it
-};
 
 // `field` names the world file's key in messages ("mjcf.file").
 // @throw std::invalid_argument "FIELD: PATH: is a pipe, not ...", "... bytes, more than ...",
 // "FIELD: FILE has N geoms (with its includes), more than the M a part may have".
-MjcfFiles check_mjcf_files(const std::string& file, const std::string& field);
+void check_mjcf_files(const std::string& file, const std::string& field);
 
 }  // namespace smp::sim

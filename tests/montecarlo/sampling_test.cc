@@ -98,7 +98,7 @@ TEST(SeedRange, WrapsOnlyPastTheLastSeedAndOverlapsOnlyWhereTheyShareOne) {
   EXPECT_TRUE(overlap({100, 4}, {103, 1}));
   EXPECT_FALSE(overlap({100, 4}, {104, 8}));
   EXPECT_FALSE(overlap({100, 4}, {100, 0}));
-  EXPECT_TRUE(overlap({0, 10}, {UINT64_MAX - 9, 10}) == false);
+  EXPECT_FALSE(overlap({0, 10}, {UINT64_MAX - 9, 10}));
   EXPECT_TRUE(overlap({UINT64_MAX - 9, 10}, {UINT64_MAX, 1}));
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A sweep's results.csv read back (sweep_report.h writes it): the header's column names and every
 // row's cells, CSV quoting undone, for `smp sweep rerun`.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,5 +25,12 @@ struct ResultsTable {
 // @throw std::runtime_error "NAME:LINE: ..." for an unclosed quote, a row whose cell count is
 // not the header's, an empty text.
 ResultsTable parse_results_csv(std::string_view text, const std::string& name);
+
+// The most bytes a results.csv may have: about a million rows of ~1 kB.
+inline constexpr std::uintmax_t kMaxResultsCsvBytes = std::uintmax_t{1} << 30;
+// The results.csv at `path`, read through the one bounded reader and parsed (what `smp sweep
+// rerun` and `smp sweep compare` read). @throw files::ReadError (not a regular file, too large,
+// unreadable) or what parse_results_csv throws.
+ResultsTable read_results_csv(const std::string& path);
 
 }  // namespace smp::montecarlo

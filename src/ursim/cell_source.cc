@@ -21,13 +21,6 @@ Vector6 ur_pose(const Pose& p) {
 
 Vector6 six(const Vec3& a, const Vec3& b) { return {a.x(), a.y(), a.z(), b.x(), b.y(), b.z()}; }
 
-// `from` toward `to` by at most `step` (the norm of the change).
-Vec3 toward(const Vec3& from, const Vec3& to, double step) {
-  const Vec3 change = to - from;
-  const double n = change.norm();
-  return n > step ? Vec3(from + change * (step / n)) : to;
-}
-
 const sim::WorldConfig& with_arm(const sim::WorldConfig& world) {
   if (!sim::has_arm(world.robot))
     throw std::invalid_argument(
@@ -41,7 +34,9 @@ CellSource::CellSource(const sim::WorldConfig& world, CellSourceConfig config, L
     : world_(with_arm(world)),
       config_(config),
       log_(std::move(log)),
-      cell_(std::make_unique<sim::Cell>(world_)) {
+      cell_(std::make_unique<sim::Cell>(world_)),
+      arm_(sim::arm_model(world_.robot).arm),
+      motion_(config_.motion) {
   const Pose task_T_base(world_.arm.base_position,
                          Quat(Eigen::AngleAxisd(world_.arm.base_yaw, Vec3::UnitZ())));
   base_T_task_ = task_T_base.inverse();
@@ -49,7 +44,7 @@ CellSource::CellSource(const sim::WorldConfig& world, CellSourceConfig config, L
   cell_->read(s);
   JointVec q;
   for (int i = 0; i < 6; ++i) q[i] = s.joints.q[static_cast<std::size_t>(i)];
-  const Pose base_T_flange = sim::arm_model(world_.robot).arm.flange_pose(q);
+  const Pose base_T_flange = arm_.flange_pose(q);
   flange_T_tcp_ = base_T_flange.inverse() * (base_T_task_ * s.task_T_tool);
   tcp_offset_ = ur_pose(flange_T_tcp_);
   payload_ = world_.grasp.gripper_mass + world_.part.mass;
@@ -117,31 +112,36 @@ void CellSource::sample(double, const ControllerInputs&, ControllerState& state)
         playing)
       controller->stop();  // the script ended itself (its read timeout, STOPPED)
   }
-  Vec3 v = command_base_.head<3>(), w = command_base_.tail<3>();
-  if (running && command.running && command.mode == ControlMode::kSpeedL) {
-    const Vec3 v_target(command.target[0], command.target[1], command.target[2]);
-    const Vec3 w_target(command.target[3], command.target[4], command.target[5]);
-    v = toward(v, v_target, config_.speedl_acceleration * dt);
-    w = toward(w, w_target, config_.speedl_acceleration * dt);
-  } else {
-    if (running && command.running && command.mode != ControlMode::kIdle &&
-        command.mode != ControlMode::kUninitialized && !warned_mode_ && log_) {
-      log_(fmt::format("control mode {} is not emulated: the arm is held",
-                       control_mode_name(command.mode)));
-      warned_mode_ = true;
-    }
-    v = toward(v, Vec3::Zero(), config_.stop_deceleration * dt);
-    w = toward(w, Vec3::Zero(), 8.0 * config_.stop_deceleration * dt);
-  }
-  if (!running) v.setZero(), w.setZero();  // brakes on, or stopped by the safety system
-  command_base_ << v, w;
-
-  // The cell: the command in the tool frame, one controller period of physics.
+  // The cell now: joints, the TCP's twist in the base's axes.
   RobotState s;
   cell_->read(s);
   const Pose base_T_tcp = base_T_task_ * s.task_T_tool;
-  const Mat3 tcp_R_base = base_T_tcp.rotation().transpose();
-  cell_->write(Twist(tcp_R_base * v, tcp_R_base * w));
+  const Mat3 base_R_tcp_now = base_T_tcp.rotation();
+  JointVec q, qd;
+  for (int i = 0; i < 6; ++i) {
+    q[i] = s.joints.q[static_cast<std::size_t>(i)];
+    qd[i] = s.joints.qd[static_cast<std::size_t>(i)];
+  }
+  Vec6 twist_base;
+  twist_base << base_R_tcp_now * s.twist.linear(), base_R_tcp_now * s.twist.angular();
+  if (program) motion_.set_servoj_lookahead_time(program->script().servoj_lookahead_time);
+  const bool moving = command.mode == ControlMode::kSpeedL ||
+                      command.mode == ControlMode::kSpeedJ || command.mode == ControlMode::kServoJ;
+  if (running && command.running && !moving && command.mode != ControlMode::kIdle &&
+      command.mode != ControlMode::kUninitialized && !warned_mode_ && log_) {
+    log_(fmt::format("control mode {} is not emulated: the arm stops as stopj(4.0)",
+                     control_mode_name(command.mode)));
+    warned_mode_ = true;
+  }
+  const MotionCommand motion = motion_.step(command, running, q, qd, twist_base, dt);
+  Vec6 command_base = motion.twist_base;  // the TCP's commanded twist, base axes
+  if (!motion.cartesian)
+    command_base = arm_.jacobian_base(q, flange_T_tcp_) * motion.qd;  // J(q) qd
+  commanded_twist_base_ = command_base;
+
+  // The cell: the command in the tool frame, one controller period of physics.
+  const Mat3 tcp_R_base = base_R_tcp_now.transpose();
+  cell_->write(Twist(tcp_R_base * command_base.head<3>(), tcp_R_base * command_base.tail<3>()));
   cell_->advance(dt);
   cell_->read(s);
 
@@ -156,7 +156,7 @@ void CellSource::sample(double, const ControllerInputs&, ControllerState& state)
   state.actual_TCP_pose = ur_pose(pose);
   state.target_TCP_pose = state.actual_TCP_pose;
   state.actual_TCP_speed = six(base_R_tcp * s.twist.linear(), base_R_tcp * s.twist.angular());
-  state.target_TCP_speed = six(v, w);
+  state.target_TCP_speed = six(commanded_twist_base_.head<3>(), commanded_twist_base_.tail<3>());
   state.tcp_offset = tcp_offset_;
   state.payload = payload_;
   const Vec3 cog = flange_T_tcp_.position;  // the payload's centre, about the tool point

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <chrono>
 #include <cstring>
 #include <regex>
@@ -96,7 +98,10 @@ std::optional<ExternalControlScript> read_external_control(const std::string& te
   for (auto it = std::sregex_iterator(text.begin(), text.end(), connect);
        it != std::sregex_iterator(); ++it) {
     const std::string host = (*it)[1], name = (*it)[3];
-    const int port = std::stoi((*it)[2]);
+    const std::string digits = (*it)[2];
+    const int port = digits.size() <= 5 ? std::atoi(digits.c_str()) : 0;
+    if (port < 1 || port > 65535)
+      return fail(fmt::format("the script connects {} to port {}: not a TCP port", name, digits));
     if (!s.host.empty() && host != s.host)
       return fail(fmt::format("the script connects to two hosts, {} and {}", s.host, host));
     s.host = host;
@@ -111,8 +116,21 @@ std::optional<ExternalControlScript> read_external_control(const std::string& te
   std::smatch m;
   if (!std::regex_search(text, m, std::regex(R"(MULT_jointstate\s*=\s*([0-9.eE+-]+))")))
     return fail("the script has no MULT_jointstate");
-  s.mult_jointstate = std::stod(m[1]);
+  // A number as the whole of `digits`, or NaN (never throws).
+  const auto number = [](const std::string& digits) {
+    char* end = nullptr;
+    const double v = std::strtod(digits.c_str(), &end);
+    return end == digits.c_str() + digits.size() ? v : std::nan("");
+  };
+  s.mult_jointstate = number(m[1]);
   if (!(s.mult_jointstate > 0)) return fail("MULT_jointstate is not positive");
+  if (!std::regex_search(
+          text, m,
+          std::regex(R"(servoj\([^)]*lookahead_time\s*=\s*([0-9.eE+-]+)\s*,\s*gain\s*=\s*([0-9.eE+-]+))")))
+    return fail("the script's servoj() has no lookahead_time and gain");
+  s.servoj_lookahead_time = number(m[1]);
+  s.servoj_gain = number(m[2]);
+  if (!(s.servoj_lookahead_time > 0)) return fail("servoj()'s lookahead_time is not positive");
   return s;
 }
 

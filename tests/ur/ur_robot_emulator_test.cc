@@ -8,37 +8,15 @@
 #include <chrono>
 #include <thread>
 
-#include "smp/sim/world_file.h"
 #include "smp/ur/robot_file.h"
 #include "smp/ur/ur_robot.h"
-#include "smp/ursim/cell_source.h"
-#include "smp/ursim/emulator.h"
+#include "ur/emulated_ur5e.h"
 #include "support/alloc_counter.h"
 
 namespace smp::ur {
 namespace {
 
 using namespace std::chrono_literals;
-
-struct EmulatedUr5e {
-  EmulatedUr5e()
-      : source(*sim::load_world_file(SMP_SOURCE_DIR "/worlds/dconnector_9pin_ur5e.yaml").world),
-        emulator(source, config(), [this](const ursim::Script& s) {
-          if (ursim::Emulator* e = built.load()) source.run_script(s, e->controller());
-        }) {
-    built.store(&emulator);
-  }
-  static ursim::EmulatorConfig config() {
-    ursim::EmulatorConfig c;
-    c.host = "127.0.0.25";
-    c.controller.powered_on = true;
-    c.controller.brakes_released = true;
-    return c;
-  }
-  ursim::CellSource source;
-  std::atomic<ursim::Emulator*> built{nullptr};
-  ursim::Emulator emulator;
-};
 
 UrRobotConfig robot_file() {
   RobotLoad load = load_robot_file(SMP_SOURCE_DIR "/robots/ur5e_ursim.yaml");
@@ -61,14 +39,14 @@ void cycle(UrRobot& robot, RobotState& s, const Twist& v,
 }
 
 TEST(UrRobotOnTheEmulator, TheCycleAllocatesNothingAndAHaltRampsToRest) {
-  EmulatedUr5e ur5e;
+  const test::EmulatedUr5e ur5e("127.0.0.25");
   UrRobot robot(robot_file());
   RobotState s;
   const Twist up(Vec3(0, 0, 0.01), Vec3::Zero());  // m/s, tool frame: 10 mm/s up, in free air
   auto release = std::chrono::steady_clock::now();
   for (int k = 0; k < 100; ++k) cycle(robot, s, up, release);  // under way
   {
-    const test::AllocationScope scope;
+    const smp::test::AllocationScope scope;
     for (int k = 0; k < 250; ++k) cycle(robot, s, up, release);
     EXPECT_EQ(scope.allocations(), 0u);
   }

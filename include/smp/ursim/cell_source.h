@@ -5,11 +5,12 @@
 //  - base: the arm's DH frame 0 (the world's arm.base_position, base_yaw); flange: DH frame 6
 //    (the flange's face, z out of it); TCP: the cell's tool frame, whose pose in the flange is
 //    tcp_offset (constant: the grasp is below the tool point, not in it).
-//  - SPEEDL: the tool's velocity follows the command at speedl's acceleration (the script's
-//    40 m/s^2, and 40 rad/s^2), through the cell's resolved rate and joint servos; the
+//  - The script's modes (SPEEDL, SPEEDJ, SERVOJ, IDLE, STOPPED) command the TCP twist or the
+//    joint speeds as ursim/script_motion.h says; joint speeds reach the cell as the TCP twist
+//    J(q) qd, which its resolved rate and joint servos turn back into joint motion. The other
+//    modes, and no program, stop the arm as stopj(4.0) does, logged once as not emulated. The
 //    e-series' joint speed limits stop what exceeds them (a protective stop, as the controller
-//    does). SPEEDJ, SERVOJ, the other modes and no program: the command decays to rest at
-//    stopj's 4 rad/s^2 equivalent at the tool (0.5 m/s^2) and is logged once as not emulated.
+//    does).
 //  - ft_raw_wrench: the cell's sensor (its model: the world's, ur_eseries for an e-series),
 //    moved to the flange's origin in the flange's axes. actual_TCP_force: the same at the TCP in
 //    the base's axes, less the reading at rest when the arm came to RUNNING (the emulator's
@@ -27,14 +28,14 @@
 #include "smp/ursim/external_control.h"
 #include "smp/ursim/log.h"
 #include "smp/ursim/primary_server.h"
+#include "smp/ursim/script_motion.h"
 
 namespace smp::ursim {
 
 class Controller;
 
 struct CellSourceConfig {
-  double speedl_acceleration = 40.0;     // m/s^2 and rad/s^2: the script's speedl(xd, 40.0, t)
-  double stop_deceleration = 0.5;        // m/s^2, at the tool, without a command
+  ScriptMotionConfig motion;             // what the script's modes do (ursim/script_motion.h)
   double protective_stop_force = 150.0;  // N, |f| at the TCP (UR's default force limit)
 };
 
@@ -63,6 +64,7 @@ class CellSource final : public StateSource {
   CellSourceConfig config_;
   Log log_;
   std::unique_ptr<sim::Cell> cell_;
+  const DhArm& arm_;  // the world's arm's kinematics (sim/arm_model.h)
   Pose base_T_task_;
   Pose flange_T_tcp_;
   Vector6 tcp_offset_{};
@@ -74,7 +76,8 @@ class CellSource final : public StateSource {
   Controller* controller_ = nullptr;
 
   // The cycle's thread.
-  Vec6 command_base_ = Vec6::Zero();  // the speed the tool is commanded, base axes
+  ScriptMotion motion_;
+  Vec6 commanded_twist_base_ = Vec6::Zero();  // the TCP's commanded twist, base axes
   Vec6 rest_wrench_ = Vec6::Zero();   // raw wrench at rest when RUNNING began, base axes
   bool was_running_ = false;
   bool warned_mode_ = false;

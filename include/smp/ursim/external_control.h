@@ -12,6 +12,7 @@
 //  - a read that times out ends the program (the script's "Socket timed out waiting for command
 //    on reverse_socket"): the arm stops (stopj at 4 rad/s^2); so does control mode STOPPED (-2);
 //  - reads the script command socket's 28-int32 commands, the trajectory socket's points.
+// What the modes do to the arm is ursim/script_motion.h's.
 // The motion itself (speedl's ramp, joint limits) is the cell's, fed by command().
 #include <array>
 #include <atomic>
@@ -31,6 +32,8 @@ struct ExternalControlScript {
   int script_command_port = 0;  // "script_command_socket"
   int reverse_port = 0;         // "reverse_socket"
   double mult_jointstate = 0;   // MULT_jointstate: a target is int32 / this
+  double servoj_lookahead_time = 0;  // s, servoj()'s lookahead_time, as the driver filled it in
+  double servoj_gain = 0;            // servoj()'s gain (100-2000)
 };
 // Reads them from the script's text; nothing (and *why) when it is not external_control.urscript
 // as the driver fills it in.
@@ -78,6 +81,7 @@ class ExternalControl {
   // The command now (any thread; a short lock, no allocation).
   ScriptCommand command() const noexcept;
   ScriptEnd end() const noexcept { return end_.load(); }
+  const ExternalControlScript& script() const noexcept { return script_; }
   // Ends the program from outside (the dashboard's stop, a protective stop): the sockets close.
   void stop() noexcept;
 

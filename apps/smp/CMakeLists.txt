@@ -215,6 +215,20 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # firm contact: the run ends with the fault protective_stop, the part not seated.
   ursim_check(smp_ursim_protective_stop dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
               127.0.0.23 protective_stop --protective-stop-force 20 -- --set connector_width=8.76mm)
+  # Faults injected 1 s after the driver's program connects back, the arm then moving down to
+  # the connector: each ends the run with its fault named, the arm halted, every row kept.
+  # A controller that goes silent (its socket open, as a pulled cable looks) is stale_state; a
+  # closed RTDE socket connection_lost; the program's reverse socket closed command_link_lost.
+  foreach(fault emergency_stop:emergency_stop:24 rtde_stop:stale_state:26
+                rtde_close:connection_lost:27 reverse_close:command_link_lost:28)
+    string(REPLACE ":" ";" parts ${fault})
+    list(GET parts 0 injected)
+    list(GET parts 1 named)
+    list(GET parts 2 address)
+    ursim_check(smp_ursim_fault_${injected} dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
+                127.0.0.${address} ${named} --fault ${injected}@1.0 --
+                --set connector_width=8.76mm)
+  endforeach()
 endif()
 
 # Sharded sweeps (issue 17's scale-out, docs/scale-out.md): `smp sweep --shard K/N|slurm|k8s`

@@ -6,7 +6,8 @@
 # emulator writes at its end (seated or not), or the fault the run must end with.
 # Usage: check_ursim_run.sh SMP CMAKE WORLD SKILL ROBOT HOST OUT EXPECT [URSIM ARG...] [-- RUN ARG...]
 #   EXPECT: "seated" (exit 0, success, truth seated) or a robot fault's name (exit 1, the
-#   summary's fault.channel that name, the part not driven on after it).
+#   summary's fault.channel that name, the part not driven on after it; with a fault injected by
+#   `smp ursim --fault`, the arm halted soon after it, as the emulator saw it).
 set -eu
 smp=$1 cmake=$2 world=$3 skill=$4 robot=$5 host=$6 out=$7 expect=$8
 shift 8
@@ -61,5 +62,17 @@ else
   channel=$(json_field "$out/run/summary.json" fault channel)
   [ "$channel" = "$expect" ] || { echo "fault on $channel, expected $expect"; exit 1; }
   [ "$seated" = OFF ] || { echo "seated, though the run should have stopped"; exit 1; }
+  # A fault the emulator injected: from its side, the program commanded no motion 50 ms after
+  # it (the stale limit of 10 cycles is 20 ms), and the TCP was at rest 150 ms after it.
+  if json_field "$out/truth.json" faults 0 kind > /dev/null 2>&1; then
+    kind=$(json_field "$out/truth.json" faults 0 kind)
+    commanded=$(json_field "$out/truth.json" faults 0 commanded_after_s)
+    moving=$(json_field "$out/truth.json" faults 0 moving_after_s)
+    [ "$(json_field "$out/truth.json" faults 0 injected)" = ON ] ||
+      { echo "the run ended before $kind was injected"; exit 1; }
+    echo "after $kind: motion commanded for $commanded s, the TCP moving for $moving s"
+    awk -v c="$commanded" -v m="$moving" 'BEGIN { exit !(c <= 0.05 && m <= 0.15) }' ||
+      { echo "not halted in time"; exit 1; }
+  fi
 fi
 echo "ok: $expect"

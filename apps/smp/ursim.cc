@@ -32,6 +32,10 @@ CLI::App* add_ursim(CLI::App& app, UrsimArgs& a) {
   c->add_option("--protective-stop-force", a.protective_stop_force,
                 "N: a force at the TCP above it is a protective stop (default 150)")
       ->check(CLI::PositiveNumber);
+  c->add_option("--fault", a.faults,
+                "KIND@SECONDS: inject a fault that long after the driver's program connects "
+                "back (emergency_stop, protective_stop, rtde_stop, rtde_close, reverse_close); "
+                "repeatable");
   return c;
 }
 
@@ -63,6 +67,15 @@ int ursim(const UrsimArgs& a) {
   try {
     ursim::CellSourceConfig config;
     config.protective_stop_force = a.protective_stop_force;
+    for (const std::string& text : a.faults) {
+      std::string why;
+      const auto fault = ursim::parse_injected_fault(text, &why);
+      if (!fault) {
+        print_error("ursim", fmt::format("--fault {}", why));
+        return 2;
+      }
+      config.faults.push_back(*fault);
+    }
     source = std::make_unique<ursim::CellSource>(*world.world, config, log);
   } catch (const std::exception& e) {
     print_error("ursim", fmt::format("{}: {}", a.world, e.what()));
@@ -107,6 +120,7 @@ int ursim(const UrsimArgs& a) {
   }
   emulator.reset();  // every socket closed, every thread joined
   const sim::CellTruth truth = source->truth();
+  const std::vector<ursim::FaultRecord> faults = source->fault_records();
   source.reset();
   fmt::print("smp ursim: stopped ({}); the part is {}seated, depth {:.2f} mm\n",
              StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM", truth.seated ? "" : "not ",
@@ -116,6 +130,18 @@ int ursim(const UrsimArgs& a) {
                         {"depth_m", truth.depth},
                         {"tilt_rad", truth.tilt},
                         {"tip_m", {truth.tip.x(), truth.tip.y(), truth.tip.z()}}};
+    // Each injected fault on the controller's clock (s), and how long after it the program
+    // still commanded motion and the TCP still moved (-1: not after it at all).
+    nlohmann::json injected = nlohmann::json::array();
+    for (const ursim::FaultRecord& r : faults) {
+      const auto after = [&](double t) { return t < 0 || r.injected_at < 0 ? -1.0 : t - r.injected_at; };
+      injected.push_back({{"kind", ursim::injected_fault_name(r.fault.kind)},
+                          {"at_s", r.fault.at},
+                          {"injected", r.injected_at >= 0},
+                          {"commanded_after_s", after(r.last_commanded)},
+                          {"moving_after_s", after(r.last_moving)}});
+    }
+    j["faults"] = injected;
     try {
       files::write_file_atomically(a.truth, j.dump(2) + "\n");
     } catch (const std::exception& e) {

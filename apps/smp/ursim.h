@@ -6,10 +6,14 @@
 // sends (UR's external_control.urscript) is run against it. Until SIGINT or SIGTERM; it then writes
 // the cell's ground truth (seated, depth) to --truth as JSON. --running starts the arm powered
 // on with its brakes released (else POWER_OFF, as a controller boots: the dashboard's power on
-// and brake release bring it up). Built where UR's client library is (SMP_WITH_UR).
+// and brake release bring it up). --fault KIND@SECONDS (repeatable) injects a fault that many
+// seconds after the driver's program connects back (ursim/fault_plan.h); the truth file then
+// says when the program last commanded motion and the TCP last moved after each. Built where
+// UR's client library is (SMP_WITH_UR).
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace smp::cli {
 
@@ -21,6 +25,7 @@ struct UrsimArgs {
   std::string log;                       // empty: the console
   std::string truth;                     // empty: none written
   double protective_stop_force = 150.0;  // N
+  std::vector<std::string> faults;       // KIND@SECONDS each
 };
 
 CLI::App* add_ursim(CLI::App& app, UrsimArgs& args);

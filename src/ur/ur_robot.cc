@@ -70,7 +70,9 @@ UrRobot::UrRobot(const UrRobotConfig& config)
                                      config.connection.host, e.what()));
   }
   // The state, read here until the script has connected back and the arm runs.
-  driver_->startRTDECommunication(false);
+  // The library's own thread reads RTDE (its blocking read would wait for ever on a controller
+  // that goes silent with its socket open); ours takes each package, or times out in 100 ms.
+  driver_->startRTDECommunication(true);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration<double>(config.connection.connect_timeout);
   auto package = std::make_unique<urcl::rtde_interface::DataPackage>(output_recipe());
@@ -78,7 +80,7 @@ UrRobot::UrRobot(const UrRobotConfig& config)
   bool have_state = false;
   while (std::chrono::steady_clock::now() < deadline &&
          !(have_state && driver_->isReverseInterfaceConnected())) {
-    if (driver_->getDataPackageBlocking(package) && package && take(*package, first))
+    if (driver_->getDataPackage(*package) && take(*package, first))
       have_state = true;
   }
   if (!have_state)
@@ -92,6 +94,9 @@ UrRobot::UrRobot(const UrRobotConfig& config)
         config.connection.host, config.connection.reverse_port, config.connection.connect_timeout));
   check_installation(first);
   latest_.publish(first);
+  last_package_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::steady_clock::now().time_since_epoch())
+                             .count());
   state_thread_ = std::thread([this] { receive(); });
 }
 
@@ -138,21 +143,22 @@ void UrRobot::receive() noexcept {
   while (!stop_.load(std::memory_order_relaxed)) {
     bool got = false;
     try {
-      got = driver_->getDataPackageBlocking(package) && package && take(*package, s);
+      got = driver_->getDataPackage(*package) && take(*package, s);  // waits up to 100 ms
     } catch (const std::exception&) {
       got = false;
     }
-    if (!got) {
+    if (!got) {  // 100 ms without the controller's state: stop the program while its socket is up
       link_fault_.store(RobotFault::kConnectionLost);
       halted_.store(true);
-      halt_done_.store(true);
-      return;
+      stop_now();
+      continue;  // latched; packages that come back are still published
     }
     s.received_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                         std::chrono::steady_clock::now().time_since_epoch())
                         .count();
     latest_.publish(s);
     packages_.fetch_add(1, std::memory_order_relaxed);
+    last_package_ns_.store(s.received_ns, std::memory_order_relaxed);
     if (halted_.load(std::memory_order_acquire) && !halt_done_.load(std::memory_order_relaxed)) {
       // Ramp the last command to zero, one controller period at a time, then stop the script.
       int expected = 0;
@@ -201,11 +207,19 @@ void UrRobot::read(RobotState& state) noexcept {
   JointVec q;
   for (int i = 0; i < 6; ++i) q[i] = s.actual_q[static_cast<std::size_t>(i)];
   state.joints.manipulability = std::abs(kinematics_.jacobian_base(q, flange_T_tcp_).determinant());
-  RobotFault fault = link_fault_.load(std::memory_order_relaxed);
-  if (fault == RobotFault::kNone) fault = fault_of(s);
+  // The controller's own word first (an emergency stop also ends the program: its reason is
+  // named, not the program's end), then the links.
+  RobotFault fault = fault_of(s);
+  const RobotFault link = link_fault_.load(std::memory_order_relaxed);
+  if (fault == RobotFault::kNone && link == RobotFault::kConnectionLost) fault = link;
   if (fault == RobotFault::kNone && same_timestamp_ >= config_.link.stale_cycles)
     fault = RobotFault::kStaleState;
-  if (fault == RobotFault::kNone && !program_running_.load(std::memory_order_relaxed))
+  // The program's end counts after a few cycles, so that a state sent in the same controller
+  // cycle as the socket's close can name why (the program sends nothing meanwhile: it is gone).
+  const bool program_gone = link == RobotFault::kCommandLinkLost ||
+                            !program_running_.load(std::memory_order_relaxed);
+  program_gone_cycles_ = program_gone ? program_gone_cycles_ + 1 : 0;
+  if (fault == RobotFault::kNone && program_gone_cycles_ > kProgramEndGraceCycles)
     fault = RobotFault::kCommandLinkLost;
   state.fault = fault;
 }
@@ -244,6 +258,38 @@ bool UrRobot::send(const Twist& v_tool) noexcept {
   return ok;
 }
 
-void UrRobot::halt() noexcept { halted_.store(true, std::memory_order_release); }
+void UrRobot::halt() noexcept {
+  halted_.store(true, std::memory_order_release);
+  // No state to ramp the command down by: stop the program now.
+  const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::steady_clock::now().time_since_epoch())
+                               .count();
+  const auto stale_after = static_cast<std::int64_t>(3 * kPeriod * 1e9);
+  if (link_fault_.load() != RobotFault::kNone ||
+      now - last_package_ns_.load(std::memory_order_relaxed) > stale_after)
+    stop_now();
+}
+
+void UrRobot::stop_now() noexcept {
+  if (halt_done_.load()) return;
+  // The reverse socket has one writer at a time: wait out a send under way (microseconds).
+  bool mine = false;
+  for (int i = 0; i < 100000 && !mine; ++i) {
+    int expected = 0;
+    mine = writer_.compare_exchange_strong(expected, 1);
+    if (!mine) std::this_thread::yield();
+  }
+  if (!mine) return;  // never free: the state thread's ramp will send the stop
+  if (!halt_done_.exchange(true)) {
+    try {
+      driver_->writeJointCommand(urcl::vector6d_t{}, urcl::comm::ControlMode::MODE_STOPPED,
+                                 urcl::RobotReceiveTimeout::millisec(static_cast<unsigned>(
+                                     std::lround(config_.link.command_timeout * 1e3))));
+    } catch (...) {
+      // the socket is gone too: the controller's read timeout stops the arm
+    }
+  }
+  writer_.store(0);
+}
 
 }  // namespace smp::ur

@@ -49,6 +49,7 @@ CellSource::CellSource(const sim::WorldConfig& world, CellSourceConfig config, L
   tcp_offset_ = ur_pose(flange_T_tcp_);
   payload_ = world_.grasp.gripper_mass + world_.part.mass;
   truth_ = cell_->truth();
+  for (const InjectedFault& f : config_.faults) faults_.push_back(FaultRecord{f});
 }
 
 CellSource::~CellSource() {
@@ -91,7 +92,7 @@ void CellSource::run_script(const Script& script, Controller& controller) {
   controller_ = &controller;
 }
 
-void CellSource::sample(double, const ControllerInputs&, ControllerState& state) noexcept {
+void CellSource::sample(double t, const ControllerInputs&, ControllerState& state) noexcept {
   constexpr double dt = kControllerPeriod;
   const bool running = state.robot_mode == static_cast<std::int32_t>(RobotMode::kRunning) &&
                        state.safety_mode == static_cast<std::int32_t>(SafetyMode::kNormal);
@@ -112,6 +113,13 @@ void CellSource::sample(double, const ControllerInputs&, ControllerState& state)
         playing)
       controller->stop();  // the script ended itself (its read timeout, STOPPED)
   }
+  // The faults to inject, timed from when this program connected back.
+  if (program.get() != timed_program_ && command.running) {
+    timed_program_ = program.get();
+    program_start_ = t;
+  }
+  if (program_start_ >= 0 && !faults_.empty()) inject_faults(t, program.get(), controller);
+
   // The cell now: joints, the TCP's twist in the base's axes.
   RobotState s;
   cell_->read(s);
@@ -184,6 +192,48 @@ void CellSource::sample(double, const ControllerInputs&, ControllerState& state)
   }
   std::lock_guard lock(truth_mutex_);
   truth_ = cell_->truth();
+  // After each injected fault: did the program still command motion, did the TCP still move?
+  const bool commanding =
+      command.running && program && program->end() == ScriptEnd::kRunning &&
+      commanded_twist_base_.norm() > 1e-6;
+  const bool tcp_moving = s.twist.linear().norm() > 1e-3;  // m/s
+  for (FaultRecord& r : faults_) {
+    if (r.injected_at < 0) continue;
+    if (commanding) r.last_commanded = t;
+    if (tcp_moving) r.last_moving = t;
+  }
+}
+
+void CellSource::inject_faults(double t, ExternalControl* program, Controller* controller) noexcept {
+  std::lock_guard lock(truth_mutex_);
+  for (FaultRecord& r : faults_) {
+    if (r.injected_at >= 0 || t - program_start_ < r.fault.at) continue;
+    r.injected_at = t;
+    switch (r.fault.kind) {
+      case InjectedFaultKind::kEmergencyStop:
+        if (controller != nullptr) controller->emergency_stop();
+        break;
+      case InjectedFaultKind::kProtectiveStop:
+        if (controller != nullptr) controller->protective_stop();
+        break;
+      case InjectedFaultKind::kRtdeStop:
+        if (controller != nullptr) controller->silence_rtde();
+        break;
+      case InjectedFaultKind::kRtdeClose:
+        if (controller != nullptr) controller->drop_rtde_clients();
+        break;
+      case InjectedFaultKind::kReverseClose:
+        if (program != nullptr) program->stop();
+        break;
+    }
+    if (log_) log_(fmt::format("injected {} at t = {:.3f} s ({:.3f} s after the program began)",
+                               injected_fault_name(r.fault.kind), t, t - program_start_));
+  }
+}
+
+std::vector<FaultRecord> CellSource::fault_records() const {
+  std::lock_guard lock(truth_mutex_);
+  return faults_;
 }
 
 sim::CellTruth CellSource::truth() const {

@@ -94,7 +94,7 @@ void Controller::run() noexcept {
 
 void Controller::fill_modes(double t, ControllerState& state) noexcept {
   RobotMode mode;
-  bool stopped;
+  bool stopped, estop;
   RuntimeState runtime;
   {
     std::lock_guard lock(mode_mutex_);
@@ -112,9 +112,12 @@ void Controller::fill_modes(double t, ControllerState& state) noexcept {
     }
     mode = mode_;
     stopped = protective_stop_;
+    estop = emergency_stop_;
     runtime = program_.state;
   }
-  const SafetyMode safety = stopped ? SafetyMode::kProtectiveStop : SafetyMode::kNormal;
+  const SafetyMode safety = estop     ? SafetyMode::kRobotEmergencyStop
+                            : stopped ? SafetyMode::kProtectiveStop
+                                      : SafetyMode::kNormal;
   const bool powered = mode == RobotMode::kPowerOn || mode == RobotMode::kIdle ||
                        mode == RobotMode::kRunning || mode == RobotMode::kBackdrive;
   state.timestamp = t;
@@ -122,7 +125,12 @@ void Controller::fill_modes(double t, ControllerState& state) noexcept {
   state.joint_mode.fill(joint_mode_of(mode));
   state.safety_mode = static_cast<std::int32_t>(safety);
   state.safety_status = static_cast<std::int32_t>(safety);
-  state.safety_status_bits = stopped ? (1u << 2) : (1u << 0);
+  // UR's safety status bits (RTDE guide): 0 normal, 2 protective stopped, 6 robot emergency
+  // stopped, 7 emergency stopped. (Bit 10, "stopped due to safety", is left clear: the guide
+  // does not say which stops set it.)
+  state.safety_status_bits = estop     ? (1u << 6 | 1u << 7)
+                             : stopped ? (1u << 2)
+                                       : (1u << 0);
   state.runtime_state = static_cast<std::uint32_t>(runtime);
   state.robot_status_bits = (powered ? 1u : 0u) | (runtime == RuntimeState::kPlaying ? 2u : 0u);
   state.actual_robot_voltage = powered ? 48.0 : 0.0;
@@ -148,6 +156,7 @@ double Controller::time() const noexcept { return time_; }
 
 bool Controller::power_on() noexcept {
   std::lock_guard lock(mode_mutex_);
+  if (emergency_stop_) return false;  // the emergency stop holds the power off
   if (mode_ != RobotMode::kPowerOff) return mode_target_ != RobotMode::kPowerOff;
   mode_ = RobotMode::kPowerOn;
   mode_target_ = RobotMode::kIdle;
@@ -185,6 +194,19 @@ bool Controller::unlock_protective_stop() noexcept {
   return was;
 }
 
+void Controller::protective_stop() noexcept {
+  std::lock_guard lock(mode_mutex_);
+  protective_stop_ = true;
+}
+
+void Controller::emergency_stop() noexcept {
+  std::lock_guard lock(mode_mutex_);
+  emergency_stop_ = true;
+  mode_ = RobotMode::kPowerOff;
+  mode_target_ = RobotMode::kPowerOff;
+  program_.state = RuntimeState::kStopped;
+}
+
 RobotMode Controller::robot_mode() const noexcept {
   ControllerState state;
   latest(state);
@@ -193,7 +215,9 @@ RobotMode Controller::robot_mode() const noexcept {
 
 SafetyMode Controller::safety_mode() const noexcept {
   std::lock_guard lock(mode_mutex_);
-  return protective_stop_ ? SafetyMode::kProtectiveStop : SafetyMode::kNormal;
+  return emergency_stop_    ? SafetyMode::kRobotEmergencyStop
+         : protective_stop_ ? SafetyMode::kProtectiveStop
+                            : SafetyMode::kNormal;
 }
 
 void Controller::load_program(const std::string& name) {
@@ -204,7 +228,9 @@ void Controller::load_program(const std::string& name) {
 
 bool Controller::play() noexcept {
   std::lock_guard lock(mode_mutex_);
-  if (program_.loaded.empty() || mode_ != RobotMode::kRunning || protective_stop_) return false;
+  if (program_.loaded.empty() || mode_ != RobotMode::kRunning || protective_stop_ ||
+      emergency_stop_)
+    return false;
   program_.state = RuntimeState::kPlaying;
   return true;
 }

@@ -163,6 +163,7 @@ void RtdeSession::data_package(std::span<const std::uint8_t> payload) {
 // the recipe's frequency, rounded (at least k apart where the controller skipped a cycle).
 // No allocation per package.
 void RtdeSession::send_loop() noexcept {
+  const std::uint64_t drops_at_start = controller_.rtde_drops();
   ControllerState state;
   std::uint64_t cycle = controller_.latest(state);
   std::uint64_t last_sent = 0;  // the cycle of the last package sent
@@ -183,8 +184,14 @@ void RtdeSession::send_loop() noexcept {
       }
     }
     const std::uint64_t next = controller_.wait_cycle(cycle, 0.05, state);
+    if (controller_.rtde_drops() != drops_at_start) {  // an injected rtde_close
+      closing_ = true;
+      ::shutdown(connection_.fd, SHUT_RDWR);
+      break;
+    }
     if (next == cycle) continue;
     cycle = next;
+    if (controller_.rtde_silent()) continue;  // an injected rtde_stop
     if (last_sent != 0 && cycle - last_sent < every) continue;
     last_sent = cycle;
     std::lock_guard lock(write_mutex_);

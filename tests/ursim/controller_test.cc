@@ -119,6 +119,29 @@ TEST(Controller, AProtectiveStopFromTheSourceLatchesUntilUnlocked) {
   EXPECT_EQ(c.safety_mode(), SafetyMode::kNormal);
 }
 
+TEST(Controller, AnEmergencyStopPowersOffAndHoldsThePowerOff) {
+  test::StillSource source;
+  Controller c(source, quick());
+  c.load_program("prog");
+  c.power_on();
+  c.brake_release();
+  ASSERT_TRUE(reaches(c, RobotMode::kRunning));
+  ASSERT_TRUE(c.play());
+  c.emergency_stop();
+  EXPECT_EQ(c.safety_mode(), SafetyMode::kRobotEmergencyStop);
+  EXPECT_EQ(c.program().state, RuntimeState::kStopped);
+  ASSERT_TRUE(reaches(c, RobotMode::kPowerOff));
+  ControllerState s;
+  c.latest(s);
+  EXPECT_EQ(s.safety_mode, static_cast<std::int32_t>(SafetyMode::kRobotEmergencyStop));
+  EXPECT_EQ(s.safety_status_bits, 1u << 6 | 1u << 7);
+  // Latched: no power, no program, and unlocking a protective stop does not clear it.
+  EXPECT_FALSE(c.power_on());
+  EXPECT_FALSE(c.play());
+  EXPECT_FALSE(c.unlock_protective_stop());
+  EXPECT_EQ(c.safety_mode(), SafetyMode::kRobotEmergencyStop);
+}
+
 // What the RTDE sender does per package (wait for the next cycle, copy its state, write the
 // package) and what the cycle calls (the source), without a heap allocation.
 TEST(Controller, ThePerPackagePathDoesNotAllocate) {

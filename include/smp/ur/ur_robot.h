@@ -6,9 +6,12 @@
 // frames. The control cycle's calls (read, write) copy plain numbers and write one socket
 // message: no allocation, lock, string or exception.
 //
-// Threads: the driver's own state thread receives every RTDE package, turns it into a UrSample
-// and publishes it (ur/latest_value.h); read() takes the newest. After halt() the state thread
+// Threads: the client library's RTDE thread receives every package; the driver's own state
+// thread takes each (waiting at most 100 ms: longer is a lost connection), turns it into a
+// UrSample and publishes it (ur/latest_value.h); read() takes the newest. After halt() the state thread
 // ramps the command to zero at the halt deceleration, sends the stop, and nothing more is sent.
+// With no state to ramp by (the RTDE link lost, or no package for three periods) the halt sends
+// the stop at once: the controller's program then stops the arm as stopj(4.0).
 #include <atomic>
 #include <memory>
 #include <stdexcept>
@@ -77,11 +80,15 @@ class UrRobot final : public RobotIo, public Haltable {
   LatestValue<UrSample> latest_;
   std::thread state_thread_;
 
+  void stop_now() noexcept;  // sends the stop (MODE_STOPPED) now, once
+
   // The cycle's thread.
   UrSample sample_;
   double last_timestamp_ = -1.0;
   std::uint64_t seq_ = 0;
   int same_timestamp_ = 0;
+  int program_gone_cycles_ = 0;                   // cycles since the program was seen gone
+  static constexpr int kProgramEndGraceCycles = 3;  // 6 ms
   CommandLimiter limiter_;
   LatencyHistogram latency_;
   std::uint64_t repeated_ = 0;
@@ -94,6 +101,7 @@ class UrRobot final : public RobotIo, public Haltable {
   std::atomic<RobotFault> link_fault_{RobotFault::kNone};
   std::atomic<bool> program_running_{false};
   std::atomic<std::uint64_t> packages_{0};
+  std::atomic<std::int64_t> last_package_ns_{0};  // ns, steady clock: the newest package's arrival
   CommandLimiter halt_limiter_;
 };
 

@@ -17,15 +17,20 @@
 //    stand-in for the controller's payload compensation and zero).
 //  - A force at the TCP above protective_stop_force raises a protective stop (UR's "Force"
 //    safety limit), latched by the controller until it is unlocked.
+//  - Faults to inject (ursim/fault_plan.h) fire at their times after the program connected
+//    back; each one's record says when the program last commanded motion and the TCP last
+//    moved after it.
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "smp/sim/cell.h"
 #include "smp/sim/world_config.h"
 #include "smp/ursim/controller_state.h"
 #include "smp/ursim/external_control.h"
+#include "smp/ursim/fault_plan.h"
 #include "smp/ursim/log.h"
 #include "smp/ursim/primary_server.h"
 #include "smp/ursim/script_motion.h"
@@ -37,6 +42,7 @@ class Controller;
 struct CellSourceConfig {
   ScriptMotionConfig motion;             // what the script's modes do (ursim/script_motion.h)
   double protective_stop_force = 150.0;  // N, |f| at the TCP (UR's default force limit)
+  std::vector<InjectedFault> faults;     // injected after the program connects back
 };
 
 class CellSource final : public StateSource {
@@ -58,8 +64,12 @@ class CellSource final : public StateSource {
   // The TCP in the flange frame (tcp_offset), as p[x, y, z, rx, ry, rz].
   Vector6 tcp_offset() const noexcept { return tcp_offset_; }
   double payload() const noexcept { return payload_; }  // kg, what the sensor carries
+  // The injected faults, as far as the cycle got (any thread).
+  std::vector<FaultRecord> fault_records() const;
 
  private:
+  void inject_faults(double t, ExternalControl* program, Controller* controller) noexcept;
+
   sim::WorldConfig world_;
   CellSourceConfig config_;
   Log log_;
@@ -81,8 +91,12 @@ class CellSource final : public StateSource {
   Vec6 rest_wrench_ = Vec6::Zero();   // raw wrench at rest when RUNNING began, base axes
   bool was_running_ = false;
   bool warned_mode_ = false;
-  mutable std::mutex truth_mutex_;
+  const ExternalControl* timed_program_ = nullptr;  // the program whose start times the faults
+  double program_start_ = -1;                       // s, controller time it connected back
+  mutable std::mutex truth_mutex_;                  // guards truth_ and faults_
   sim::CellTruth truth_;
+  std::vector<FaultRecord> faults_;  // one per config_.faults, sized at construction
+
 };
 
 }  // namespace smp::ursim

@@ -55,6 +55,10 @@ class Controller {
   bool power_off() noexcept;      // from any powered mode
   bool brake_release() noexcept;  // from IDLE (or while powering on)
   bool unlock_protective_stop() noexcept;
+  void protective_stop() noexcept;  // raised, latched until unlocked
+  // The safety system's emergency stop: the arm stopped and powered off, the program stopped;
+  // latched (the emulator has no button to release).
+  void emergency_stop() noexcept;
   RobotMode robot_mode() const noexcept;
   SafetyMode safety_mode() const noexcept;
 
@@ -74,6 +78,13 @@ class Controller {
   }
   ControllerInputs inputs() const noexcept;
 
+  // The RTDE link's faults (ursim/fault_plan.h), read by every RTDE session: silent, it sends no
+  // data packages; each drop closes the sessions open at that time.
+  void silence_rtde() noexcept { rtde_silent_.store(true); }
+  void drop_rtde_clients() noexcept { rtde_drops_.fetch_add(1); }
+  bool rtde_silent() const noexcept { return rtde_silent_.load(); }
+  std::uint64_t rtde_drops() const noexcept { return rtde_drops_.load(); }
+
  private:
   void run() noexcept;
   void fill_modes(double t, ControllerState& state) noexcept;
@@ -86,6 +97,7 @@ class Controller {
   RobotMode mode_target_ = RobotMode::kPowerOff;  // where a transition in progress ends
   double transition_at_ = 0.0;                    // s, controller time it completes
   bool protective_stop_ = false;                  // latched until unlocked
+  bool emergency_stop_ = false;                   // latched
   ProgramStatus program_;
 
   mutable std::mutex inputs_mutex_;
@@ -96,6 +108,9 @@ class Controller {
   ControllerState published_;
   std::uint64_t cycle_ = 0;
   std::atomic<double> time_{0.0};
+
+  std::atomic<bool> rtde_silent_{false};
+  std::atomic<std::uint64_t> rtde_drops_{0};
 
   std::atomic<bool> stop_{false};
   std::thread thread_;

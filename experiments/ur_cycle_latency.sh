@@ -18,4 +18,4 @@ pid=$!
 for _ in $(seq 1 100); do grep -q "a UR5e controller" "$out/ursim.out" && break; sleep 0.1; done
 build/bin/smp run experiments/skills/hover_dither.yaml --robot "$out/robot.yaml" \
   --set hover_time="${seconds}s" --max-time $((seconds + 10)) --out "$out/run" --no-figures |
-  grep -E "real time|hover_dither:"
+  grep -E "real time|paced by|hover_dither:"

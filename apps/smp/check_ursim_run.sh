@@ -2,8 +2,9 @@
 # A skill run on the emulated UR5e over UR's protocols, as on a real arm: `smp ursim WORLD` on a
 # loopback address of its own, `smp run SKILL --robot ROBOT` (the robot file with that address)
 # against it, then SIGTERM to the emulator. Checks the run's exit status and result, the trace
-# (whole rows, seq without a gap, the controller's ur.* columns) and the cell's ground truth the
-# emulator writes at its end (seated or not), or the fault the run must end with.
+# (whole rows, seq without a gap, the controller's ur.* columns; replayed offline bit for bit)
+# and the cell's ground truth the emulator writes at its end (seated or not), or the fault the
+# run must end with.
 # Usage: check_ursim_run.sh SMP CMAKE WORLD SKILL ROBOT HOST OUT EXPECT [URSIM ARG...] [-- RUN ARG...]
 #   EXPECT: "seated" (exit 0, success, truth seated) or a robot fault's name (exit 1, the
 #   summary's fault.channel that name, the part not driven on after it; with a fault injected by
@@ -50,6 +51,11 @@ awk -F, '
   { rows++ }
   END { if (bad) exit 1; if (!q1) { print "no ur.q1 column"; exit 1 }
         if (rows < 50) { print "only " rows " rows"; exit 1 } }' "$out/run/trace.csv"
+
+# Offline, the run replays bit for bit from its trace (its robot's faults included).
+"$smp" replay "$out/run/trace.csv" --out "$out/replay.csv" > "$out/replay.out" 2>&1 ||
+  { cat "$out/replay.out"; echo "the run does not replay"; exit 1; }
+grep -q '^identical:' "$out/replay.out" || { cat "$out/replay.out"; echo "the replay differs"; exit 1; }
 
 result=$(json_field "$out/run/summary.json" result)
 seated=$(json_field "$out/truth.json" seated)

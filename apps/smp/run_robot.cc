@@ -114,6 +114,10 @@ int run_on_robot(const RunArgs& a) {
         r.cycles, r.overruns, r.missed_periods, r.max_cycle_time * 1e3, run->robot().packages(),
         run->robot().repeated_states(), l.quantile(0.5) * 1e3, l.quantile(0.99) * 1e3,
         l.quantile(0.999) * 1e3);
+    if (const ur::PackageClock* clock = run->package_clock())
+      fmt::print("  paced by the controller: {} cycles released by a state package, {} at the end "
+                 "of their half-period window without one\n",
+                 clock->by_package(), clock->by_window());
   }
   fmt::print("{}: {} in '{}' after {:.3f} s ({}); peak force {:.1f} N\n", summary.skill,
              summary.result, summary.final_state, summary.sim_time_s, summary.reason,

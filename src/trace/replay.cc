@@ -65,6 +65,7 @@ int column_of(const std::vector<std::string>& columns, std::string_view name) {
 struct SensingColumns {
   std::array<std::size_t, 3 + kRobotColumns.size()> at{};
   int seq = -1;
+  int robot_fault = -1;  // robot.fault, where the trace has it
 };
 
 SensingColumns sensing_columns(const Rows& rows) {
@@ -83,10 +84,11 @@ SensingColumns sensing_columns(const Rows& rows) {
   for (const std::string_view name : {"x", "y", "z"}) need(name);
   for (const std::string_view name : kRobotColumns) need(name);
   c.seq = column_of(rows.columns, "seq");
+  c.robot_fault = column_of(rows.columns, kRobotFaultColumn);
   return c;
 }
 
-RobotState sensing_of(const TraceRow& row, const SensingColumns& c) {
+RobotState sensing_of(const TraceRow& row, const SensingColumns& c, const std::string& path) {
   const auto v = [&](std::size_t i) { return row.values[c.at[i]]; };
   RobotState s;
   s.task_T_tool.position = Vec3(v(0), v(1), v(2));
@@ -99,6 +101,15 @@ RobotState sensing_of(const TraceRow& row, const SensingColumns& c) {
   }
   s.wrench.stamp = v(20);
   s.wrench.seq = static_cast<std::uint64_t>(v(21));
+  if (c.robot_fault >= 0) {
+    const double code = row.values[static_cast<std::size_t>(c.robot_fault)];
+    if (!(code >= 0 && code <= static_cast<double>(RobotFault::kConnectionLost)) ||
+        code != std::floor(code))
+      throw std::runtime_error(fmt::format("{}:{}: {} is {}, no robot fault (0 to {})", path,
+                                           row.line, kRobotFaultColumn, code,
+                                           static_cast<int>(RobotFault::kConnectionLost)));
+    s.fault = static_cast<RobotFault>(static_cast<std::uint8_t>(code));
+  }
   return s;
 }
 
@@ -202,7 +213,7 @@ ReplayReport replay(const OpenRows& open, SkillDefinition skill, const Superviso
     double previous = 0.0;
     while (recorded.next(row)) {
       check_seq(recorded, sc, row, k++, previous);
-      robot.state = sensing_of(row, sc);
+      robot.state = sensing_of(row, sc, recorded.path);
       cycle.step();
       trace.record(cycle);
       // Not real time: wait for the writer rather than fill its ring (none is ever dropped).
@@ -284,7 +295,7 @@ std::vector<RobotState> recorded_sensing(const Trace& trace) {
   double previous = 0.0;
   for (std::size_t k = 0; rows.next(row); ++k) {
     check_seq(rows, sc, row, k, previous);
-    out.push_back(sensing_of(row, sc));
+    out.push_back(sensing_of(row, sc, rows.path));
   }
   return out;
 }

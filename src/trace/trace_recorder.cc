@@ -31,6 +31,7 @@ std::vector<std::string> column_names(
   for (const char* axis : {"x", "y", "z"}) names.emplace_back(axis);
   for (const auto& [name, _] : columns) names.push_back(name);
   for (const std::string_view name : kRobotColumns) names.emplace_back(name);
+  names.emplace_back(kRobotFaultColumn);
   return names;
 }
 
@@ -40,9 +41,9 @@ std::string header_line(const std::vector<std::pair<std::string, const double*>>
   return h + "\n";
 }
 
-// Visits one record's cells in column_names' order: integer() for seq and robot.seq, time() for
-// t (not while settling), text() for the text columns (state, phase, events, supervisor),
-// number() for the others. `events` is a buffer for the events cell.
+// Visits one record's cells in column_names' order: integer() for seq, robot.seq and
+// robot.fault, time() for t (not while settling), text() for the text columns (state, phase,
+// events, supervisor), number() for the others. `events` is a buffer for the events cell.
 template <class Cells>
 void visit_cells(const TraceRecord& r, const std::vector<std::string>& state_names,
                  const std::vector<std::string>& instance_names, std::string& events,
@@ -78,6 +79,7 @@ void visit_cells(const TraceRecord& r, const std::vector<std::string>& state_nam
   for (int i = 0; i < 6; ++i) cells.number(r.raw[i]);
   cells.number(r.stamp);
   cells.integer(r.sample_seq);
+  cells.integer(r.robot_fault);
 }
 
 // The cells as one CSV row, appended to `out` with its newline.
@@ -219,6 +221,7 @@ void TraceRecorder::record(const ControlCycle& cycle) noexcept {
   r.robot_t = read.t;
   r.stamp = read.wrench.stamp;
   r.sample_seq = read.wrench.seq;
+  r.robot_fault = static_cast<std::uint8_t>(read.fault);
   for (std::size_t i = 0; i < columns_.size(); ++i) r.extra[i] = *columns_[i];
   ring_.try_push(r);
 }

@@ -28,6 +28,12 @@ RunSummary UrRun::run(RealtimeOptions options, const Observer& observe,
     if (observe) observe(c, robot_);
   };
   const double timeout = options.watchdog_timeout;
+  clock_.reset();
+  if (options.clock == nullptr) {
+    clock_.emplace(robot_.package_counter(),
+                   static_cast<std::int64_t>(UrRobot::kPeriod * 1e9 + 0.5));
+    options.clock = &*clock_;
+  }
   RealtimeRunner runner(cycle_, robot_, std::move(options));
   if (ready) ready(runner);
   const RealtimeResult r = runner.run();

@@ -144,6 +144,34 @@ TEST(Replay, ATighterForceLimitStopsWhereTheRecordedForcePassesIt) {
   EXPECT_EQ(r.replayed_final_phase, "faulted");
 }
 
+// A robot that reported a fault (robot.fault: a UR's protective stop) in one recorded cycle: the
+// replay's supervisor stops in that cycle, as the run's would have; a code that is no robot
+// fault is refused at its line.
+TEST(Replay, TheRobotsRecordedFaultStopsTheReplayInItsCycle) {
+  RecordedRun run;
+  const std::size_t k = run.row_of("insert") + 50;
+  ASSERT_LT(k, run.trace.rows());
+  auto& fault = run.trace.values[static_cast<std::size_t>(run.trace.index("robot.fault"))];
+  for (std::size_t i = 0; i < k; ++i) ASSERT_EQ(fault[i], 0.0);
+  for (std::size_t i = k; i < fault.size(); ++i)
+    fault[i] = static_cast<double>(RobotFault::kProtectiveStop);
+  const ReplayReport r =
+      replay_trace(run.trace, test::load_scripted_skill(), SupervisorLimits(), run.replay.string());
+  ASSERT_TRUE(r.first);
+  EXPECT_EQ(r.first->row, k);
+  EXPECT_EQ(r.replayed_rows, k + 1);
+  EXPECT_EQ(r.replayed_final_phase, "faulted");
+  fault[k] = 9;
+  const std::string line = std::to_string(run.trace.row_lines.at(k));
+  EXPECT_THROW(
+      try { recorded_sensing(run.trace); } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  run.trace.path + ":" + line + ": robot.fault is 9, no robot fault (0 to 7)");
+        throw;
+      },
+      std::runtime_error);
+}
+
 TEST(Replay, RefusesATraceThatLostRecordsOrHoldsNoSensing) {
   RecordedRun run;
   Trace gap = run.trace;

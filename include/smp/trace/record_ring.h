@@ -39,6 +39,7 @@ struct TraceRecord {
   double raw[6] = {};              // N, N m, tool frame: the sensor's raw wrench
   double stamp = 0.0;              // s, robot clock: when the sensor took it
   std::uint64_t sample_seq = 0;    // the sensor's sample counter
+  std::uint8_t robot_fault = 0;    // RobotFault: the robot's own stop or a lost link (0: none)
   double extra[kMaxColumns] = {};  // the sensing outputs, then the caller's columns (NaN: empty)
 };
 static_assert(std::is_trivially_copyable_v<TraceRecord>);

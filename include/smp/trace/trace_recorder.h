@@ -32,6 +32,9 @@ inline constexpr std::array<std::string_view, 19> kRobotColumns = {
     "robot.t",  "robot.qw", "robot.qx", "robot.qy", "robot.qz", "robot.vx", "robot.vy",
     "robot.vz", "robot.wx", "robot.wy", "robot.wz", "robot.fx", "robot.fy", "robot.fz",
     "robot.tx", "robot.ty", "robot.tz", "robot.stamp", "robot.seq"};
+// The last column: RobotState::fault's code (0 none, robot/robot_io.h's RobotFault), so that a
+// replay sees a robot's stop where the run did. Optional to a replay (older traces lack it).
+inline constexpr std::string_view kRobotFaultColumn = "robot.fault";
 
 struct TraceRecorderOptions {
   std::size_t capacity = 16384;  // records (1 kHz: 16 s of cycles the writer may fall behind)

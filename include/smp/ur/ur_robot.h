@@ -61,6 +61,9 @@ class UrRobot final : public RobotIo, public Haltable {
   const UrSample& sample() const noexcept { return sample_; }
   const UrRobotConfig& config() const noexcept { return config_; }
   std::uint64_t packages() const noexcept { return packages_.load(std::memory_order_relaxed); }
+  // The same count, bumped (release) after each package is published: what a PackageClock
+  // (ur/package_clock.h) paces the cycle by.
+  const std::atomic<std::uint64_t>& package_counter() const noexcept { return packages_; }
   // From a state's arrival (the driver's state thread) to the command sent on it (write()), for
   // every command; and the cycles whose state was not new (the controller's timestamp repeated).
   const LatencyHistogram& command_latency() const noexcept { return latency_; }

@@ -4,6 +4,7 @@
 // What `smp run SKILL --robot FILE` does; the same cycle, supervisor and skill machine as a run in
 // the cell, so a skill file written for the cell runs unchanged.
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "smp/control/realtime_runner.h"
 #include "smp/skill/definition.h"
 #include "smp/trace/summary.h"
+#include "smp/ur/package_clock.h"
 #include "smp/ur/ur_robot.h"
 
 namespace smp::ur {
@@ -31,11 +33,16 @@ class UrRun {
   // Runs until the skill finishes, the supervisor stops it (a limit, or a fault the robot
   // reports), options.max_time (s, wall clock) passes, *options.stop, or the watchdog. The
   // summary has the skill's result, its transitions, the fault if any, the peak |f| of the
-  // conditioned wrench while the skill ran, and the runner's `realtime` part.
+  // conditioned wrench while the skill ran, and the runner's `realtime` part. Without
+  // options.clock, each cycle is released by the controller's state package (PackageClock).
   RunSummary run(RealtimeOptions options, const Observer& observe = {},
                  const std::function<void(const RealtimeRunner&)>& ready = {});
 
   UrRobot& robot() noexcept { return robot_; }
+  // The clock the last run() paced its cycles by, where it was the package clock.
+  const PackageClock* package_clock() const noexcept {
+    return clock_ ? &*clock_ : nullptr;
+  }
   const SkillMachine& skill() const noexcept { return skill_; }
   const ControlCycle& cycle() const noexcept { return cycle_; }
 
@@ -44,6 +51,7 @@ class UrRun {
   SensingChain sensing_;
   SkillMachine skill_;
   ControlCycle cycle_;
+  std::optional<PackageClock> clock_;
 };
 
 // The trace's columns of a run on a UR arm, beside the cycle's: the controller's time, the

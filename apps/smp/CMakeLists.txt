@@ -219,15 +219,25 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # the connector: each ends the run with its fault named, the arm halted, every row kept.
   # A controller that goes silent (its socket open, as a pulled cable looks) is stale_state; a
   # closed RTDE socket connection_lost; the program's reverse socket closed command_link_lost.
-  foreach(fault emergency_stop:emergency_stop:24 rtde_stop:stale_state:26
-                rtde_close:connection_lost:27 reverse_close:command_link_lost:28)
-    string(REPLACE ":" ";" parts ${fault})
+  # Packages dropped, repeated or late for longer than link.stale_cycles (20 ms) are stale_state;
+  # a 10 ms gap is ridden through and the part seats. A frozen F/T reading is the supervisor's
+  # frozen_sensor; a joint that reaches its position limit the controller's protective stop.
+  foreach(fault emergency_stop/emergency_stop/24 rtde_stop/stale_state/26
+                rtde_close/connection_lost/27 reverse_close/command_link_lost/28
+                rtde_drop:0.01/seated/29 rtde_drop:0.05/stale_state/30
+                rtde_repeat:0.05/stale_state/31 ft_freeze/frozen_sensor/32
+                joint_limit/protective_stop/33)
+    string(REPLACE "/" ";" parts ${fault})
     list(GET parts 0 injected)
     list(GET parts 1 named)
     list(GET parts 2 address)
-    ursim_check(smp_ursim_fault_${injected} dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
-                127.0.0.${address} ${named} --fault ${injected}@1.0 --
-                --set connector_width=8.76mm)
+    string(REPLACE ":" "@1.0:" at ${injected})
+    if(at STREQUAL injected)
+      set(at ${injected}@1.0)
+    endif()
+    string(REGEX REPLACE "[:.]" "_" name ${injected})
+    ursim_check(smp_ursim_fault_${name} dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
+                127.0.0.${address} ${named} --fault ${at} -- --set connector_width=8.76mm)
   endforeach()
 endif()
 

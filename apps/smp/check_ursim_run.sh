@@ -6,8 +6,8 @@
 # and the cell's ground truth the emulator writes at its end (seated or not), or the fault the
 # run must end with.
 # Usage: check_ursim_run.sh SMP CMAKE WORLD SKILL ROBOT HOST OUT EXPECT [URSIM ARG...] [-- RUN ARG...]
-#   EXPECT: "seated" (exit 0, success, truth seated) or a robot fault's name (exit 1, the
-#   summary's fault.channel that name, the part not driven on after it; with a fault injected by
+#   EXPECT: "seated" (exit 0, success, truth seated) or a fault's name (exit 1, the summary's
+#   fault.channel or fault.kind that name, the part not driven on after it; with a fault injected by
 #   `smp ursim --fault`, the arm halted soon after it, as the emulator saw it).
 set -eu
 smp=$1 cmake=$2 world=$3 skill=$4 robot=$5 host=$6 out=$7 expect=$8
@@ -63,10 +63,17 @@ if [ "$expect" = seated ]; then
   [ $rc -eq 0 ] || { echo "smp run exited $rc"; exit 1; }
   [ "$result" = success ] || { echo "result $result"; exit 1; }
   [ "$seated" = ON ] || { echo "the emulator's cell says the part is not seated"; exit 1; }
+  # A fault ridden through: it was injected while the skill ran.
+  if json_field "$out/truth.json" faults 0 kind > /dev/null 2>&1; then
+    [ "$(json_field "$out/truth.json" faults 0 injected)" = ON ] ||
+      { echo "the run ended before $(json_field "$out/truth.json" faults 0 kind) was injected"; exit 1; }
+  fi
 else
   [ $rc -eq 1 ] || { echo "smp run exited $rc, expected 1 for the fault"; exit 1; }
   channel=$(json_field "$out/run/summary.json" fault channel)
-  [ "$channel" = "$expect" ] || { echo "fault on $channel, expected $expect"; exit 1; }
+  kind=$(json_field "$out/run/summary.json" fault kind)
+  [ "$channel" = "$expect" ] || [ "$kind" = "$expect" ] ||
+    { echo "fault $kind on $channel, expected $expect"; exit 1; }
   [ "$seated" = OFF ] || { echo "seated, though the run should have stopped"; exit 1; }
   # A fault the emulator injected: from its side, the program commanded no motion 50 ms after
   # it (the stale limit of 10 cycles is 20 ms), and the TCP was at rest 150 ms after it.

@@ -16,6 +16,7 @@
 #include "smp/sim/world_file.h"
 #include "smp/ursim/cell_source.h"
 #include "smp/ursim/emulator.h"
+#include "smp/ursim/fault_plan.h"
 
 namespace smp::cli {
 
@@ -32,10 +33,12 @@ CLI::App* add_ursim(CLI::App& app, UrsimArgs& a) {
   c->add_option("--protective-stop-force", a.protective_stop_force,
                 "N: a force at the TCP above it is a protective stop (default 150)")
       ->check(CLI::PositiveNumber);
+  std::string kinds;
+  for (const ursim::InjectedFaultKind k : ursim::injected_fault_kinds())
+    kinds += (kinds.empty() ? "" : ", ") + std::string(ursim::injected_fault_name(k));
   c->add_option("--fault", a.faults,
-                "KIND@SECONDS: inject a fault that long after the driver's program connects "
-                "back (emergency_stop, protective_stop, rtde_stop, rtde_close, reverse_close); "
-                "repeatable");
+                "KIND@SECONDS[:VALUE]: inject a fault that long after the driver's program "
+                "connects back (" + kinds + "; docs/ursim.md); repeatable");
   return c;
 }
 

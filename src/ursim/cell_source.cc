@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "smp/sim/arm_model.h"
@@ -169,27 +170,36 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
   state.payload = payload_;
   const Vec3 cog = flange_T_tcp_.position;  // the payload's centre, about the tool point
   state.payload_cog = {cog.x(), cog.y(), cog.z()};
-  // The sensor: raw, tool frame about the TCP -> the flange's frame about its origin.
-  const Wrench raw_flange = transport_wrench(flange_T_tcp_.inverse(), s.wrench.wrench);
+  // The sensor: raw, tool frame about the TCP, with the injected sensor faults -> the flange's
+  // frame about its origin (ft_raw_wrench), and the base's axes about the TCP less the reading
+  // at rest (actual_TCP_force). The force limit watches the true force (a UR's comes from its
+  // joints' currents, not the flange's sensor).
+  const Wrench reading = faulted_reading(s.wrench.wrench);
+  const Wrench raw_flange = transport_wrench(flange_T_tcp_.inverse(), reading);
   state.ft_raw_wrench = six(raw_flange.force(), raw_flange.torque());
-  const Vec6 raw_base =
-      (Vec6() << base_R_tcp * s.wrench.wrench.force(), base_R_tcp * s.wrench.wrench.torque())
-          .finished();
-  if (running && !was_running_) rest_wrench_ = raw_base;  // the payload as the arm came up
+  const auto in_base = [&](const Wrench& w) {
+    return (Vec6() << base_R_tcp * w.force(), base_R_tcp * w.torque()).finished();
+  };
+  const Vec6 true_base = in_base(s.wrench.wrench);
+  if (running && !was_running_) rest_wrench_ = true_base;  // the payload as the arm came up
   was_running_ = running;
-  const Vec6 tcp_force = raw_base - rest_wrench_;
+  const Vec6 tcp_force = in_base(reading) - rest_wrench_;
   state.actual_TCP_force = six(tcp_force.head<3>(), tcp_force.tail<3>());
-  state.tcp_force_scalar = tcp_force.head<3>().norm();
+  state.tcp_force_scalar = (true_base - rest_wrench_).head<3>().norm();
   // UR's force limit: a protective stop, which the controller latches.
   if (running && state.tcp_force_scalar > config_.protective_stop_force)
     state.safety_mode = static_cast<std::int32_t>(SafetyMode::kProtectiveStop);
-  // The joints' speed limits (the e-series': the controller stops what exceeds them).
+  // The joints' speed limits (the e-series': the controller stops what exceeds them), and an
+  // injected position limit.
   const JointStatus& j = s.joints;
   for (int i = 0; i < j.count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (running && std::abs(j.qd[k]) > j.qd_max[k])
       state.safety_mode = static_cast<std::int32_t>(SafetyMode::kProtectiveStop);
   }
+  if (running && limit_joint_ >= 0 &&
+      (j.q[static_cast<std::size_t>(limit_joint_)] - limit_q_) * limit_direction_ > 1e-4)
+    state.safety_mode = static_cast<std::int32_t>(SafetyMode::kProtectiveStop);
   std::lock_guard lock(truth_mutex_);
   truth_ = cell_->truth();
   // After each injected fault: did the program still command motion, did the TCP still move?
@@ -222,13 +232,60 @@ void CellSource::inject_faults(double t, ExternalControl* program, Controller* c
       case InjectedFaultKind::kRtdeClose:
         if (controller != nullptr) controller->drop_rtde_clients();
         break;
+      case InjectedFaultKind::kRtdeDrop:
+      case InjectedFaultKind::kRtdeRepeat:
+      case InjectedFaultKind::kRtdeDelay:
+        if (controller != nullptr) {
+          RtdeImpairment impairment = controller->rtde_impairment();
+          if (r.fault.kind == InjectedFaultKind::kRtdeDrop)
+            impairment.drop_from = t, impairment.drop_until = t + r.fault.value;
+          else if (r.fault.kind == InjectedFaultKind::kRtdeRepeat)
+            impairment.repeat_from = t, impairment.repeat_until = t + r.fault.value;
+          else
+            impairment.delay_from = t, impairment.delay = r.fault.value;
+          controller->impair_rtde(impairment);
+        }
+        break;
       case InjectedFaultKind::kReverseClose:
         if (program != nullptr) program->stop();
         break;
+      case InjectedFaultKind::kFtFreeze:
+        ft_frozen_ = true;
+        frozen_reading_ = last_reading_;
+        break;
+      case InjectedFaultKind::kFtBias:
+        ft_bias_ += r.fault.value;
+        break;
+      case InjectedFaultKind::kFtSaturate:
+        ft_saturation_ = std::min(ft_saturation_, r.fault.value);
+        break;
+      case InjectedFaultKind::kJointLimit: {
+        // The joint moving fastest now may go no further the way it moves.
+        RobotState now;
+        cell_->read(now);
+        int fastest = 0;
+        for (int i = 1; i < now.joints.count; ++i)
+          if (std::abs(now.joints.qd[static_cast<std::size_t>(i)]) >
+              std::abs(now.joints.qd[static_cast<std::size_t>(fastest)]))
+            fastest = i;
+        const auto k = static_cast<std::size_t>(fastest);
+        limit_joint_ = fastest;
+        limit_q_ = now.joints.q[k];
+        limit_direction_ = now.joints.qd[k] >= 0 ? 1.0 : -1.0;
+        break;
+      }
     }
     if (log_) log_(fmt::format("injected {} at t = {:.3f} s ({:.3f} s after the program began)",
                                injected_fault_name(r.fault.kind), t, t - program_start_));
   }
+}
+
+Wrench CellSource::faulted_reading(const Wrench& reading) noexcept {
+  Wrench w = reading;
+  w.vector[2] += ft_bias_;  // N, along the TCP's z
+  for (int i = 0; i < 3; ++i) w.vector[i] = std::clamp(w.vector[i], -ft_saturation_, ft_saturation_);
+  last_reading_ = w;
+  return ft_frozen_ ? frozen_reading_ : w;
 }
 
 std::vector<FaultRecord> CellSource::fault_records() const {

@@ -192,11 +192,14 @@ void RtdeSession::send_loop() noexcept {
     if (next == cycle) continue;
     cycle = next;
     if (controller_.rtde_silent()) continue;  // an injected rtde_stop
+    // Injected drops, repeats and delays (the emulator's own: a real controller has none).
+    const ControllerState* sent = shaper_.shape(cycle, state, controller_.rtde_impairment());
+    if (sent == nullptr) continue;
     if (last_sent != 0 && cycle - last_sent < every) continue;
     last_sent = cycle;
     std::lock_guard lock(write_mutex_);
     if (!started_) continue;
-    const std::size_t size = rtde::write_data_package(data_, output_, state);
+    const std::size_t size = rtde::write_data_package(data_, output_, *sent);
     if (size == 0 || !send_all(connection_, std::span(data_).first(size))) {
       closing_ = true;  // the client stopped reading: drop it, as the controller does
       ::shutdown(connection_.fd, SHUT_RDWR);

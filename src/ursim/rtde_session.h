@@ -53,6 +53,7 @@ class RtdeSession {
   std::uint8_t next_output_id_ = 1;
   std::vector<rtde::InputRecipe> inputs_;  // id i + 1 at i
   std::atomic<bool> closing_{false};
+  RtdeShaper shaper_;  // the sender's
   std::thread sender_;
 };
 

@@ -308,7 +308,7 @@ TEST(TraceReader, ReadsBackTheRecordersTraceWithoutTheSettlingRows) {
   const Trace t = read_trace(scripted_trace(dir.path, true).string());
   ASSERT_GT(t.rows(), 0u);
   EXPECT_EQ(t.columns[0], "seq");
-  EXPECT_EQ(t.columns.back(), "robot.seq");
+  EXPECT_EQ(t.columns.back(), "robot.fault");
   EXPECT_TRUE(t.has("truth.depth"));
   for (const std::string& phase : t.text_column("phase")) EXPECT_NE(phase, "settling");
   EXPECT_GT(t.column("seq").front(), 0.0);  // the settling rows came first

@@ -88,7 +88,7 @@ TEST(TraceRecorder, EveryCycleIsARowThatReadsBackBitForBit) {
                                        "ref_vx"};
   ASSERT_GT(t.columns.size(), first.size());
   EXPECT_EQ(std::vector<std::string>(t.columns.begin(), t.columns.begin() + 13), first);
-  EXPECT_EQ(t.columns.back(), "robot.seq");
+  EXPECT_EQ(t.columns.back(), "robot.fault");
   ASSERT_EQ(t.rows(), seen.size());
   EXPECT_EQ(records, seen.size());
   std::size_t settling = 0, with_events = 0;
@@ -127,6 +127,7 @@ TEST(TraceRecorder, EveryCycleIsARowThatReadsBackBitForBit) {
     expect_bits(t.column("robot.t")[r], s.read.t, at);
     expect_bits(t.column("robot.stamp")[r], s.read.wrench.stamp, at);
     EXPECT_EQ(t.column("robot.seq")[r], static_cast<double>(s.read.wrench.seq)) << at;
+    EXPECT_EQ(t.column("robot.fault")[r], static_cast<double>(s.read.fault)) << at;
     if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(settling, 10u);   // the tare's window

@@ -8,6 +8,8 @@
 
 #include <thread>
 
+#include "support/alloc_counter.h"
+
 namespace smp::ur {
 namespace {
 
@@ -17,7 +19,11 @@ TEST(PackageClock, WithoutAPackageTheCycleIsReleasedAtItsWindowsEnd) {
   std::atomic<std::uint64_t> packages{0};
   PackageClock clock(packages, kPeriod);
   const std::int64_t t = clock.now() + 3 * kPeriod;
-  clock.sleep_until(t);
+  {
+    const smp::test::AllocationScope scope;  // the cycle's thread waits in it
+    clock.sleep_until(t);
+    EXPECT_EQ(scope.allocations(), 0u);
+  }
   EXPECT_GE(clock.now(), t + kPeriod / 2);
   EXPECT_EQ(clock.by_window(), 1u);
   EXPECT_EQ(clock.by_package(), 0u);

@@ -21,6 +21,7 @@
 //    back; each one's record says when the program last commanded motion and the TCP last
 //    moved after it.
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -69,6 +70,7 @@ class CellSource final : public StateSource {
 
  private:
   void inject_faults(double t, ExternalControl* program, Controller* controller) noexcept;
+  Wrench faulted_reading(const Wrench& reading) noexcept;  // the sensor faults applied
 
   sim::WorldConfig world_;
   CellSourceConfig config_;
@@ -96,6 +98,14 @@ class CellSource final : public StateSource {
   mutable std::mutex truth_mutex_;                  // guards truth_ and faults_
   sim::CellTruth truth_;
   std::vector<FaultRecord> faults_;  // one per config_.faults, sized at construction
+  // Injected sensor and joint faults (the cycle's thread).
+  bool ft_frozen_ = false;
+  Wrench frozen_reading_, last_reading_;  // tool frame, about the TCP
+  double ft_bias_ = 0.0;                  // N, along the TCP's z
+  double ft_saturation_ = std::numeric_limits<double>::infinity();  // N, each force component
+  int limit_joint_ = -1;                  // the joint with an injected position limit (0-5)
+  double limit_q_ = 0.0;                  // rad, where it is
+  double limit_direction_ = 1.0;          // the way it may not move on
 
 };
 

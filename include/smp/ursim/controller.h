@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "smp/ursim/controller_state.h"
+#include "smp/ursim/rtde_shaper.h"
 
 namespace smp::ursim {
 
@@ -81,6 +82,15 @@ class Controller {
   // The RTDE link's faults (ursim/fault_plan.h), read by every RTDE session: silent, it sends no
   // data packages; each drop closes the sessions open at that time.
   void silence_rtde() noexcept { rtde_silent_.store(true); }
+  // Drops, repeats or delays (ursim/rtde_shaper.h) for every session from now on.
+  void impair_rtde(const RtdeImpairment& impairment) {
+    std::lock_guard lock(impairment_mutex_);
+    impairment_ = impairment;
+  }
+  RtdeImpairment rtde_impairment() const {
+    std::lock_guard lock(impairment_mutex_);
+    return impairment_;
+  }
   void drop_rtde_clients() noexcept { rtde_drops_.fetch_add(1); }
   bool rtde_silent() const noexcept { return rtde_silent_.load(); }
   std::uint64_t rtde_drops() const noexcept { return rtde_drops_.load(); }
@@ -110,6 +120,8 @@ class Controller {
   std::atomic<double> time_{0.0};
 
   std::atomic<bool> rtde_silent_{false};
+  mutable std::mutex impairment_mutex_;
+  RtdeImpairment impairment_;
   std::atomic<std::uint64_t> rtde_drops_{0};
 
   std::atomic<bool> stop_{false};

@@ -215,6 +215,11 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # firm contact: the run ends with the fault protective_stop, the part not seated.
   ursim_check(smp_ursim_protective_stop dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
               127.0.0.23 protective_stop --protective-stop-force 20 -- --set connector_width=8.76mm)
+  # The cell's own F/T sensor instead of the controller's: an ATI Net F/T over RDT (UDP).
+  set(UR5E_ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5e_ursim_netft.yaml)
+  ursim_check(smp_ursim_netft_dconnector_9pin_fast dconnector_9pin_ur5e.yaml
+              dconnector_9pin_fast.yaml 127.0.0.34 seated --netft -- --set connector_width=8.76mm)
+  set(UR5E_ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5e_ursim.yaml)
   # Faults injected 1 s after the driver's program connects back, the arm then moving down to
   # the connector: each ends the run with its fault named, the arm halted, every row kept.
   # A controller that goes silent (its socket open, as a pulled cable looks) is stale_state; a

@@ -114,6 +114,13 @@ int run_on_robot(const RunArgs& a) {
         r.cycles, r.overruns, r.missed_periods, r.max_cycle_time * 1e3, run->robot().packages(),
         run->robot().repeated_states(), l.quantile(0.5) * 1e3, l.quantile(0.99) * 1e3,
         l.quantile(0.999) * 1e3);
+    if (const ur::NetFtReceiver* netft = run->robot().netft()) {
+      const ur::NetFtCounts n = netft->counts();
+      fmt::print("  Net F/T at {}:{}: {} records, {} lost, {} repeated or old, {} malformed, {} "
+                 "with an error status\n",
+                 netft->config().host, netft->config().port, n.records, n.lost, n.repeated,
+                 n.malformed, n.errored);
+    }
     if (const ur::PackageClock* clock = run->package_clock())
       fmt::print("  paced by the controller: {} cycles released by a state package, {} at the end "
                  "of their half-period window without one\n",

@@ -17,6 +17,7 @@
 #include "smp/ursim/cell_source.h"
 #include "smp/ursim/emulator.h"
 #include "smp/ursim/fault_plan.h"
+#include "smp/ursim/netft_server.h"
 
 namespace smp::cli {
 
@@ -39,6 +40,10 @@ CLI::App* add_ursim(CLI::App& app, UrsimArgs& a) {
   c->add_option("--fault", a.faults,
                 "KIND@SECONDS[:VALUE]: inject a fault that long after the driver's program "
                 "connects back (" + kinds + "; docs/ursim.md); repeatable");
+  c->add_flag("--netft", a.netft,
+              "also serve an ATI Net F/T at the flange over RDT (UDP; the cell's sensor)");
+  c->add_option("--netft-port", a.netft_port, "its UDP port (default 49152)")
+      ->check(CLI::Range(1, 65535));
   return c;
 }
 
@@ -108,6 +113,18 @@ int ursim(const UrsimArgs& a) {
     std::lock_guard lock(emulator_mutex);
     running = emulator.get();
   }
+  std::unique_ptr<ursim::NetFtServer> netft;
+  if (a.netft) {
+    try {
+      ursim::NetFtServerConfig nc;
+      nc.host = a.host;
+      nc.port = static_cast<std::uint16_t>(a.netft_port);
+      netft = std::make_unique<ursim::NetFtServer>(emulator->controller(), nc, log);
+    } catch (const std::exception& e) {
+      print_error("ursim", e.what());
+      return 2;
+    }
+  }
   const ursim::Vector6 tcp = source->tcp_offset();
   fmt::print(
       "smp ursim: a UR5e controller for {} on {}: RTDE {}, primary {}, dashboard {}; "
@@ -115,12 +132,14 @@ int ursim(const UrsimArgs& a) {
       a.world, a.host, emulator->rtde_port(), emulator->primary_port(), emulator->dashboard_port(),
       tcp[0], tcp[1], tcp[2], tcp[3], tcp[4], tcp[5], source->payload(),
       a.running ? "running" : "powered off (power on and brake release from the dashboard)");
+  if (netft) fmt::print("smp ursim: a Net F/T on {}:{} (RDT)\n", a.host, netft->port());
   std::fflush(stdout);
   while (StopSignals::signal() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   {
     std::lock_guard lock(emulator_mutex);
     running = nullptr;
   }
+  netft.reset();
   emulator.reset();  // every socket closed, every thread joined
   const sim::CellTruth truth = source->truth();
   const std::vector<ursim::FaultRecord> faults = source->fault_records();

@@ -9,7 +9,8 @@
 // and brake release bring it up). --fault KIND@SECONDS (repeatable) injects a fault that many
 // seconds after the driver's program connects back (ursim/fault_plan.h); the truth file then
 // says when the program last commanded motion and the TCP last moved after each. Built where
-// UR's client library is (SMP_WITH_UR).
+// UR's client library is (SMP_WITH_UR). --netft also serves an emulated ATI Net F/T at the
+// flange over RDT (UDP --netft-port, default 49152; ursim/netft_server.h).
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
@@ -26,6 +27,8 @@ struct UrsimArgs {
   std::string truth;                     // empty: none written
   double protective_stop_force = 150.0;  // N
   std::vector<std::string> faults;       // KIND@SECONDS each
+  bool netft = false;                    // also an emulated ATI Net F/T on the host
+  int netft_port = 49152;
 };
 
 CLI::App* add_ursim(CLI::App& app, UrsimArgs& args);

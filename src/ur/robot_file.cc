@@ -14,16 +14,12 @@ namespace {
 using config::MapEntry;
 using config::ValueReader;
 
-struct RobotHeader {
-  std::string name;
-  UrModel model = UrModel::kUr5e;
-};
-
-const std::array<ParamSpec<RobotHeader>, 2>& header_fields() {
-  static const std::array<ParamSpec<RobotHeader>, 2> t{
-      text("name", &RobotHeader::name, "a name for reports"),
-      choice<&RobotHeader::model>("model",
-                                  "the arm: ur3e, ur5e, ur10e or ur16e (its joint limits)"),
+// The file's top-level fields, read straight into the robot's configuration.
+const std::array<ParamSpec<UrRobotConfig>, 2>& header_fields() {
+  static const std::array<ParamSpec<UrRobotConfig>, 2> t{
+      text("name", &UrRobotConfig::name, "a name for reports"),
+      choice<&UrRobotConfig::model>("model",
+                                    "the arm: ur3e, ur5e, ur10e or ur16e (its joint limits)"),
   };
   return t;
 }
@@ -43,6 +39,8 @@ const std::vector<config::Section<UrRobotConfig>>& robot_file_sections() {
               motion_limit_fields()),
       section("link", "the F/T source and the checks of the link to the controller", &R::link,
               link_fields()),
+      section("netft", "an ATI Net F/T at the flange (link.wrench_source: netft)", &R::netft,
+              netft_fields()),
       section("supervisor", "the robot's safety envelope (smp::Supervisor)", &R::supervisor,
               supervisor_limit_fields()),
   };
@@ -58,7 +56,6 @@ RobotLoad load_robot_text(const std::string& text, const std::string& file) {
   if (!root) return out;
   ValueReader r(file, d);
   UrRobotConfig robot;
-  RobotHeader header;
   config::FieldSources sources;
   const auto& sections = robot_file_sections();
   config::FieldReadOptions top;
@@ -82,7 +79,7 @@ RobotLoad load_robot_text(const std::string& text, const std::string& file) {
     }
     s->read(r, e.value, robot, o);
   };
-  config::read_fields(r, *root, header_fields(), header, top);
+  config::read_fields(r, *root, header_fields(), robot, top);
   if (d.has_errors()) return out;
   if (!has_connection) {
     d.error(Location{file, 1, 1},
@@ -99,9 +96,10 @@ RobotLoad load_robot_text(const std::string& text, const std::string& file) {
                 "limits.max_speed = {} m/s is above supervisor.max_linear_velocity = {} m/s: the "
                 "supervisor would never let it through",
                 l.max_speed, robot.supervisor.max_linear_velocity));
+  if (robot.link.wrench_source == WrenchSource::kNetFt && robot.netft.host.empty())
+    d.error(sources.where("link.wrench_source", Location{file, 1, 1}),
+            "link.wrench_source is netft: the netft: section needs host, the sensor's address");
   if (d.has_errors()) return out;
-  robot.name = header.name;
-  robot.model = header.model;
   out.robot = robot;
   return out;
 }

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "smp/spatial/wrench_transport.h"
 #include "smp/ur/ur_kinematics.h"
 
 namespace smp::ur {
@@ -46,6 +47,15 @@ UrRobot::UrRobot(const UrRobotConfig& config)
   joint_limits_.q_min = j.q_min;
   joint_limits_.q_max = j.q_max;
   joint_limits_.qd_max = j.qd_max;
+  // The cell's own sensor first: a sensor that does not answer is refused before the arm is.
+  if (config.link.wrench_source == WrenchSource::kNetFt) {
+    sensor_T_tcp_ = config.netft.flange_T_sensor().inverse() * flange_T_tcp_;
+    try {
+      netft_ = std::make_unique<NetFtReceiver>(config.netft);
+    } catch (const NetFtError& e) {
+      throw UrConnectError(e.what());
+    }
+  }
 
   urcl::UrDriverConfiguration c;
   c.robot_ip = config.connection.host;
@@ -194,11 +204,21 @@ void UrRobot::read(RobotState& state) noexcept {
   state.t = s.timestamp;
   state.task_T_tool = task_T_base_ * base_T_tcp;
   state.twist = tool_twist_from_base_speed(base_T_tcp, s.actual_tcp_speed);
-  state.wrench.wrench = config_.link.wrench_source == WrenchSource::kFtRawWrench
-                            ? tool_wrench_from_raw(flange_T_tcp_, s.ft_raw_wrench)
-                            : tool_wrench_from_tcp_force(base_T_tcp, s.actual_tcp_force);
   state.wrench.stamp = s.timestamp;
   state.wrench.seq = seq_;
+  switch (config_.link.wrench_source) {
+    case WrenchSource::kFtRawWrench:
+      state.wrench.wrench = tool_wrench_from_raw(flange_T_tcp_, s.ft_raw_wrench);
+      break;
+    case WrenchSource::kActualTcpForce:
+      state.wrench.wrench = tool_wrench_from_tcp_force(base_T_tcp, s.actual_tcp_force);
+      break;
+    case WrenchSource::kNetFt:  // the sensor's own counter: a lost or repeated record shows
+      netft_->latest(netft_sample_);
+      state.wrench.wrench = transport_wrench(sensor_T_tcp_, netft_sample_.wrench);
+      state.wrench.seq = netft_sample_.records;
+      break;
+  }
   state.joints = joint_limits_;
   for (std::size_t i = 0; i < 6; ++i) {
     state.joints.q[i] = s.actual_q[i];

@@ -16,6 +16,10 @@ Pose UrRobotConfig::flange_T_tcp() const {
   return Pose(tool.tcp_position, quat_from_rotation_vector(tool.tcp_rotation));
 }
 
+Pose UrNetFt::flange_T_sensor() const {
+  return Pose(position, quat_from_rotation_vector(rotation));
+}
+
 Pose UrRobotConfig::base_T_task() const {
   return Pose(task.position, quat_from_rotation_vector(task.rotation));
 }
@@ -109,14 +113,34 @@ const std::array<ParamSpec<UrLink>, 3>& link_fields() {
   using P = UrLink;
   static const std::array<ParamSpec<P>, 3> t{
       choice<&P::wrench_source>("wrench_source",
-                                "ft_raw_wrench (the sensor's raw reading, flange frame) or "
-                                "actual_tcp_force (the controller's, payload taken out)"),
+                                "ft_raw_wrench (the sensor's raw reading, flange frame), "
+                                "actual_tcp_force (the controller's, payload taken out) or "
+                                "netft (an ATI Net F/T of the cell's own: the netft: section)"),
       integer("stale_cycles", &P::stale_cycles, Range::closed(1, 500),
               "driver cycles (2 ms) without a new controller timestamp: a stale state, the run "
               "ends"),
       real("command_timeout", &P::command_timeout, Q::kTime, Range::closed(0.004, 0.2),
            "the script's read timeout: without a new command for this long the controller stops "
            "the arm"),
+  };
+  return t;
+}
+
+const std::array<ParamSpec<UrNetFt>, 7>& netft_fields() {
+  using P = UrNetFt;
+  static const std::array<ParamSpec<P>, 7> t{
+      text("host", &P::host, "the Net F/T's IP address or host name"),
+      integer("port", &P::port, kPort, "its RDT port (ATI's 49152)"),
+      real("counts_per_force", &P::counts_per_force, Q::kDimensionless, Range::open_closed(0, 1e12),
+           "counts per newton: the sensor's calibration (its web page's cfgcpf)"),
+      real("counts_per_torque", &P::counts_per_torque, Q::kDimensionless, Range::open_closed(0, 1e12),
+           "counts per newton metre (cfgcpt)"),
+      vector3("position", &P::position, Q::kLength, Range::closed(0, 1),
+              "the sensor's origin in the flange frame"),
+      vector3("rotation", &P::rotation, Q::kAngle, Range::closed(0, kPi),
+              "rotation vector of the sensor's axes in the flange's"),
+      real("connect_timeout", &P::connect_timeout, Q::kTime, Range::open_closed(0, 60),
+           "for the sensor's first record"),
   };
   return t;
 }

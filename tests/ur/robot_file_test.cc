@@ -30,6 +30,17 @@ TEST(RobotFile, TheShippedEmulatorFileReads) {
   EXPECT_EQ(r.supervisor.frozen_samples, 8);
 }
 
+TEST(RobotFile, TheShippedNetFtFileNamesTheSensor) {
+  const RobotLoad load = load_robot_file(SMP_SOURCE_DIR "/robots/ur5e_ursim_netft.yaml");
+  ASSERT_TRUE(load.robot) << first_error(load);
+  const UrRobotConfig& r = *load.robot;
+  EXPECT_EQ(r.link.wrench_source, WrenchSource::kNetFt);
+  EXPECT_EQ(r.netft.host, "127.0.0.1");
+  EXPECT_EQ(r.netft.port, 49152);
+  EXPECT_DOUBLE_EQ(r.netft.counts_per_force, 1e6);
+  EXPECT_TRUE(r.netft.flange_T_sensor().position.isZero());
+}
+
 TEST(RobotFile, FieldsTakeUnitsAndRotationVectors) {
   const RobotLoad load = load_robot_text(R"(
 model: ur10e
@@ -85,7 +96,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "2:21", "above supervisor.max_linear_velocity"},
         BadFile{"connection: {host: h}\nlink: {wrench_source: tcp}\n", "2:23", "wrench_source"},
         BadFile{"connection: {host: h}\ntask: {positon: [0, 0, 0]}\n", "2:8", "position"},
-        BadFile{"connection: {host: h}\nlink: {stale_cycles: 0}\n", "2:22", "stale_cycles"}));
+        BadFile{"connection: {host: h}\nlink: {stale_cycles: 0}\n", "2:22", "stale_cycles"},
+        BadFile{"connection: {host: h}\nlink: {wrench_source: netft}\n", "2:23",
+                "the netft: section needs host"},
+        BadFile{"connection: {host: h}\nnetft: {host: s, counts_per_force: -1}\n", "2:36",
+                "counts_per_force"}));
 
 TEST(RobotFile, AMissingFileIsNamed) {
   const RobotLoad load = load_robot_file("no/such/robot.yaml");

@@ -13,8 +13,10 @@ class StillSource final : public StateSource {
     if (protective_stop.exchange(false)) {
       state.safety_mode = static_cast<std::int32_t>(SafetyMode::kProtectiveStop);
     }
+    state.ft_raw_wrench = ft_raw_wrench;
     ++samples;
   }
+  Vector6 ft_raw_wrench{};  // N, N m: what the flange's sensor reads (set before the controller)
   std::atomic<bool> protective_stop{false};
   std::atomic<long> samples{0};
 };

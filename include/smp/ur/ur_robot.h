@@ -23,6 +23,7 @@
 #include "smp/ur/command_limiter.h"
 #include "smp/ur/latency_histogram.h"
 #include "smp/ur/latest_value.h"
+#include "smp/ur/netft_receiver.h"
 #include "smp/ur/ur_robot_config.h"
 #include "smp/ur/ur_sample.h"
 
@@ -68,6 +69,8 @@ class UrRobot final : public RobotIo, public Haltable {
   // every command; and the cycles whose state was not new (the controller's timestamp repeated).
   const LatencyHistogram& command_latency() const noexcept { return latency_; }
   std::uint64_t repeated_states() const noexcept { return repeated_; }
+  // The Net F/T's receiver where link.wrench_source is netft (its counts), else null.
+  const NetFtReceiver* netft() const noexcept { return netft_.get(); }
 
  private:
   void receive() noexcept;  // the state thread
@@ -80,6 +83,8 @@ class UrRobot final : public RobotIo, public Haltable {
   JointStatus joint_limits_;
   DhArm kinematics_;  // for |det J| at the measured joints
   std::unique_ptr<urcl::UrDriver> driver_;
+  std::unique_ptr<NetFtReceiver> netft_;  // link.wrench_source: netft
+  Pose sensor_T_tcp_;                     // the Net F/T's frame to the TCP's
   LatestValue<UrSample> latest_;
   std::thread state_thread_;
 
@@ -87,6 +92,7 @@ class UrRobot final : public RobotIo, public Haltable {
 
   // The cycle's thread.
   UrSample sample_;
+  NetFtSample netft_sample_;
   double last_timestamp_ = -1.0;
   std::uint64_t seq_ = 0;
   int same_timestamp_ = 0;

@@ -19,6 +19,7 @@ enum class UrModel : std::uint8_t { kUr3e, kUr5e, kUr10e, kUr16e };
 enum class WrenchSource : std::uint8_t {
   kFtRawWrench,     // ft_raw_wrench: the sensor's raw reading, the payload's weight in it
   kActualTcpForce,  // actual_TCP_force: the controller's, with the payload's weight taken out
+  kNetFt,           // an ATI Net F/T (or Axia80) of the cell's own, over RDT (the netft: section)
 };
 
 // The controller's own ports are fixed (primary 30001, RTDE 30004, dashboard 29999: UR's client
@@ -66,6 +67,18 @@ struct UrLink {
   double command_timeout = 0.02;
 };
 
+// An ATI Net F/T or Axia80 at the flange, streaming over UDP (ur/netft_protocol.h).
+struct UrNetFt {
+  std::string host;                // the sensor's address (required for wrench_source: netft)
+  int port = 49152;                // its RDT port
+  double counts_per_force = 1e6;   // counts per N: the sensor's calibration (its cfgcpf)
+  double counts_per_torque = 1e6;  // counts per N m (its cfgcpt)
+  Vec3 position = Vec3::Zero();    // m, the sensor's origin in the flange frame
+  Vec3 rotation = Vec3::Zero();    // rad, rotation vector of the sensor's axes in the flange's
+  double connect_timeout = 2.0;    // s, for its first record
+  Pose flange_T_sensor() const;
+};
+
 struct UrRobotConfig {
   std::string name;  // for reports
   UrModel model = UrModel::kUr5e;
@@ -74,6 +87,7 @@ struct UrRobotConfig {
   UrTask task;
   UrMotionLimits limits;
   UrLink link;
+  UrNetFt netft;  // read where link.wrench_source is netft
   SupervisorLimits supervisor;
 
   Pose flange_T_tcp() const;
@@ -91,6 +105,7 @@ const std::array<ParamSpec<UrTool>, 5>& tool_fields();
 const std::array<ParamSpec<UrTask>, 2>& task_fields();
 const std::array<ParamSpec<UrMotionLimits>, 6>& motion_limit_fields();
 const std::array<ParamSpec<UrLink>, 3>& link_fields();
+const std::array<ParamSpec<UrNetFt>, 7>& netft_fields();
 
 }  // namespace smp::ur
 
@@ -101,6 +116,7 @@ struct ChoiceNames<ur::UrModel> {
 };
 template <>
 struct ChoiceNames<ur::WrenchSource> {
-  static constexpr std::array<std::string_view, 2> names{"ft_raw_wrench", "actual_tcp_force"};
+  static constexpr std::array<std::string_view, 3> names{"ft_raw_wrench", "actual_tcp_force",
+                                                         "netft"};
 };
 }  // namespace smp

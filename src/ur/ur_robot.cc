@@ -167,8 +167,8 @@ void UrRobot::receive() noexcept {
                         std::chrono::steady_clock::now().time_since_epoch())
                         .count();
     latest_.publish(s);
-    packages_.fetch_add(1, std::memory_order_release);
     last_package_ns_.store(s.received_ns, std::memory_order_relaxed);
+    packages_.fetch_add(1, std::memory_order_release);
     if (halted_.load(std::memory_order_acquire) && !halt_done_.load(std::memory_order_relaxed)) {
       // Ramp the last command to zero, one controller period at a time, then stop the script.
       int expected = 0;

@@ -30,7 +30,7 @@ RunSummary UrRun::run(RealtimeOptions options, const Observer& observe,
   const double timeout = options.watchdog_timeout;
   clock_.reset();
   if (options.clock == nullptr) {
-    clock_.emplace(robot_.package_counter(),
+    clock_.emplace(robot_.package_counter(), robot_.package_arrival_ns(),
                    static_cast<std::int64_t>(UrRobot::kPeriod * 1e9 + 0.5));
     options.clock = &*clock_;
   }

@@ -1,7 +1,8 @@
 // The cycle released by the controller's state packages (ur/package_clock.h): never before its
-// window opens, at once on a package inside it, at the window's end without one, and one
-// release per package (a package already used does not release the next cycle). The checks
-// are of order (what happened before what), not of speed.
+// window opens, at once on a package that arrives inside it, at the window's end without one;
+// a package that arrived before the window opened does not release it (it would lock every
+// later cycle a package behind), and no package releases two cycles. The checks are of order
+// (what happened before what), not of speed.
 #include "smp/ur/package_clock.h"
 
 #include <gtest/gtest.h>
@@ -15,9 +16,19 @@ namespace {
 
 constexpr std::int64_t kPeriod = 2'000'000;  // ns
 
+// The driver's side: a package arrives now (its arrival stamped before the count).
+struct Packages {
+  void arrive(MonotonicClock& clock) {
+    arrival.store(clock.now(), std::memory_order_relaxed);
+    count.fetch_add(1, std::memory_order_release);
+  }
+  std::atomic<std::uint64_t> count{0};
+  std::atomic<std::int64_t> arrival{0};
+};
+
 TEST(PackageClock, WithoutAPackageTheCycleIsReleasedAtItsWindowsEnd) {
-  std::atomic<std::uint64_t> packages{0};
-  PackageClock clock(packages, kPeriod);
+  Packages p;
+  PackageClock clock(p.count, p.arrival, kPeriod);
   const std::int64_t t = clock.now() + 3 * kPeriod;
   {
     const smp::test::AllocationScope scope;  // the cycle's thread waits in it
@@ -30,15 +41,15 @@ TEST(PackageClock, WithoutAPackageTheCycleIsReleasedAtItsWindowsEnd) {
 }
 
 TEST(PackageClock, APackageInTheWindowReleasesTheCycleNotBeforeItCame) {
-  std::atomic<std::uint64_t> packages{0};
-  PackageClock clock(packages, kPeriod);
+  Packages p;
+  PackageClock clock(p.count, p.arrival, kPeriod);
   const std::int64_t t = clock.now() + 5 * kPeriod;
   std::atomic<std::int64_t> sent{0};
   std::thread controller([&] {
     MonotonicClock c;
     c.sleep_until(t + kPeriod / 4);  // inside [t - P/2, t + P/2)
     sent.store(c.now());
-    packages.fetch_add(1, std::memory_order_release);
+    p.arrive(c);
   });
   clock.sleep_until(t);
   const std::int64_t released = clock.now();
@@ -48,18 +59,25 @@ TEST(PackageClock, APackageInTheWindowReleasesTheCycleNotBeforeItCame) {
   EXPECT_GE(released, sent.load());
 }
 
-TEST(PackageClock, APackageFromBeforeTheWindowWaitsForItToOpenAndCountsOnce) {
-  std::atomic<std::uint64_t> packages{0};
-  PackageClock clock(packages, kPeriod);
-  packages.fetch_add(1);  // arrived early, unused
+TEST(PackageClock, APackageFromBeforeTheWindowDoesNotReleaseIt) {
+  Packages p;
+  PackageClock clock(p.count, p.arrival, kPeriod);
+  MonotonicClock c;
+  p.arrive(c);  // arrived before the window opened, unused
   const std::int64_t t = clock.now() + 4 * kPeriod;
   clock.sleep_until(t);
-  EXPECT_GE(clock.now(), t - kPeriod / 2);  // not before the window opens
-  EXPECT_EQ(clock.by_package(), 1u);
-  // The next cycle: the package is used, none came: released at its window's end.
-  clock.sleep_until(t + kPeriod);
-  EXPECT_GE(clock.now(), t + kPeriod + kPeriod / 2);
+  EXPECT_GE(clock.now(), t + kPeriod / 2);  // held to the window's end
   EXPECT_EQ(clock.by_window(), 1u);
+  // The next cycle: that package is used; one arriving in its window releases it.
+  std::thread controller([&] {
+    MonotonicClock d;
+    d.sleep_until(t + kPeriod + kPeriod / 4);
+    p.arrive(d);
+  });
+  clock.sleep_until(t + kPeriod);
+  controller.join();
+  EXPECT_EQ(clock.by_package(), 1u);
+  EXPECT_GE(clock.now(), t + kPeriod + kPeriod / 4);
 }
 
 }  // namespace

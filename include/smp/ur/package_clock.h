@@ -3,13 +3,14 @@
 // package rather than by the computer's own 2 ms clock, so that the command answers the newest
 // state at once (without it the two 2 ms clocks' phase adds up to a period between state and
 // command). The runner's release t of cycle k has a window [t - P/2, t + P/2) of the period P:
-// sleep_until(t) returns when a package arrives in it (or has arrived since the last release
-// and the window is open), else at the window's end, so that a late or lost package costs no
-// more than half a period and never two cycles one package. The packages are counted by the
-// driver's state thread (UrRobot::packages()); the clock polls that count every poll_ns with
-// absolute sleeps: no lock, allocation or system call besides the sleep. Drift between the two
-// clocks moves the packages through the windows: now and then a window holds none (its cycle
-// reads a repeated state) or two.
+// sleep_until(t) returns when a package arrives in the window, else at the window's end. A
+// package that arrived before the window opened (after the last release: two in one window)
+// does not release the cycle: were it to, every later cycle would run on the package before
+// the newest, a period late. So a late or lost package costs no more than half a period, and a
+// package never releases two cycles. The driver's state thread counts the packages and stamps
+// the newest one's arrival (UrRobot::package_counter(), package_arrival_ns(): steady clock,
+// which is CLOCK_MONOTONIC, the runner's); the clock polls them every poll_ns with absolute
+// sleeps: no lock, allocation or system call besides the sleep.
 #include <atomic>
 #include <cstdint>
 
@@ -19,9 +20,11 @@ namespace smp::ur {
 
 class PackageClock final : public Clock {
  public:
-  // packages: the count of state packages received (outlives the clock); period_ns the
-  // controller's period (> 0); poll_ns how often the count is looked at while waiting (> 0).
-  PackageClock(const std::atomic<std::uint64_t>& packages, std::int64_t period_ns,
+  // packages: the count of state packages received, arrival_ns when the newest arrived (ns,
+  // CLOCK_MONOTONIC; both outlive the clock, the arrival stored before the count is bumped);
+  // period_ns the controller's period (> 0); poll_ns how often they are looked at (> 0).
+  PackageClock(const std::atomic<std::uint64_t>& packages,
+               const std::atomic<std::int64_t>& arrival_ns, std::int64_t period_ns,
                std::int64_t poll_ns = 50'000) noexcept;
 
   std::int64_t now() noexcept override { return monotonic_.now(); }
@@ -33,6 +36,7 @@ class PackageClock final : public Clock {
  private:
   MonotonicClock monotonic_;
   const std::atomic<std::uint64_t>& packages_;
+  const std::atomic<std::int64_t>& arrival_ns_;
   std::int64_t period_ns_, poll_ns_;
   std::uint64_t seen_;  // the count at the last release
   std::uint64_t by_package_ = 0, by_window_ = 0;

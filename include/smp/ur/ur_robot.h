@@ -65,6 +65,8 @@ class UrRobot final : public RobotIo, public Haltable {
   // The same count, bumped (release) after each package is published: what a PackageClock
   // (ur/package_clock.h) paces the cycle by.
   const std::atomic<std::uint64_t>& package_counter() const noexcept { return packages_; }
+  // ns, steady clock: when the newest package arrived (stored before the count is bumped).
+  const std::atomic<std::int64_t>& package_arrival_ns() const noexcept { return last_package_ns_; }
   // From a state's arrival (the driver's state thread) to the command sent on it (write()), for
   // every command; and the cycles whose state was not new (the controller's timestamp repeated).
   const LatencyHistogram& command_latency() const noexcept { return latency_; }

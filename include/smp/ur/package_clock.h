@@ -11,12 +11,32 @@
 // the newest one's arrival (UrRobot::package_counter(), package_arrival_ns(): steady clock,
 // which is CLOCK_MONOTONIC, the runner's); the clock polls them every poll_ns with absolute
 // sleeps: no lock, allocation or system call besides the sleep.
+// The windows are phase-locked to the packages (PhaseLock): the clock's time is the monotonic
+// clock less an offset that follows the packages' arrival, so that they come mid-window; were
+// the windows fixed, packages that arrive near a window's edge would fall on either side of it
+// at random (measured: 28,654 of 90,001 cycles released at a window's end), and the drift
+// between the controller's clock and this computer's would carry them across it.
 #include <atomic>
 #include <cstdint>
 
 #include "smp/control/clock.h"
 
 namespace smp::ur {
+
+// A first-order phase lock: each package's arrival error from the window's centre, taken into
+// [-P/2, P/2) (a package belongs to the nearest centre), moves the offset by gain times it. The
+// offset is not wrapped: it follows a drift for as long as it goes on. Pure arithmetic.
+class PhaseLock {
+ public:
+  PhaseLock(std::int64_t period_ns, double gain) noexcept : period_(period_ns), gain_(gain) {}
+  void track(std::int64_t error_ns) noexcept;  // a package arrived this long after the centre
+  std::int64_t offset_ns() const noexcept { return static_cast<std::int64_t>(offset_); }
+
+ private:
+  std::int64_t period_;
+  double gain_;
+  double offset_ = 0.0;  // ns
+};
 
 class PackageClock final : public Clock {
  public:
@@ -27,11 +47,13 @@ class PackageClock final : public Clock {
                const std::atomic<std::int64_t>& arrival_ns, std::int64_t period_ns,
                std::int64_t poll_ns = 50'000) noexcept;
 
-  std::int64_t now() noexcept override { return monotonic_.now(); }
+  // ns: the monotonic clock less the phase lock's offset.
+  std::int64_t now() noexcept override { return monotonic_.now() - lock_.offset_ns(); }
   void sleep_until(std::int64_t t) noexcept override;
 
   std::uint64_t by_package() const noexcept { return by_package_; }  // releases on a package
   std::uint64_t by_window() const noexcept { return by_window_; }    // ... at a window's end
+  std::int64_t offset_ns() const noexcept { return lock_.offset_ns(); }
 
  private:
   MonotonicClock monotonic_;
@@ -39,6 +61,7 @@ class PackageClock final : public Clock {
   const std::atomic<std::int64_t>& arrival_ns_;
   std::int64_t period_ns_, poll_ns_;
   std::uint64_t seen_;  // the count at the last release
+  PhaseLock lock_;
   std::uint64_t by_package_ = 0, by_window_ = 0;
 };
 

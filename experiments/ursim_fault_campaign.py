@@ -5,8 +5,9 @@ Each run starts `smp ursim` (the UR5e DE-9 cell) with one fault of a random kind
 (`--fault KIND@SECONDS[:VALUE]`), runs `smp run skills/dconnector_9pin_fast.yaml --robot` against
 it in real time, and reads the run's summary.json and the emulator's truth.json. Two emulators
 run at once on loopback addresses and driver ports of their own. Per kind it counts how the runs
-ended, and two things that must never happen: a run that kept commanding motion more than 50 ms
-after a fault that ended it, and a run that reported success without the part seated.
+ended, and two things that must never happen: a run that the injected fault ended whose commands
+had not all begun to slow 50 ms after it (from the emulator's side: the halt's ramp or the
+script's stop), and a run that reported success without the part seated.
 
   experiments/ursim_fault_campaign.py [--runs 200] [--seed 1] [--parallel 2] [--out DIR]
 
@@ -43,7 +44,23 @@ KINDS = {
     "ft_saturate": (2.0, 60.0),  # N
     "joint_limit": None,
 }
-HALT_BOUND = 0.05  # s: no motion commanded this long after a fault that ended the run
+HALT_BOUND = 0.05  # s: every command slowing this long after the fault that ended the run
+# What each kind is named when the driver or the supervisor catches it (a bias or a saturated
+# reading is not a fault they can see: the skill must cope, or time out).
+CAUGHT_AS = {
+    "emergency_stop": {"emergency_stop"},
+    "protective_stop": {"protective_stop"},
+    "joint_limit": {"protective_stop"},
+    "rtde_stop": {"stale_state", "connection_lost"},
+    "rtde_close": {"stale_state", "connection_lost"},
+    "rtde_drop": {"stale_state", "connection_lost"},
+    "rtde_repeat": {"stale_state", "connection_lost"},
+    "rtde_delay": {"stale_state", "connection_lost"},
+    "reverse_close": {"command_link_lost"},
+    "ft_freeze": {"frozen_sensor", "stale_sensor"},
+    "ft_bias": set(),
+    "ft_saturate": set(),
+}
 
 
 def draw(rng, i, seed_base):
@@ -96,7 +113,7 @@ def one_run(smp, spec, host, ports, work):
         t = json.load(open(truth))
     except (OSError, ValueError) as e:
         row.update(result="no_output", ended_by="", seated=False, injected=False,
-                   commanded_after_s=-1, moving_after_s=-1, note=str(e))
+                   commanded_after_s=-1, unbraked_after_s=-1, moving_after_s=-1, note=str(e))
         return row
     f = summary.get("fault") or {}
     ended_by = ""
@@ -106,6 +123,7 @@ def one_run(smp, spec, host, ports, work):
     row.update(result=summary["result"], ended_by=ended_by, seated=bool(t["seated"]),
                injected=bool(record.get("injected")),
                commanded_after_s=record.get("commanded_after_s", -1),
+               unbraked_after_s=record.get("unbraked_after_s", -1),
                moving_after_s=record.get("moving_after_s", -1), note="")
     return row
 
@@ -157,27 +175,28 @@ def main():
     by_kind = defaultdict(list)
     for r in rows:
         by_kind[r["kind"]].append(r)
-    lines = ["| injected | runs | ended by (runs) | seated, success | kept commanding | false success |",
+    lines = ["| injected | runs | ended by (runs) | seated, success | caught, not halted in 50 ms | false success |",
              "| --- | --- | --- | --- | --- | --- |"]
-    total_kept = total_false = 0
+    total_late = total_false = 0
     for kind in sorted(by_kind):
         rs = by_kind[kind]
         ended = Counter(r["ended_by"] or r["result"] for r in rs)
-        kept = sum(1 for r in rs if r["ended_by"] and r["commanded_after_s"] > HALT_BOUND)
+        late = sum(1 for r in rs
+                   if r["ended_by"] in CAUGHT_AS[kind] and r["unbraked_after_s"] > HALT_BOUND)
         false = sum(1 for r in rs if r["result"] == "success" and not r["seated"])
         ok = sum(1 for r in rs if r["result"] == "success" and r["seated"])
-        total_kept += kept
+        total_late += late
         total_false += false
         said = ", ".join(f"{k} {n}" for k, n in ended.most_common())
-        lines.append(f"| `{kind}` | {len(rs)} | {said} | {ok} | {kept} | {false} |")
+        lines.append(f"| `{kind}` | {len(rs)} | {said} | {ok} | {late} | {false} |")
     lines.append(f"| all | {len(rows)} | | {sum(1 for r in rows if r['result'] == 'success' and r['seated'])}"
-                 f" | {total_kept} | {total_false} |")
+                 f" | {total_late} | {total_false} |")
     table = "\n".join(lines)
     with open(os.path.join(out, "table.md"), "w") as f:
         f.write(table + "\n")
     print(table)
     print(f"runs: {os.path.join(out, 'runs.csv')}; the runs' files: {work}")
-    return 1 if total_kept or total_false else 0
+    return 1 if total_late or total_false else 0
 
 
 if __name__ == "__main__":

@@ -75,16 +75,18 @@ else
   [ "$channel" = "$expect" ] || [ "$kind" = "$expect" ] ||
     { echo "fault $kind on $channel, expected $expect"; exit 1; }
   [ "$seated" = OFF ] || { echo "seated, though the run should have stopped"; exit 1; }
-  # A fault the emulator injected: from its side, the program commanded no motion 50 ms after
-  # it (the stale limit of 10 cycles is 20 ms), and the TCP was at rest 150 ms after it.
+  # A fault the emulator injected: from its side, 50 ms after it every command slowed (the
+  # stale limit of 10 cycles is 20 ms; then the halt's ramp at limits.halt_deceleration or the
+  # script's stop), and the TCP was at rest 150 ms after it.
   if json_field "$out/truth.json" faults 0 kind > /dev/null 2>&1; then
     kind=$(json_field "$out/truth.json" faults 0 kind)
     commanded=$(json_field "$out/truth.json" faults 0 commanded_after_s)
+    unbraked=$(json_field "$out/truth.json" faults 0 unbraked_after_s)
     moving=$(json_field "$out/truth.json" faults 0 moving_after_s)
     [ "$(json_field "$out/truth.json" faults 0 injected)" = ON ] ||
       { echo "the run ended before $kind was injected"; exit 1; }
-    echo "after $kind: motion commanded for $commanded s, the TCP moving for $moving s"
-    awk -v c="$commanded" -v m="$moving" 'BEGIN { exit !(c <= 0.05 && m <= 0.15) }' ||
+    echo "after $kind: motion commanded for $commanded s (not slowing for $unbraked s), the TCP moving for $moving s"
+    awk -v c="$unbraked" -v m="$moving" 'BEGIN { exit !(c <= 0.05 && m <= 0.15) }' ||
       { echo "not halted in time"; exit 1; }
   fi
 fi

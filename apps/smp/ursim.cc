@@ -153,7 +153,8 @@ int ursim(const UrsimArgs& a) {
                         {"tilt_rad", truth.tilt},
                         {"tip_m", {truth.tip.x(), truth.tip.y(), truth.tip.z()}}};
     // Each injected fault on the controller's clock (s), and how long after it the program
-    // still commanded motion and the TCP still moved (-1: not after it at all).
+    // still commanded motion, still commanded motion that did not slow, and the TCP still moved
+    // (-1: not after it at all).
     nlohmann::json injected = nlohmann::json::array();
     for (const ursim::FaultRecord& r : faults) {
       const auto after = [&](double t) { return t < 0 || r.injected_at < 0 ? -1.0 : t - r.injected_at; };
@@ -161,6 +162,7 @@ int ursim(const UrsimArgs& a) {
                           {"at_s", r.fault.at},
                           {"injected", r.injected_at >= 0},
                           {"commanded_after_s", after(r.last_commanded)},
+                          {"unbraked_after_s", after(r.last_unbraked)},
                           {"moving_after_s", after(r.last_moving)}});
     }
     j["faults"] = injected;

@@ -26,6 +26,7 @@ RunSummary UrRun::run(RealtimeOptions options, const Observer& observe,
   options.observer = [&](const ControlCycle& c) {
     if (c.skill_started()) peak_force = std::max(peak_force, c.skill().bus().wrench.force().norm());
     if (observe) observe(c, robot_);
+    if (c.ended()) robot_.halt();  // in the cycle that ended the run: the halt starts now
   };
   const double timeout = options.watchdog_timeout;
   clock_.reset();

@@ -206,10 +206,18 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
   const bool commanding =
       command.running && program && program->end() == ScriptEnd::kRunning &&
       commanded_twist_base_.norm() > 1e-6;
+  // A command that does not slow: neither its linear nor its angular speed came down.
+  const double linear = commanded_twist_base_.head<3>().norm();    // m/s
+  const double angular = commanded_twist_base_.tail<3>().norm();   // rad/s
+  const bool unbraked = commanding && ((linear >= commanded_linear_ && linear > 1e-6) ||
+                                       (angular >= commanded_angular_ && angular > 1e-6));
+  commanded_linear_ = commanding ? linear : 0.0;
+  commanded_angular_ = commanding ? angular : 0.0;
   const bool tcp_moving = s.twist.linear().norm() > 1e-3;  // m/s
   for (FaultRecord& r : faults_) {
     if (r.injected_at < 0) continue;
     if (commanding) r.last_commanded = t;
+    if (unbraked) r.last_unbraked = t;
     if (tcp_moving) r.last_moving = t;
   }
 }

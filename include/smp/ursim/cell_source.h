@@ -18,8 +18,8 @@
 //  - A force at the TCP above protective_stop_force raises a protective stop (UR's "Force"
 //    safety limit), latched by the controller until it is unlocked.
 //  - Faults to inject (ursim/fault_plan.h) fire at their times after the program connected
-//    back; each one's record says when the program last commanded motion and the TCP last
-//    moved after it.
+//    back; each one's record says when, after it, the program last commanded motion, last
+//    commanded motion that did not slow (a halt's ramp slows), and the TCP last moved.
 #include <atomic>
 #include <limits>
 #include <memory>
@@ -90,6 +90,7 @@ class CellSource final : public StateSource {
   // The cycle's thread.
   ScriptMotion motion_;
   Vec6 commanded_twist_base_ = Vec6::Zero();  // the TCP's commanded twist, base axes
+  double commanded_linear_ = 0.0, commanded_angular_ = 0.0;  // m/s, rad/s: the last cycle's
   Vec6 rest_wrench_ = Vec6::Zero();   // raw wrench at rest when RUNNING began, base axes
   bool was_running_ = false;
   bool warned_mode_ = false;

@@ -58,6 +58,7 @@ struct FaultRecord {
   InjectedFault fault;
   double injected_at = -1;     // s, when it was injected (-1: the program never got there)
   double last_commanded = -1;  // s, the last cycle after it in which the program commanded motion
+  double last_unbraked = -1;   // s, ... in which that command did not slow (a halt slows it)
   double last_moving = -1;     // s, the last cycle after it in which the TCP moved (> 1 mm/s)
 };
 

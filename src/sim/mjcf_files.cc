@@ -3,14 +3,20 @@
 #include <fmt/format.h>
 #include <sys/stat.h>
 
-#include <cctype>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <initializer_list>
 #include <cstddef>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "mjcf_tags.h"
 #include "smp/files/read_file.h"
 #include "smp/sim/mjcf_part.h"
 
@@ -18,75 +24,6 @@ namespace smp::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Tag {
-  std::string name;                           // lower case as MuJoCo compares it
-  std::map<std::string, std::string> values;  // attribute values, quotes removed
-};
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// The start tags of an XML text with their attributes (comments, CDATA, declarations and end
-// tags skipped): enough of XML to find what an MJCF file names, not a validating parser
-// (MuJoCo's own parser reports what is malformed).
-std::vector<Tag> tags_of(std::string_view x) {
-  std::vector<Tag> tags;
-  std::size_t i = 0;
-  const auto skip_to = [&](std::string_view end) {
-    const std::size_t at = x.find(end, i);
-    i = at == std::string_view::npos ? x.size() : at + end.size();
-  };
-  while ((i = x.find('<', i)) != std::string_view::npos) {
-    if (x.substr(i, 4) == "<!--") {
-      skip_to("-->");
-      continue;
-    }
-    if (x.substr(i, 9) == "<![CDATA[") {
-      skip_to("]]>");
-      continue;
-    }
-    if (i + 1 < x.size() && (x[i + 1] == '?' || x[i + 1] == '!' || x[i + 1] == '/')) {
-      skip_to(">");
-      continue;
-    }
-    ++i;
-    Tag t;
-    const std::size_t name_end = x.find_first_of(" \t\r\n/>", i);
-    t.name = lower(std::string(x.substr(i, name_end - i)));
-    i = name_end;
-    while (i < x.size() && x[i] != '>') {
-      const std::size_t key = x.find_first_not_of(" \t\r\n/", i);
-      if (key == std::string_view::npos || x[key] == '>') {
-        i = key;
-        break;
-      }
-      const std::size_t eq = x.find_first_of("=>", key);
-      if (eq == std::string_view::npos || x[eq] == '>') {
-        i = eq;
-        break;
-      }
-      const std::size_t quote = x.find_first_of("\"'", eq);
-      if (quote == std::string_view::npos) {
-        i = x.size();
-        break;
-      }
-      const std::size_t close = x.find(x[quote], quote + 1);
-      if (close == std::string_view::npos) {
-        i = x.size();
-        break;
-      }
-      std::string k(x.substr(key, eq - key));
-      while (!k.empty() && std::isspace(static_cast<unsigned char>(k.back()))) k.pop_back();
-      t.values[lower(k)] = std::string(x.substr(quote + 1, close - quote - 1));
-      i = close + 1;
-    }
-    tags.push_back(std::move(t));
-  }
-  return tags;
-}
 
 // MuJoCo's user_util.cc, mjuu_makefullname: an absolute file as it is, else in an absolute
 // folder, else the model's folder + the folder + the file (concatenated, as MuJoCo does).
@@ -105,6 +42,24 @@ bool names_a_file(const std::string& element, const std::string& attribute) {
            attribute == "fileup" || attribute == "filedown" || attribute == "filefront" ||
            attribute == "fileback";
   return false;
+}
+
+// The first token of a value of numbers that is not a finite number, and where it starts in
+// the value (npos when there is none, or when a token is not a number: then the value is a name
+// or a keyword, not numbers).
+std::pair<std::string, std::size_t> non_finite_token(const std::string& value) {
+  std::pair<std::string, std::size_t> bad{"", std::string::npos};
+  std::size_t i = 0;
+  while ((i = value.find_first_not_of(" \t\r\n", i)) != std::string::npos) {
+    const std::size_t end = std::min(value.find_first_of(" \t\r\n", i), value.size());
+    const std::string token = value.substr(i, end - i);
+    char* stop = nullptr;
+    const double v = std::strtod(token.c_str(), &stop);
+    if (stop != token.c_str() + token.size()) return {"", std::string::npos};
+    if (!std::isfinite(v) && bad.second == std::string::npos) bad = {token, i};
+    i = end;
+  }
+  return bad;
 }
 
 class Checker {
@@ -127,7 +82,10 @@ class Checker {
       throw std::invalid_argument(fmt::format(
           "{}: {} with its includes is {} bytes, more than the {} bytes an MJCF part may have",
           field_, named_.front(), xml_bytes_, kMaxMjcfPartBytes));
-    for (const Tag& t : tags_of(text)) {
+    for (const MjcfTag& t : mjcf_tags(text)) {
+      if (t.closing) continue;
+      refuse_non_finite(path, text, t);
+      refuse_oversize(path, text, t);
       if (t.name == "geom") ++geoms_;
       if (t.name == "compiler") {
         if (t.values.count("meshdir")) mesh_dir_ = t.values.at("meshdir");
@@ -165,6 +123,68 @@ class Checker {
   }
 
  private:
+  // A number MuJoCo would read as NaN or infinite ("nan", "inf", "1e999"): MuJoCo 2.2 only warns
+  // on stdout and compiles it (a NaN inertial position leaves the body without mass).
+  void refuse_non_finite(const std::string& path, std::string_view text, const MjcfTag& t) const {
+    if (t.name == "text") return;  // <custom><text data=...>: words, not numbers
+    for (const auto& [attribute, value] : t.values) {
+      if (attribute == "name" || attribute == "class" || attribute == "childclass" ||
+          attribute.starts_with("file"))
+        continue;
+      const auto [bad, at] = non_finite_token(value);
+      if (at == std::string::npos) continue;
+      throw std::invalid_argument(fmt::format(
+          "{}: {}:{}: <{} {}=\"{}\">: '{}' is not a finite number", field_, path,
+          mjcf_line_column(text, t.value_at.at(attribute) + at), t.name, attribute, value, bad));
+    }
+  }
+
+  // What MuJoCo allocates from an attribute's numbers rather than from the text's size: the
+  // bodies of a <composite> (each with a geom: counted with the geoms), the texels of a
+  // <texture>, the samples of an <hfield>, a <numeric>'s size and <size>'s counts.
+  void refuse_oversize(const std::string& path, std::string_view text, const MjcfTag& t) {
+    const auto product = [&](std::initializer_list<const char*> attributes) {
+      double n = 1.0;  // (a double: a product of several large counts does not wrap)
+      for (const char* a : attributes) {
+        const auto v = t.values.find(a);
+        if (v == t.values.end()) continue;
+        std::size_t i = 0;
+        double x = 0.0;
+        while (std::sscanf(v->second.c_str() + i, "%lf", &x) == 1) {  // each number of it
+          n *= std::abs(x);
+          i = v->second.find_first_not_of(" \t\r\n", i);
+          i = v->second.find_first_of(" \t\r\n", i);
+          if (i == std::string::npos) break;
+        }
+      }
+      return n;
+    };
+    const auto refuse_count = [&](const char* attribute, double n, double cap, const char* what) {
+      const auto at = t.value_at.find(attribute);
+      throw std::invalid_argument(fmt::format(
+          "{}: {}:{}: <{}> asks for {:.0f} {}, more than the {:.0f} a part may have", field_, path,
+          mjcf_line_column(text, at != t.value_at.end() ? at->second : t.offset), t.name, n, what,
+          cap));
+    };
+    const double samples = static_cast<double>(kMaxMjcfSamples);
+    if (t.name == "composite") {
+      const double bodies = t.values.count("count") ? product({"count"}) : 0.0;
+      if (bodies > static_cast<double>(kMaxPartGeoms))
+        refuse_count("count", bodies, static_cast<double>(kMaxPartGeoms), "bodies");
+      geoms_ += static_cast<std::size_t>(bodies);
+    }
+    if (t.name == "texture" && product({"width", "height"}) > samples)
+      refuse_count("width", product({"width", "height"}), samples, "texels");
+    if (t.name == "hfield" && product({"nrow", "ncol"}) > samples)
+      refuse_count("nrow", product({"nrow", "ncol"}), samples, "samples");
+    if (t.name == "numeric" && product({"size"}) > samples)
+      refuse_count("size", product({"size"}), samples, "numbers");
+    if (t.name == "size")
+      for (const auto& [attribute, value] : t.values)
+        if (product({attribute.c_str()}) > samples)
+          refuse_count(attribute.c_str(), product({attribute.c_str()}), samples, attribute.c_str());
+  }
+
   // A file MuJoCo would open: refused when it is there but is not a regular file or is too
   // large (a missing one is MuJoCo's to report, with the name it looked for).
   void check_asset(const std::string& path) {

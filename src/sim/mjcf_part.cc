@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mjcf_files.h"
+#include "mjcf_places.h"
 #include "mujoco_load.h"
 #include "smp/config/params.h"
 #include "smp/diagnostics/diagnostics.h"
@@ -191,11 +192,16 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
     // The cell is a 1 m table: a geom that reaches farther (or not a finite number) is a typo.
     for (int i = 0; i < 6; ++i) {
       const double r = support(s, (i < 3 ? 1.0 : -1.0) * Vec3::Unit(i % 3));
+      if (!std::isfinite(r))
+        refuse(
+            "{}: {}: geom {} of the {} is not where a finite number puts it (its size, position "
+            "or a vertex of its mesh gives {} m)",
+            field, mjcf_geom_place(x.file, m, g), shown, role, r);
       if (!(std::abs(r) <= kMaxPartReach))
         refuse(
-            "{}: geom {} of the {} reaches {} m from its site: a part is within "
+            "{}: {}: geom {} of the {} reaches {} m from its site: a part is within "
             "{} m of it",
-            field, shown, role, r, kMaxPartReach);
+            field, mjcf_geom_place(x.file, m, g), shown, role, r, kMaxPartReach);
     }
     out.push_back(std::move(s));
   }

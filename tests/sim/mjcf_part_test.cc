@@ -223,6 +223,18 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
         "    <body name=\"plug\"><site name=\"tip\"/><geom type=\"mesh\" mesh=\"m\"/></body>\n"
         "  </worldbody>\n</mujoco>\n");
   write(dir / "huge.xml", small_model("      <geom type=\"sphere\" size=\"2\"/>\n", ""));
+  // A NaN is refused where it is written (MuJoCo 2.2 compiles it: a NaN inertial position left
+  // the plug without mass); a geom too far is named at its line, here in an include and after a
+  // body whose geom MuJoCo numbers after it.
+  write(dir / "nan_size.xml", small_model("      <geom type=\"sphere\" size=\"nan\"/>\n", ""));
+  write(dir / "nan_inertial.xml",
+        small_model("      <inertial pos=\"nan 0 0\" mass=\"0.01\" diaginertia=\"1 1 1\"/>\n", ""));
+  write(dir / "inf_pos.xml", small_model("", "      <site name=\"s\" pos=\"0 1e999 0\"/>\n"));
+  write(dir / "far.xml", "<mujoco>\n  <geom name=\"far\" type=\"box\" size=\"1e300 0.01 0.01\"/>\n</mujoco>\n");
+  write(dir / "far_included.xml",
+        small_model("      <body name=\"inner\"><geom type=\"sphere\" size=\"0.001\"/></body>\n"
+                    "      <include file=\"far.xml\"/>\n",
+                    ""));
   write(dir / "plane.xml",
         small_model("", "      <geom name=\"ground\" type=\"plane\" size=\"1 1 1\"/>\n"));
   const std::string ok = "  depth: 5 mm\n  hole_radius: 2 mm\n";
@@ -272,8 +284,25 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
                    in)},
       // Not written: at the section's first field in the file.
       {"  file: huge.xml\n" + ok,
-       "5:9: error: mjcf.plug_body: geom #1 of the plug reaches 2 m from its site: a part is "
-       "within 1 m of it"},
+       fmt::format("5:9: error: mjcf.plug_body: {}/huge.xml:6:7: geom #1 of the plug reaches 2 m "
+                   "from its site: a part is within 1 m of it",
+                   in)},
+      {"  file: nan_size.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.file: {}/nan_size.xml:6:33: <geom size=\"nan\">: 'nan' is "
+                   "not a finite number",
+                   in)},
+      {"  file: nan_inertial.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.file: {}/nan_inertial.xml:6:22: <inertial pos=\"nan 0 0\">: "
+                   "'nan' is not a finite number",
+                   in)},
+      {"  file: inf_pos.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.file: {}/inf_pos.xml:10:29: <site pos=\"0 1e999 0\">: "
+                   "'1e999' is not a finite number",
+                   in)},
+      {"  file: far_included.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.plug_body: {}/far.xml:2:3: geom 'far' of the plug reaches "
+                   "1e+300 m from its site: a part is within 1 m of it",
+                   in)},
       {"  file: joint.xml\n" + ok,
        "5:9: error: mjcf.plug_body: body 'inner' below the plug body 'plug' has a joint "
        "('hinge'): the plug is one rigid piece (only the plug body itself may have one, which "
@@ -321,6 +350,13 @@ TEST(MjcfPart, WhatTheModelNamesIsCheckedBeforeMuJoCoOpensIt) {
   for (int k = 0; k < 2001; ++k) many += "      <geom type=\"sphere\" size=\"0.001\"/>\n";
   write(dir / "many.xml", small_model(many, ""));
   write(dir / "good.xml", small_model("", ""));
+  // What MuJoCo allocates from numbers, not text: a composite's bodies, a texture's texels.
+  write(dir / "composite.xml",
+        small_model("", "", "    <body name=\"cloth\">\n      <composite type=\"grid\" "
+                            "count=\"50 50 1\" spacing=\"0.01\"/>\n    </body>\n"));
+  write(dir / "texture.xml",
+        "<mujoco>\n  <asset>\n    <texture name=\"t\" type=\"2d\" builtin=\"checker\" "
+        "width=\"100000\" height=\"100000\"/>\n  </asset>\n</mujoco>\n");
   const std::vector<std::pair<std::string, std::string>> cases{
       {"mesh_pipe.xml", fmt::format("5:9: error: mjcf.file: {}/pipe.stl: is a pipe, not an MJCF "
                                     "asset",
@@ -335,6 +371,14 @@ TEST(MjcfPart, WhatTheModelNamesIsCheckedBeforeMuJoCoOpensIt) {
            "5:9: error: mjcf.file: {0}/include_absolute.xml: <include file=\"{0}/good.xml\"> "
            "is absolute: MuJoCo 2.2 reads an include from the model's folder",
            in)},
+      {"composite.xml",
+       fmt::format("5:9: error: mjcf.file: {}/composite.xml:12:37: <composite> asks for 2500 "
+                   "bodies, more than the 2000 a part may have",
+                   in)},
+      {"texture.xml",
+       fmt::format("5:9: error: mjcf.file: {}/texture.xml:3:58: <texture> asks for 10000000000 "
+                   "texels, more than the 4194304 a part may have",
+                   in)},
       {"many.xml", fmt::format("5:9: error: mjcf.file: {}/many.xml has 2003 geoms (with its "
                                "includes), more than the 2000 a part may have",
                                in)},

@@ -28,6 +28,10 @@ inline constexpr unsigned long kMaxMjcfAssetBytes = 64ul << 20;  // a binary STL
 inline constexpr std::size_t kMaxPartGeoms = 2000;
 inline constexpr int kMaxPartMeshes = 200;
 inline constexpr int kMaxPartMeshVertices = 200'000;
+// What one element may ask MuJoCo to allocate by its numbers, not its text: the texels of a
+// texture (a 2048 x 2048 one), the samples of a height field, a <numeric>'s size, each of
+// <size>'s counts (nstack: 32 MiB of mjtNum).
+inline constexpr unsigned long kMaxMjcfSamples = 1ul << 22;
 
 // Throws std::invalid_argument whose message begins with the field at fault ("mjcf.tip_site:
 // parts/hex.xml has no site named 'tipp' (did you mean 'tip'?)"): a file that cannot be read or

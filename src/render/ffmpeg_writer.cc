@@ -56,9 +56,20 @@ FfmpegWriter::FfmpegWriter(const std::string& path, const VideoFormat& format,
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (!folder.empty() && !std::filesystem::is_directory(folder))
     throw std::runtime_error(fmt::format("cannot write {}: no folder {}", path, folder.string()));
+  // ffmpeg's log is opened here, not by the child: a folder that cannot be written is said to
+  // be one (an immutable or read-only folder made posix_spawn fail as "cannot start ffmpeg").
+  const int log = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log < 0)
+    throw std::runtime_error(fmt::format("cannot write {}: the folder {} cannot be written ({})",
+                                         path, folder.empty() ? "." : folder.string(),
+                                         std::strerror(errno)));
   int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0)
-    throw std::runtime_error(fmt::format("cannot make a pipe to ffmpeg: {}", std::strerror(errno)));
+  if (pipe2(fds, O_CLOEXEC) != 0) {
+    const int error = errno;
+    close(log);
+    std::remove(log_path_.c_str());
+    throw std::runtime_error(fmt::format("cannot make a pipe to ffmpeg: {}", std::strerror(error)));
+  }
   const std::string size = fmt::format("{}x{}", format.width, format.height);
   const std::string rate = std::to_string(format.fps);
   std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
@@ -78,11 +89,11 @@ FfmpegWriter::FfmpegWriter(const std::string& path, const VideoFormat& format,
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_path_.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
   const int rc = posix_spawnp(&child_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(fds[0]);
+  close(log);
   if (rc != 0) {
     close(fds[1]);
     child_ = -1;

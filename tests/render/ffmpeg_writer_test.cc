@@ -3,9 +3,15 @@
 // only when ffmpeg finished well; a missing or failing ffmpeg is an error that says so.
 #include "smp/render/ffmpeg_writer.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "video_support.h"
@@ -105,6 +111,61 @@ TEST(FfmpegWriter, RefusesAFormatH264CannotTake) {
   slow.fps = 0;
   EXPECT_THROW(FfmpegWriter(scratch("slow.mp4").string(), slow), std::runtime_error);
   EXPECT_THROW(FfmpegWriter("no/such/folder/x.mp4", VideoFormat{}), std::runtime_error);
+}
+
+// A folder this process cannot write in: mode 0555, and (for root, whom modes do not stop)
+// immutable too where the file system allows it. Undone when it goes.
+class UnwritableFolder {
+ public:
+  explicit UnwritableFolder(const fs::path& dir) : dir_(dir) {
+    fs::create_directories(dir_);
+    fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                              fs::perms::group_exec | fs::perms::others_read |
+                              fs::perms::others_exec);
+    if (writable()) set_immutable(true);
+  }
+  ~UnwritableFolder() {
+    set_immutable(false);
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
+  }
+  bool writable() const {  // a file can be made in it
+    const fs::path probe = dir_ / "probe";
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT, 0644);
+    if (fd < 0) return false;
+    ::close(fd);
+    fs::remove(probe);
+    return true;
+  }
+
+ private:
+  void set_immutable(bool on) {
+    const int fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return;
+    int flags = 0;
+    if (::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0) {
+      flags = on ? (flags | FS_IMMUTABLE_FL) : (flags & ~FS_IMMUTABLE_FL);
+      (void)::ioctl(fd, FS_IOC_SETFLAGS, &flags);
+    }
+    ::close(fd);
+  }
+  fs::path dir_;
+};
+
+// A folder that cannot be written is said to be one, before ffmpeg starts (it was reported as
+// "cannot start ffmpeg: Operation not permitted").
+TEST(FfmpegWriter, AFolderThatCannotBeWrittenIsNamed) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "ffmpeg_writer" / "read_only";
+  const UnwritableFolder folder(dir);
+  if (folder.writable()) GTEST_SKIP() << "this process can write in any folder here";
+  try {
+    FfmpegWriter video((dir / "x.mp4").string(), VideoFormat{});
+    FAIL() << "a video was started in a folder that cannot be written";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_TRUE(m.starts_with("cannot write " + (dir / "x.mp4").string() + ": the folder " +
+                              dir.string() + " cannot be written ("))
+        << m;
+  }
 }
 
 }  // namespace

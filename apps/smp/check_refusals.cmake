@@ -41,3 +41,11 @@ refused("--shard k8s: JOB_COMPLETION_INDEX=4 is not below SMP_SHARD_COUNT=4 (set
 set(SMP ${CMAKE_COMMAND} -E env JOB_COMPLETION_INDEX=x SMP_SHARD_COUNT=4 ${smp_alone})
 refused("--shard k8s: JOB_COMPLETION_INDEX='x' is not a whole number" sweep ${SWEEP} --shard k8s)
 set(SMP ${smp_alone})
+# An MJCF part's NaN is refused where it is written (MuJoCo 2.2 compiled it: a NaN size was
+# reported as "geom #5 ... reaches nan m", a NaN inertial position as "has no mass").
+set(worlds ${CMAKE_CURRENT_LIST_DIR}/../../worlds)
+file(READ ${worlds}/parts/hex_peg.xml hex)
+string(REPLACE "size=\"0.001\" pos=\"0.005 0 0.018\"" "size=\"nan\" pos=\"0.005 0 0.018\"" hex "${hex}")
+file(WRITE ${OUT}/nan_part.xml "${hex}")
+refused("mjcf.file: ${OUT}/nan_part.xml:47:47: <geom size=\"nan\">: 'nan' is not a finite number"
+        validate ${worlds}/hex_peg.yaml --set mjcf.file=${OUT}/nan_part.xml)

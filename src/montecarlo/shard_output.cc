@@ -36,13 +36,19 @@ ShardOutput read_shard_output(const std::string& folder) {
   const fs::path manifest = fs::path(folder) / "shard.json";
   if (!fs::is_regular_file(manifest))
     refuse_shard(fmt::format("{} has no shard.json: not the output of smp sweep --shard", folder));
+  return {folder, shard_manifest_of_text(
+                      shard_file_text(manifest, kMaxManifestBytes, "a shard's shard.json"),
+                      manifest.string())};
+}
+
+ShardManifest shard_manifest_of_text(const std::string& text, const std::string& name) {
   json::Json j;
   try {
-    j = json::Json::parse(shard_file_text(manifest, kMaxManifestBytes, "a shard's shard.json"));
-  } catch (const json::Json::parse_error& e) {
-    refuse_shard(fmt::format("{}: not JSON: {}", manifest.string(), e.what()));
+    j = json::Json::parse(text);
+  } catch (const json::Json::exception& e) {  // a parse error, or a number past a double's
+    refuse_shard(fmt::format("{}: not JSON: {}", name, e.what()));
   }
-  return {folder, manifest_of(j, manifest.string())};
+  return manifest_of(j, name);
 }
 
 SweepDefinition sweep_of_shard(const ShardOutput& shard) {

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <stdexcept>
 
 #include "smp/montecarlo/build_id.h"
 #include "smp/montecarlo/file_digest.h"
+#include "smp/montecarlo/shard_output.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "sweep_test_folders.h"
 
@@ -138,6 +140,23 @@ TEST(ShardManifest, RecordsTheTextsTheSweepReadNotTheFilesAsTheyAreNow) {
                 .world_sha256,
             "");
   fs::remove_all(folder);
+}
+
+// A number past a double's range is not JSON a shard wrote: refused as the merge refuses any
+// shard.json it cannot read, naming the file (nlohmann's out_of_range escaped as a bare
+// "[json.exception.out_of_range.406] number overflow parsing '1e999'"; found by
+// fuzz/shard_manifest_fuzz.cc).
+TEST(ShardManifest, ANumberPastADoublesRangeIsRefusedAsNotJson) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "shard_manifest_overflow";
+  fs::create_directories(dir);
+  std::ofstream(dir / "shard.json") << "{\"seed\": 1e999}\n";
+  try {
+    (void)read_shard_output(dir.string());
+    FAIL() << "a shard.json with 1e999 was read";
+  } catch (const MergeRefused& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "shard.json").string() + ": not JSON: ", 0), 0u)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ struct ShardOutput {
 // not the output of smp sweep --shard", "DIR/shard.json: not JSON: ..."; std::runtime_error
 // from manifest_of for a field missing or of the wrong type.
 ShardOutput read_shard_output(const std::string& folder);
+// A shard.json's text (`name` stands for the file in messages). @throw MergeRefused "NAME: not
+// JSON: ..."; std::runtime_error from manifest_of.
+ShardManifest shard_manifest_of_text(const std::string& text, const std::string& name);
 
 // The sweep as the shard ran it: loaded from the text its shard.json recorded, with its trial
 // count. @throw MergeRefused when the text is not the file whose digest it records, does not

@@ -49,20 +49,27 @@ class BodyWalk {
         return;
       }
       if (t.closing) {
-        --depth;
-        if (included && depth == 0) continue;  // the included file's root: not spliced
-        if (stack_.empty() || stack_.back() != t.name) {  // malformed: MuJoCo says so
+        if (--depth < 0) {  // malformed: MuJoCo says so
           ok_ = false;
           return;
         }
-        if (t.name == "body") bodies_.pop_back();
+        if (included && depth == 0) return;  // the included file's root: not spliced
+        if (stack_.empty() || stack_.back().name != t.name) {
+          ok_ = false;
+          return;
+        }
+        if (stack_.back().body) bodies_.pop_back();
         stack_.pop_back();
+        if (depth == 0) return;  // what follows the root element, MuJoCo does not read
         continue;
       }
       const bool root = included && depth == 0;
       if (!t.empty) ++depth;
-      if (root) continue;
-      const std::string parent = stack_.empty() ? "" : stack_.back();
+      if (root) {
+        if (t.empty) return;  // <mujoco/>: nothing to splice
+        continue;
+      }
+      const std::string parent = stack_.empty() ? "" : stack_.back().name;
       const bool in_body = parent == "body" || parent == "worldbody";
       if (t.name == "include" && t.values.count("file") && ++includes_ <= kMaxIncludes)
         read(model_dir_ + t.values.at("file"), true);
@@ -72,11 +79,12 @@ class BodyWalk {
                                   name});
       }
       if (t.empty) continue;
-      if (t.name == "body" && in_body) {
+      const bool body = t.name == "body" && in_body;  // (a <body> elsewhere is no body)
+      if (body) {
         bodies_.push_back(static_cast<int>(geoms_.size()));
         geoms_.emplace_back();
       }
-      stack_.push_back(t.name);
+      stack_.push_back({t.name, body});
     }
   }
   int body() const { return bodies_.empty() ? 0 : bodies_.back(); }
@@ -84,7 +92,11 @@ class BodyWalk {
   static constexpr std::size_t kMaxTags = 4'000'000;  // a 16 MiB text has fewer
   static constexpr int kMaxIncludes = 1000;           // (MuJoCo refuses a repeated include)
   std::string model_dir_;
-  std::vector<std::string> stack_;  // names of the open elements
+  struct Open {
+    std::string name;
+    bool body = false;  // it opened a body (bodies_'s last)
+  };
+  std::vector<Open> stack_;  // the open elements
   std::vector<int> bodies_;         // ids of the open bodies
   std::vector<std::vector<GeomPlace>> geoms_;  // by body id
   std::size_t tags_ = 0;

@@ -235,6 +235,11 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
         small_model("      <body name=\"inner\"><geom type=\"sphere\" size=\"0.001\"/></body>\n"
                     "      <include file=\"far.xml\"/>\n",
                     ""));
+  // What follows the root element MuJoCo does not read (its <body> was taken for one: found by
+  // fuzz/mjcf_part_fuzz.cc, a body closed that had not been opened).
+  write(dir / "huge_then_more.xml",
+        small_model("      <geom type=\"sphere\" size=\"2\"/>\n", "") +
+            "<body name=\"stray\"><geom type=\"sphere\" size=\"1\"/></body>\n</body>\n");
   write(dir / "plane.xml",
         small_model("", "      <geom name=\"ground\" type=\"plane\" size=\"1 1 1\"/>\n"));
   const std::string ok = "  depth: 5 mm\n  hole_radius: 2 mm\n";
@@ -286,6 +291,10 @@ TEST(MjcfPart, BadFilesAreRefusedAtTheirFieldNamingTheFile) {
       {"  file: huge.xml\n" + ok,
        fmt::format("5:9: error: mjcf.plug_body: {}/huge.xml:6:7: geom #1 of the plug reaches 2 m "
                    "from its site: a part is within 1 m of it",
+                   in)},
+      {"  file: huge_then_more.xml\n" + ok,
+       fmt::format("5:9: error: mjcf.plug_body: {}/huge_then_more.xml:6:7: geom #1 of the plug "
+                   "reaches 2 m from its site: a part is within 1 m of it",
                    in)},
       {"  file: nan_size.xml\n" + ok,
        fmt::format("5:9: error: mjcf.file: {}/nan_size.xml:6:33: <geom size=\"nan\">: 'nan' is "

@@ -11,3 +11,10 @@ endfunction()
 smp_fuzzer(skill_loader_fuzz smp::smp)
 smp_fuzzer(trace_reader_fuzz smp::smp)
 smp_fuzzer(world_sweep_fuzz smp::montecarlo smp::sim smp::smp)
+# tune_file_fuzz: tune files, and tune.csv and checkpoint.json as a resume reads them;
+# shard_manifest_fuzz: shard.json and the sweep it records; mjcf_part_fuzz: a part's MJCF file.
+smp_fuzzer(tune_file_fuzz smp::montecarlo smp::sim smp::smp)
+target_compile_definitions(
+  tune_file_fuzz PRIVATE SMP_FUZZ_TUNE="${PROJECT_SOURCE_DIR}/tests/tune_files/fast_peg_tune.yaml")
+smp_fuzzer(shard_manifest_fuzz smp::montecarlo smp::sim smp::smp)
+smp_fuzzer(mjcf_part_fuzz smp::sim smp::smp)

@@ -75,8 +75,8 @@ class BodyWalk {
         read(model_dir_ + t.values.at("file"), true);
       if (t.name == "geom" && in_body) {
         const std::string name = t.values.count("name") ? t.values.at("name") : "";
-        geoms_[body()].push_back({fmt::format("{}:{}", path, mjcf_line_column(text, t.offset)),
-                                  name});
+        geoms_[body()].push_back(
+            {fmt::format("{}:{}", path, mjcf_line_column(text, t.offset)), name});
       }
       if (t.empty) continue;
       const bool body = t.name == "body" && in_body;  // (a <body> elsewhere is no body)
@@ -96,8 +96,8 @@ class BodyWalk {
     std::string name;
     bool body = false;  // it opened a body (bodies_'s last)
   };
-  std::vector<Open> stack_;  // the open elements
-  std::vector<int> bodies_;         // ids of the open bodies
+  std::vector<Open> stack_;                    // the open elements
+  std::vector<int> bodies_;                    // ids of the open bodies
   std::vector<std::vector<GeomPlace>> geoms_;  // by body id
   std::size_t tags_ = 0;
   int includes_ = 0;

@@ -87,7 +87,8 @@ std::vector<MjcfTag> mjcf_tags(std::string_view x) {
 std::string mjcf_line_column(std::string_view text, std::size_t offset) {
   offset = std::min(offset, text.size());
   const std::string_view before = text.substr(0, offset);
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+  const std::size_t line =
+      1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
   const std::size_t last = before.rfind('\n');
   const std::size_t column = last == std::string_view::npos ? offset + 1 : offset - last;
   return fmt::format("{}:{}", line, column);

@@ -10,11 +10,11 @@
 namespace smp::sim {
 
 struct MjcfTag {
-  std::string name;     // lower case as MuJoCo compares it
-  bool closing = false;  // </name>
-  bool empty = false;    // <name ... />: no children, no end tag
-  std::size_t offset = 0;                     // bytes from the text's start to its '<'
-  std::map<std::string, std::string> values;  // attribute values, quotes removed
+  std::string name;                             // lower case as MuJoCo compares it
+  bool closing = false;                         // </name>
+  bool empty = false;                           // <name ... />: no children, no end tag
+  std::size_t offset = 0;                       // bytes from the text's start to its '<'
+  std::map<std::string, std::string> values;    // attribute values, quotes removed
   std::map<std::string, std::size_t> value_at;  // bytes from the text's start to each value
 };
 

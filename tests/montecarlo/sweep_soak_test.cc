@@ -92,11 +92,12 @@ TEST(SweepSoak, ResidentMemoryStaysFlatOver300Trials) {
   RecordProperty("leak_per_trial_kib", std::to_string(leak_kib));
   EXPECT_LT(static_cast<double>(last - first), bound_kib)
       << "RSS " << first << " KiB in the first quarter, " << last << " KiB in the last; one "
-      << "leaked model or data per trial (" << leak_kib << " KiB) would add "
-      << between * leak_kib << " KiB";
-  std::printf("soak: RSS %ld KiB (first quarter) -> %ld KiB (last), bound %.0f KiB (a leak of "
-              "%.0f KiB per trial would add %.0f)\n",
-              first, last, bound_kib, leak_kib, between * leak_kib);
+      << "leaked model or data per trial (" << leak_kib << " KiB) would add " << between * leak_kib
+      << " KiB";
+  std::printf(
+      "soak: RSS %ld KiB (first quarter) -> %ld KiB (last), bound %.0f KiB (a leak of "
+      "%.0f KiB per trial would add %.0f)\n",
+      first, last, bound_kib, leak_kib, between * leak_kib);
 }
 
 }  // namespace

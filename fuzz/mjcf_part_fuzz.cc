@@ -9,20 +9,29 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "smp/sim/mjcf_part.h"
 
 namespace {
 
-// A folder of this process's own for the file (and anything it includes by a relative name).
+// A folder of this process's own for the file (and anything it includes by a relative name),
+// removed when the fuzzer exits.
+struct MjcfFuzzFolder {
+  std::string path;
+  MjcfFuzzFolder() {
+    path = (std::filesystem::temp_directory_path() / "mjcf_part_fuzz.XXXXXX").string();
+    if (::mkdtemp(path.data()) == nullptr) std::abort();
+  }
+  ~MjcfFuzzFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
 const std::string& mjcf_fuzz_folder() {
-  static const std::string folder = [] {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "mjcf_part_fuzz.XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
-    return pattern;
-  }();
-  return folder;
+  static const MjcfFuzzFolder folder;
+  return folder.path;
 }
 
 }  // namespace

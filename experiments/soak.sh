@@ -11,7 +11,9 @@
 #             it lands on the face at 0.4 s and presses there until the time limit ends it; then
 #             `smp replay` of its trace, which must be identical.
 # `ONLY=sweep|tune|realtime` runs one; `NICE=19` runs them niced; `SMP=path` the smp binary;
-# OUT defaults to experiments/results/soak. The defaults take about 3 hours on 1 core.
+# OUT defaults to experiments/results/soak. The defaults take about an hour on a free core (the
+# sweep 37 min of it; 73 min at nice 19 beside other work). The traces and results.csv are not
+# kept in git (OUT/.gitignore); the figures docs/results.md shows are copied to docs/figures/.
 # Run from anywhere.
 set -eu
 cd "$(dirname "$0")/.."

@@ -36,9 +36,10 @@ check_trace() {
 for sig in TERM INT KILL; do
   dir=$out/$sig
   rc=0
-  # Without goal detection the skill dithers until the time limit: it is still running after 2 s
-  # (setup included, in a sanitizer build too).
-  timeout -s "$sig" 2 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 \
+  # Without goal detection the skill dithers until the time limit (34 s of the cell's time), in
+  # real time: it is still running after 2 s (in lockstep the cell ran it in 1.9 s, 18x real
+  # time, and finished before the signal).
+  timeout -s "$sig" 2 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 --realtime \
     --set goal_detection=false || rc=$?
   echo "SIG$sig after 2 s: smp run exited $rc"
   if [ "$sig" = KILL ]; then

@@ -244,6 +244,15 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
     ursim_check(smp_ursim_fault_${name} dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
                 127.0.0.${address} ${named} --fault ${at} -- --set connector_width=8.76mm)
   endforeach()
+  # A program that stops reading its reverse socket goes on with its last command, which is
+  # harmless and invisible until the skill changes its command: then the controller's target
+  # speed no longer follows (20 ms), the run ends in command_link_lost and the driver replaces
+  # the program by one that stops the arm. The bounds start from the injection, so they hold the
+  # skill's next change of command too (lift_clear's constant move: about 80 ms).
+  ursim_check(smp_ursim_fault_reverse_unread dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
+              127.0.0.35 command_link_lost --fault reverse_unread@1.0 --
+              --set connector_width=8.76mm)
+  set_tests_properties(smp_ursim_fault_reverse_unread PROPERTIES ENVIRONMENT "HALT_BOUNDS=0.2 0.3")
 endif()
 
 # Sharded sweeps (issue 17's scale-out, docs/scale-out.md): `smp sweep --shard K/N|slurm|k8s`

@@ -86,8 +86,10 @@ else
     [ "$(json_field "$out/truth.json" faults 0 injected)" = ON ] ||
       { echo "the run ended before $kind was injected"; exit 1; }
     echo "after $kind: motion commanded for $commanded s (not slowing for $unbraked s), the TCP moving for $moving s"
-    awk -v c="$unbraked" -v m="$moving" 'BEGIN { exit !(c <= 0.05 && m <= 0.15) }' ||
-      { echo "not halted in time"; exit 1; }
+    # HALT_BOUNDS="UNBRAKED MOVING" (s) for a fault whose clock starts later than its injection.
+    set -- ${HALT_BOUNDS:-0.05 0.15}
+    awk -v c="$unbraked" -v m="$moving" -v bc="$1" -v bm="$2" 'BEGIN { exit !(c <= bc && m <= bm) }' ||
+      { echo "not halted in time (bounds $1 s, $2 s)"; exit 1; }
   fi
 fi
 echo "ok: $expect"

@@ -22,6 +22,7 @@ bool take(const urcl::rtde_interface::DataPackage& p, UrSample& s) {
             p.getData("actual_qd", s.actual_qd) &&
             p.getData("actual_TCP_pose", s.actual_tcp_pose) &&
             p.getData("actual_TCP_speed", s.actual_tcp_speed) &&
+            p.getData("target_TCP_speed", s.target_tcp_speed) &&
             p.getData("actual_TCP_force", s.actual_tcp_force) &&
             p.getData("ft_raw_wrench", s.ft_raw_wrench) && p.getData("tcp_offset", s.tcp_offset) &&
             p.getData("payload", s.payload) && p.getData("payload_cog", cog) &&
@@ -169,6 +170,18 @@ void UrRobot::receive() noexcept {
     latest_.publish(s);
     last_package_ns_.store(s.received_ns, std::memory_order_relaxed);
     packages_.fetch_add(1, std::memory_order_release);
+    // The commands no longer reach the program, which still runs its last one: replace it by a
+    // program of our own that stops the arm (the controller runs one program at a time).
+    if (halted_.load(std::memory_order_acquire) && !stop_program_sent_ &&
+        link_fault_.load(std::memory_order_relaxed) == RobotFault::kCommandLinkLost &&
+        program_running_.load(std::memory_order_relaxed)) {
+      stop_program_sent_ = true;
+      try {
+        driver_->sendScript("def smp_stop():\n  stopl(2.0)\nend\n");
+      } catch (...) {
+        // the primary interface is gone too: nothing more this driver can do
+      }
+    }
     if (halted_.load(std::memory_order_acquire) && !halt_done_.load(std::memory_order_relaxed)) {
       // Ramp the last command to zero, one controller period at a time, then stop the script.
       int expected = 0;
@@ -239,6 +252,11 @@ void UrRobot::read(RobotState& state) noexcept {
   const bool program_gone = link == RobotFault::kCommandLinkLost ||
                             !program_running_.load(std::memory_order_relaxed);
   program_gone_cycles_ = program_gone ? program_gone_cycles_ + 1 : 0;
+  // A new state while the program runs and nothing else is wrong: does the controller follow?
+  if (same_timestamp_ == 0 && fault == RobotFault::kNone && !program_gone &&
+      !halted_.load(std::memory_order_relaxed) && !echo_.check(s.target_tcp_speed, s.speed_scaling) &&
+      echo_.unfollowed() >= kUnfollowedLimit)
+    link_fault_.store(RobotFault::kCommandLinkLost);  // its program stopped reading the commands
   if (fault == RobotFault::kNone && program_gone_cycles_ > kProgramEndGraceCycles)
     fault = RobotFault::kCommandLinkLost;
   state.fault = fault;
@@ -266,6 +284,7 @@ bool UrRobot::send(const Twist& v_tool) noexcept {
   } catch (...) {
     ok = false;
   }
+  echo_.sent(xd);
   // The halt ramp starts from what was last sent.
   halt_limiter_ = limiter_;
   if (sample_.received_ns > 0) {

@@ -8,7 +8,7 @@ const std::vector<std::string>& output_recipe() {
   static const std::vector<std::string> names{
       "timestamp",        "actual_q",      "actual_qd",   "actual_TCP_pose", "actual_TCP_speed",
       "actual_TCP_force", "ft_raw_wrench", "tcp_offset",  "payload",         "payload_cog",
-      "speed_scaling",    "robot_mode",    "safety_mode", "runtime_state"};
+      "speed_scaling",    "robot_mode",    "safety_mode", "runtime_state",   "target_TCP_speed"};
   return names;
 }
 

@@ -64,18 +64,21 @@ CellSource::~CellSource() {
 
 void CellSource::run_script(const Script& script, Controller& controller) {
   if (script.kind != Script::Kind::kProgram) return;  // a command: the primary server did it
-  std::string why;
-  const auto external = read_external_control(script.text, &why);
-  if (!external) {
-    if (log_) log_(fmt::format("script '{}' not run: {}", script.name, why));
-    return;
-  }
+  // Any program replaces the one running (the controller runs one at a time): it ends first.
   std::shared_ptr<ExternalControl> old;
   {
     std::lock_guard lock(program_mutex_);
     old = std::move(program_);
   }
-  old.reset();  // the program before ends first (the controller runs one at a time)
+  old.reset();
+  std::string why;
+  const auto external = read_external_control(script.text, &why);
+  if (!external) {
+    // Not interpreted: the arm stops as it does with no program (stopj), which is what the
+    // driver's own stop program (stopl) asks for.
+    if (log_) log_(fmt::format("script '{}' not run: {}; the program before it ended", script.name, why));
+    return;
+  }
   controller.load_program(script.name);
   if (!controller.play()) {
     if (log_) log_(fmt::format("script '{}' not run: the robot is not running", script.name));
@@ -256,6 +259,9 @@ void CellSource::inject_faults(double t, ExternalControl* program, Controller* c
         break;
       case InjectedFaultKind::kReverseClose:
         if (program != nullptr) program->stop();
+        break;
+      case InjectedFaultKind::kReverseUnread:
+        if (program != nullptr) program->stop_reading();
         break;
       case InjectedFaultKind::kFtFreeze:
         ft_frozen_ = true;

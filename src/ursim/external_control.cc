@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstring>
 #include <regex>
+#include <thread>
 
 namespace smp::ursim {
 namespace {
@@ -241,6 +242,7 @@ bool ExternalControl::loop(int reverse) noexcept {
                            big_endian_int(command + 4)));
       }
     }
+    while (unread_.load() && !stop_.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     const int r = read_exactly(reverse, message, sizeof message, read_timeout_ms, stop_);
     if (r == 0) {
       end_.store(ScriptEnd::kReadTimeout);

@@ -18,7 +18,7 @@ struct KindInfo {
   std::string_view unit;
 };
 
-constexpr std::array<KindInfo, 12> kKinds = {{
+constexpr std::array<KindInfo, 13> kKinds = {{
     {InjectedFaultKind::kEmergencyStop, "emergency_stop", false, 0, 0, 0, ""},
     {InjectedFaultKind::kProtectiveStop, "protective_stop", false, 0, 0, 0, ""},
     {InjectedFaultKind::kRtdeStop, "rtde_stop", false, 0, 0, 0, ""},
@@ -27,6 +27,7 @@ constexpr std::array<KindInfo, 12> kKinds = {{
     {InjectedFaultKind::kRtdeRepeat, "rtde_repeat", true, 0.05, 0.002, 60, "s"},
     {InjectedFaultKind::kRtdeDelay, "rtde_delay", true, 0.005, 0.002, 0.12, "s"},
     {InjectedFaultKind::kReverseClose, "reverse_close", false, 0, 0, 0, ""},
+    {InjectedFaultKind::kReverseUnread, "reverse_unread", false, 0, 0, 0, ""},
     {InjectedFaultKind::kFtFreeze, "ft_freeze", false, 0, 0, 0, ""},
     {InjectedFaultKind::kFtBias, "ft_bias", true, 10, -1000, 1000, "N"},
     {InjectedFaultKind::kFtSaturate, "ft_saturate", true, 5, 0.1, 1000, "N"},

@@ -7,7 +7,7 @@ namespace smp::ursim {
 namespace {
 
 TEST(InjectedFault, ReadsEachKindAndItsTime) {
-  EXPECT_EQ(injected_fault_kinds().size(), 12u);
+  EXPECT_EQ(injected_fault_kinds().size(), 13u);
   for (const InjectedFaultKind kind : injected_fault_kinds()) {
     const std::string text = std::string(injected_fault_name(kind)) + "@1.25";
     std::string why;

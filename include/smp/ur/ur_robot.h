@@ -20,6 +20,7 @@
 
 #include "smp/robot/dh_arm.h"
 #include "smp/robot/robot_io.h"
+#include "smp/ur/command_echo.h"
 #include "smp/ur/command_limiter.h"
 #include "smp/ur/latency_histogram.h"
 #include "smp/ur/latest_value.h"
@@ -99,6 +100,8 @@ class UrRobot final : public RobotIo, public Haltable {
   std::uint64_t seq_ = 0;
   int same_timestamp_ = 0;
   int program_gone_cycles_ = 0;                   // cycles since the program was seen gone
+  CommandEcho echo_;                              // does the controller follow the commands?
+  static constexpr int kUnfollowedLimit = 10;     // new states in a row that it does not: 20 ms
   static constexpr int kProgramEndGraceCycles = 3;  // 6 ms
   CommandLimiter limiter_;
   LatencyHistogram latency_;
@@ -111,6 +114,7 @@ class UrRobot final : public RobotIo, public Haltable {
   std::atomic<int> writer_{0};  // 1 while a thread sends on the reverse socket
   std::atomic<RobotFault> link_fault_{RobotFault::kNone};
   std::atomic<bool> program_running_{false};
+  bool stop_program_sent_ = false;  // the state thread's
   std::atomic<std::uint64_t> packages_{0};
   std::atomic<std::int64_t> last_package_ns_{0};  // ns, steady clock: the newest package's arrival
   CommandLimiter halt_limiter_;

@@ -22,6 +22,7 @@ struct UrSample {
   Vector6 actual_qd{};                  // rad/s
   Vector6 actual_tcp_pose{};            // base_T_tcp as p[x, y, z, rx, ry, rz]
   Vector6 actual_tcp_speed{};           // m/s, rad/s, base axes
+  Vector6 target_tcp_speed{};           // m/s, rad/s, base axes: what the controller commands
   Vector6 actual_tcp_force{};           // N, N m about the TCP, base axes, payload taken out
   Vector6 ft_raw_wrench{};              // N, N m about the flange origin, flange frame, raw
   Vector6 tcp_offset{};                 // flange_T_tcp as installed, p[...]

@@ -84,6 +84,9 @@ class ExternalControl {
   const ExternalControlScript& script() const noexcept { return script_; }
   // Ends the program from outside (the dashboard's stop, a protective stop): the sockets close.
   void stop() noexcept;
+  // An injected fault: the script's loop stops reading the reverse socket (hung), and the arm
+  // goes on with the command it holds; its read timeout cannot fire, as nothing reads.
+  void stop_reading() noexcept { unread_.store(true); }
 
  private:
   void run() noexcept;
@@ -95,6 +98,7 @@ class ExternalControl {
   ScriptCommand command_;
   std::atomic<ScriptEnd> end_{ScriptEnd::kRunning};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> unread_{false};
   std::atomic<int> sockets_[3] = {-1, -1, -1};  // trajectory, script command, reverse
   std::thread thread_;
 };

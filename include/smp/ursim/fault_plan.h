@@ -14,6 +14,8 @@
 //    then the stream S behind the controller (at most 0.12 s).
 //  - reverse_close: the program ends, closing its reverse socket (as a controller whose program
 //    is stopped does).
+//  - reverse_unread: the program stops reading its reverse socket (hung) and goes on with the
+//    last command it read.
 //  - ft_freeze: the F/T reading holds its last value from then on.
 //  - ft_bias:N: a force step of N newtons (default 10) along the TCP's z, from then on.
 //  - ft_saturate:N: each force component clipped at +-N newtons (default 5) from then on.
@@ -35,6 +37,7 @@ enum class InjectedFaultKind {
   kRtdeRepeat,
   kRtdeDelay,
   kReverseClose,
+  kReverseUnread,
   kFtFreeze,
   kFtBias,
   kFtSaturate,

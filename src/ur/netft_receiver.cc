@@ -118,9 +118,7 @@ bool NetFtReceiver::take(const std::uint8_t* data, std::size_t size) noexcept {
     sample_.wrench.vector[static_cast<int>(i) + 3] = c[i + 3] / config_.counts_per_torque;
   }
   sample_.rdt_sequence = record->rdt_sequence;
-  sample_.ft_sequence = record->ft_sequence;
   sample_.records = records_.fetch_add(1, std::memory_order_relaxed) + 1;
-  sample_.received_ns = steady_ns();
   latest_.publish(sample_);
   return true;
 }

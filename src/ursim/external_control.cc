@@ -130,7 +130,6 @@ std::optional<ExternalControlScript> read_external_control(const std::string& te
           std::regex(R"(servoj\([^)]*lookahead_time\s*=\s*([0-9.eE+-]+)\s*,\s*gain\s*=\s*([0-9.eE+-]+))")))
     return fail("the script's servoj() has no lookahead_time and gain");
   s.servoj_lookahead_time = number(m[1]);
-  s.servoj_gain = number(m[2]);
   if (!(s.servoj_lookahead_time > 0)) return fail("servoj()'s lookahead_time is not positive");
   return s;
 }

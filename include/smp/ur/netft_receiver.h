@@ -26,9 +26,7 @@ class NetFtError : public std::runtime_error {
 struct NetFtSample {
   Wrench wrench;                   // N, N m: the sensor's frame, about its origin
   std::uint32_t rdt_sequence = 0;  // the record's
-  std::uint32_t ft_sequence = 0;   // the sensor's sample counter
   std::uint64_t records = 0;       // new records taken so far (this one included)
-  std::int64_t received_ns = 0;    // ns, steady clock, when it arrived
 };
 
 struct NetFtCounts {

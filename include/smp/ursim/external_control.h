@@ -33,7 +33,6 @@ struct ExternalControlScript {
   int reverse_port = 0;         // "reverse_socket"
   double mult_jointstate = 0;   // MULT_jointstate: a target is int32 / this
   double servoj_lookahead_time = 0;  // s, servoj()'s lookahead_time, as the driver filled it in
-  double servoj_gain = 0;            // servoj()'s gain (100-2000)
 };
 // Reads them from the script's text; nothing (and *why) when it is not external_control.urscript
 // as the driver fills it in.

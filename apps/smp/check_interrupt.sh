@@ -37,11 +37,25 @@ for sig in TERM INT KILL; do
   dir=$out/$sig
   rc=0
   # Without goal detection the skill dithers until the time limit (34 s of the cell's time), in
-  # real time: it is still running after 2 s (in lockstep the cell ran it in 1.9 s, 18x real
-  # time, and finished before the signal).
-  timeout -s "$sig" 2 "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 --realtime \
-    --set goal_detection=false || rc=$?
-  echo "SIG$sig after 2 s: smp run exited $rc"
+  # real time, so it is still running when the signal comes (in lockstep the cell ran it in
+  # 1.9 s, 18x real time, and finished first). The signal comes once the trace holds 200 rows
+  # (0.4 s of cycles, flushed at least every 0.1 s), not after a fixed time: a sanitizer build
+  # on a loaded machine took over 2 s to load the cell, and was killed before its first row.
+  "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 --realtime \
+    --set goal_detection=false &
+  pid=$!
+  waited=0
+  while :; do
+    rows=$(grep -cv '^#' "$dir/trace.csv" 2>/dev/null) || rows=0
+    [ "$rows" -lt 201 ] || break
+    kill -0 "$pid" 2>/dev/null || { echo "smp run ended before the signal ($rows rows)"; exit 1; }
+    waited=$((waited + 1))
+    [ "$waited" -le 1200 ] || { kill -KILL "$pid"; echo "no 200 rows after 120 s"; exit 1; }
+    sleep 0.1
+  done
+  kill -s "$sig" "$pid"
+  wait "$pid" || rc=$?
+  echo "SIG$sig after $rows rows: smp run exited $rc"
   if [ "$sig" = KILL ]; then
     [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }
     plotted=$("$smp" plot "$dir/trace.csv" --out "$dir/plot" 2>&1) ||

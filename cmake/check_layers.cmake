@@ -25,7 +25,9 @@ set(allowed_render ${core_modules} sim)
 # controller's side of the wire: it never includes the driver, nor UR's client library).
 set(allowed_ur ${core_modules})
 set(allowed_ursim ${core_modules} sim)
-set(modules ${core_modules} report sim montecarlo render ur ursim)
+# A sweep over UR's protocols stands on the trials, the driver and the emulator.
+set(allowed_ursweep ${core_modules} report sim montecarlo ur ursim)
+set(modules ${core_modules} report sim montecarlo render ur ursim ursweep)
 
 # Headers outside the smp tree that only some modules may include (regex on the include line).
 set(foreign_mujoco "#include <mujoco")

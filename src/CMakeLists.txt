@@ -1,10 +1,12 @@
-# Six libraries (docs/architecture.md; cmake/check_layers.cmake checks their layering):
-#   smp::smp         the real-time core: every module but the three below (Eigen, fmt,
+# The libraries (docs/architecture.md; cmake/check_layers.cmake checks their layering):
+#   smp::smp         the real-time core: every module but those below (Eigen, fmt,
 #                    yaml-cpp, nlohmann-json; no simulator, gnuplot or shell)
 #   smp::report      report/: the figures through gnuplot, the live printing of a run's states
 #   smp::sim         sim/: the MuJoCo cell (src/sim/CMakeLists.txt)
 #   smp::render      render/: videos of runs, from their traces (MuJoCo's renderer, EGL, ffmpeg)
 #   smp::ur          ur/: the UR e-series driver on UR's client library (where it is found)
+#   smp::ursim       ursim/: the UR controller emulator on the cell (with smp::ur)
+#   smp::ursweep     ursweep/: a sweep's trials over UR's protocols, on emulated controllers
 #   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
 #                    statistics and reports, a sweep's shards and their merge (OpenSSL's
 #                    libcrypto for the digests, private), and the tuner of skill parameters
@@ -13,7 +15,7 @@
 set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 file(GLOB_RECURSE SMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo|render|ur|ursim)/")
+list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo|render|ur|ursim|ursweep)/")
 add_library(smp ${SMP_SOURCES})
 add_library(smp::smp ALIAS smp)
 target_include_directories(smp PUBLIC
@@ -77,4 +79,9 @@ endif()
 # Its servers (RTDE, primary interface, dashboard: docs/ursim.md) and external_control.urscript.
 if(SMP_WITH_UR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ursim)
   smp_library(ursim ursim PUBLIC smp::sim smp::smp PRIVATE fmt::fmt Threads::Threads)
+endif()
+# smp::ursweep: a sweep's trials over UR's protocols in real time, each on an emulated controller
+# of its world with the driver against it (`smp sweep FILE --ursim ROBOT`).
+if(TARGET smp_ur AND TARGET smp_ursim)
+  smp_library(ursweep ursweep PUBLIC smp::montecarlo smp::ur smp::ursim smp::smp PRIVATE fmt::fmt)
 endif()

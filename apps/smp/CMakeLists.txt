@@ -9,7 +9,7 @@ target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::monteca
 target_compile_options(smp_cli PRIVATE -Wall -Wextra)
 if(TARGET smp::ur AND TARGET smp::ursim)  # `smp run --robot` on a UR arm, `smp ursim`
   target_sources(smp_cli PRIVATE run_robot.cc ursim.cc)
-  target_link_libraries(smp_cli PRIVATE smp::ur smp::ursim)
+  target_link_libraries(smp_cli PRIVATE smp::ur smp::ursim smp::ursweep)
   target_compile_definitions(smp_cli PRIVATE SMP_WITH_UR)
 endif()
 install(TARGETS smp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,11 @@
 #include "smp/montecarlo/sweep_outputs.h"
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_runner.h"
+#ifdef SMP_WITH_UR
+#include "smp/ur/robot_file.h"
+#include "smp/ur/ur_robot.h"
+#include "smp/ursweep/emulated_ur_trials.h"
+#endif
 
 namespace smp::cli {
 namespace {
@@ -83,6 +88,13 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
                 "run only shard K of N (the trials i with i % N == K - 1) and write shard.json "
                 "for `smp sweep merge`: K/N, slurm (a job array's task) or k8s (an Indexed Job's "
                 "pod)");
+#ifdef SMP_WITH_UR
+  s->add_option("--ursim", a.ursim,
+                "a UR robot file: run each trial in real time over UR's protocols, the trial's "
+                "world behind an emulated controller (smp ursim) on 127.0.0.60 + job and the "
+                "driver against it (docs/hardware-ur.md)")
+      ->check(CLI::ExistingFile);
+#endif
   // The file is required unless `smp sweep rerun` is what was asked (as ->required() says it).
   s->parse_complete_callback([s, file] {
     if (file->count() == 0 && s->get_subcommands().empty())
@@ -135,11 +147,41 @@ int sweep(const SweepArgs& a) {
   for (const Diagnostic& w : first.warnings)  // the first trial's, as an example of them all
     fmt::print(stderr, "trial 0: {}\n", w.text());
   const std::string& world_path = first.trial->world_path;
+#ifdef SMP_WITH_UR
+  // Over UR's protocols: the robot file read once, every worker's controller on its own address.
+  std::optional<ursweep::EmulatedUrSlots> slots;
+  if (!a.ursim.empty()) {
+    if (first.trial->world.robot != sim::RobotKind::kUr5e) {
+      print_error("sweep", fmt::format("--ursim {}: the world {} has no UR arm (robot: ur5e)",
+                                       a.ursim, world_path));
+      return kExitBadInput;
+    }
+    if (a.traces != "none") {
+      print_error("sweep", "--traces runs trials again in lockstep, where they end the same way; "
+                           "a real-time trial over the protocols need not (run one with `smp "
+                           "ursim` and `smp run --robot`)");
+      return kExitBadInput;
+    }
+    ur::RobotLoad robot = ur::load_robot_file(a.ursim);
+    if (print_diagnostics(robot.diagnostics)) return 2;
+    slots.emplace();
+    slots->robot = *robot.robot;
+    slots->max_time = s.max_time;
+    ur::quiet_client_library();  // its INFO lines are not the sweep's
+  }
+#endif
 
   // Jobs: as asked (or every core), but no more than there are trials to run at once.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int asked = a.jobs > 0 ? a.jobs : cores;
-  const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), share));
+  int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked), share));
+#ifdef SMP_WITH_UR
+  if (slots && jobs > ursweep::EmulatedUrSlots::kMaxWorkers) {
+    print_error("sweep", fmt::format("--ursim: -j {}: at most {} emulated controllers at once",
+                                     jobs, ursweep::EmulatedUrSlots::kMaxWorkers));
+    return kExitBadInput;
+  }
+#endif
   if (!a.quiet && a.jobs > 0 && jobs < asked)
     fmt::print("sweep: -j {}: {} job{}, one per trial\n", asked, jobs, jobs == 1 ? "" : "s");
   if (!a.quiet && jobs > cores)
@@ -172,6 +214,19 @@ int sweep(const SweepArgs& a) {
   options.stop = StopSignals::flag();
   options.files = &snapshot;
   if (shard) options.shard = *shard;
+#ifdef SMP_WITH_UR
+  if (slots) {
+    options.run = [&](montecarlo::LoadedTrial& trial, int slot) {
+      return ursweep::run_on_emulated_ur(trial, *slots, slot);
+    };
+    if (!a.quiet)
+      fmt::print("  each trial in real time over UR's protocols: an emulated controller on "
+                 "127.0.0.{}{}, the driver with {}\n",
+                 slots->first_host, jobs > 1 ? fmt::format("-{}", slots->first_host + jobs - 1) : "",
+                 a.ursim);
+    std::fflush(stdout);
+  }
+#endif
   options.on_done = [&](const TrialResult& r) {
     progress.done(r.error.empty() && r.summary.result == "success");
   };
@@ -193,6 +248,7 @@ int sweep(const SweepArgs& a) {
   outputs.skill = &first.trial->skill;
   outputs.shard = shard;
   outputs.snapshot = &snapshot;
+  outputs.ursim_robot = a.ursim;
   const std::string states_dot = montecarlo::write_sweep_outputs(s, done, outputs, out);
   if (a.figures)
     for (const std::string& w : montecarlo::write_sweep_figures(s, done, states_dot, out))

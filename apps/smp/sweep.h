@@ -15,6 +15,9 @@
 // (montecarlo/shard_manifest.h); `smp sweep merge OUT SHARD_OUT...` combines the shards
 // (sweep_merge.h, docs/scale-out.md).
 // `smp sweep rerun OUT TRIAL` runs one trial again from results.csv's rerun column (sweep_rerun.h).
+// `--ursim ROBOT` (a build with UR's client library) runs each trial over UR's protocols in real
+// time instead: the trial's world behind an emulated controller, the driver with the robot file
+// against it, N of them at once on their own loopback addresses (docs/hardware-ur.md).
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -31,6 +34,9 @@ struct SweepArgs {
   bool quiet = false;
   std::string traces = "none";  // none, failed, all: trials run again with their trace
   std::string shard;            // empty: every trial; else K/N, slurm or k8s (shard_choice.h)
+  // Empty: in the simulated cell, lockstep. Else a UR robot file: every trial in real time over
+  // UR's protocols, on an emulated controller of its world (ursweep/emulated_ur_trials.h).
+  std::string ursim;
 };
 
 CLI::App* add_sweep(CLI::App& app, SweepArgs& args);

@@ -15,7 +15,7 @@
 #include "smp/files/write_file.h"
 #include "smp/sim/world_file.h"
 #include "smp/ursim/cell_source.h"
-#include "smp/ursim/emulator.h"
+#include "smp/ursim/emulated_cell.h"
 #include "smp/ursim/fault_plan.h"
 #include "smp/ursim/netft_server.h"
 
@@ -71,79 +71,61 @@ int ursim(const UrsimArgs& a) {
     std::fflush(out);
   };
 
-  std::unique_ptr<ursim::CellSource> source;
-  try {
-    ursim::CellSourceConfig config;
-    config.protective_stop_force = a.protective_stop_force;
-    for (const std::string& text : a.faults) {
-      std::string why;
-      const auto fault = ursim::parse_injected_fault(text, &why);
-      if (!fault) {
-        print_error("ursim", fmt::format("--fault {}", why));
-        return 2;
-      }
-      config.faults.push_back(*fault);
+  ursim::CellSourceConfig source_config;
+  source_config.protective_stop_force = a.protective_stop_force;
+  for (const std::string& text : a.faults) {
+    std::string why;
+    const auto fault = ursim::parse_injected_fault(text, &why);
+    if (!fault) {
+      print_error("ursim", fmt::format("--fault {}", why));
+      return 2;
     }
-    source = std::make_unique<ursim::CellSource>(*world.world, config, log);
-  } catch (const std::exception& e) {
-    print_error("ursim", fmt::format("{}: {}", a.world, e.what()));
-    return 2;
+    source_config.faults.push_back(*fault);
   }
   ursim::EmulatorConfig config;
   config.host = a.host;
   config.controller.powered_on = a.running;
   config.controller.brakes_released = a.running;
   std::optional<StopSignals> signals(std::in_place);
-  std::unique_ptr<ursim::Emulator> emulator;
-  ursim::Emulator* running = nullptr;  // set once built: scripts arrive only after that
-  std::mutex emulator_mutex;
+  std::unique_ptr<ursim::EmulatedCell> cell;
   try {
-    emulator = std::make_unique<ursim::Emulator>(
-        *source, config,
-        [&](const ursim::Script& script) {
-          std::lock_guard lock(emulator_mutex);
-          if (running != nullptr) source->run_script(script, running->controller());
-        },
-        log);
-  } catch (const std::exception& e) {
+    cell = std::make_unique<ursim::EmulatedCell>(*world.world, std::move(source_config), config, log);
+  } catch (const std::invalid_argument& e) {  // the world's (CellSource)
+    print_error("ursim", fmt::format("{}: {}", a.world, e.what()));
+    return 2;
+  } catch (const std::exception& e) {  // a server's: its address, port and reason
     print_error("ursim", e.what());
     return 2;
   }
-  {
-    std::lock_guard lock(emulator_mutex);
-    running = emulator.get();
-  }
+  ursim::Emulator& emulator = cell->emulator();
+  ursim::CellSource& source = cell->source();
   std::unique_ptr<ursim::NetFtServer> netft;
   if (a.netft) {
     try {
       ursim::NetFtServerConfig nc;
       nc.host = a.host;
       nc.port = static_cast<std::uint16_t>(a.netft_port);
-      netft = std::make_unique<ursim::NetFtServer>(emulator->controller(), nc, log);
+      netft = std::make_unique<ursim::NetFtServer>(emulator.controller(), nc, log);
     } catch (const std::exception& e) {
       print_error("ursim", e.what());
       return 2;
     }
   }
-  const ursim::Vector6 tcp = source->tcp_offset();
+  const ursim::Vector6 tcp = source.tcp_offset();
   fmt::print(
       "smp ursim: a UR5e controller for {} on {}: RTDE {}, primary {}, dashboard {}; "
       "TCP p[{:.4f}, {:.4f}, {:.4f}, {:.4f}, {:.4f}, {:.4f}], payload {:.3f} kg; {}\n",
-      a.world, a.host, emulator->rtde_port(), emulator->primary_port(), emulator->dashboard_port(),
-      tcp[0], tcp[1], tcp[2], tcp[3], tcp[4], tcp[5], source->payload(),
+      a.world, a.host, emulator.rtde_port(), emulator.primary_port(), emulator.dashboard_port(),
+      tcp[0], tcp[1], tcp[2], tcp[3], tcp[4], tcp[5], source.payload(),
       a.running ? "running" : "powered off (power on and brake release from the dashboard)");
   if (netft) fmt::print("smp ursim: a Net F/T on {}:{} (RDT)\n", a.host, netft->port());
   std::fflush(stdout);
   while (StopSignals::signal() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  {
-    std::lock_guard lock(emulator_mutex);
-    running = nullptr;
-  }
   netft.reset();
-  emulator.reset();  // every socket closed, every thread joined
-  const sim::CellTruth truth = source->truth();
-  const std::vector<ursim::FaultRecord> faults = source->fault_records();
-  source.reset();
+  cell->stop();  // every socket closed, every thread joined
+  const sim::CellTruth truth = source.truth();
+  const std::vector<ursim::FaultRecord> faults = source.fault_records();
+  cell.reset();
   fmt::print("smp ursim: stopped ({}); the part is {}seated, depth {:.2f} mm\n",
              StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM", truth.seated ? "" : "not ",
              truth.depth * 1e3);

@@ -23,7 +23,7 @@ std::string write_sweep_outputs(const SweepDefinition& sweep,
       (folder / "results.csv").string(),
       options.results_csv ? *options.results_csv : results_csv(sweep, results, options.world_path));
   files::write_file_atomically((folder / "summary.json").string(),
-                               summary_json(sweep, results, options.timing));
+                               summary_json(sweep, results, options.timing, options.ursim_robot));
   if (options.shard) {
     const ShardManifest manifest = shard_manifest(sweep, *options.snapshot, options.world_path,
                                                   *options.shard, results, options.timing);

@@ -171,7 +171,7 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
 }
 
 std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
-                         const SweepTiming& timing) {
+                         const SweepTiming& timing, const std::string& ursim_robot) {
   const SweepTally t = tally(results);
   std::map<std::string, std::size_t> final_states;
   for (const TrialResult& r : results)
@@ -197,6 +197,7 @@ std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialRe
   j["errors"] = t.errors;
   j["insertion_time_s"] = stats_json(t.goal_times);
   j["peak_force_n"] = stats_json(t.peak_forces);
+  j["ursim_robot"] = ursim_robot.empty() ? json::Json() : json::Json(ursim_robot);
   j["jobs"] = timing.jobs;
   j["wall_time_s"] = number(timing.wall_time_s);
   j["trials_per_minute"] =

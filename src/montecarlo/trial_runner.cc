@@ -76,7 +76,7 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
   const auto stopped = [&] {
     return refused.load() || (options.stop != nullptr && *options.stop != 0);
   };
-  const auto worker = [&] {
+  const auto worker = [&](int slot) {
     while (!stopped()) {
       const std::size_t k = next++;
       if (k >= total) return;
@@ -96,10 +96,14 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
       r.values = std::move(load.trial->values);
       double physics = 0.0;  // s
       try {
-        sim::CellRun cell_run(std::move(load.trial->skill), load.trial->world, models);
-        cell_run.cell().set_profiling(options.profile);
-        r.summary = cell_run.run(s.max_time);
-        physics = cell_run.cell().profile().mujoco_seconds;
+        if (options.run) {
+          r.summary = options.run(*load.trial, slot);
+        } else {
+          sim::CellRun cell_run(std::move(load.trial->skill), load.trial->world, models);
+          cell_run.cell().set_profiling(options.profile);
+          r.summary = cell_run.run(s.max_time);
+          physics = cell_run.cell().profile().mujoco_seconds;
+        }
       } catch (const std::exception& e) {
         r.error = e.what();
       }
@@ -113,7 +117,7 @@ TrialRun run_trials(const SweepDefinition& s, const TrialRunOptions& options) {
     }
   };
   std::vector<std::thread> threads;
-  for (int k = 0; k < std::max(1, options.jobs); ++k) threads.emplace_back(worker);
+  for (int k = 0; k < std::max(1, options.jobs); ++k) threads.emplace_back(worker, k);
   for (std::thread& t : threads) t.join();
   std::sort(run.results.begin(), run.results.end(), [](const TrialResult& a, const TrialResult& b) {
     return a.values.index < b.values.index;

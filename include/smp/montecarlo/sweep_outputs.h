@@ -26,6 +26,7 @@ struct SweepOutputOptions {
   std::optional<TrialShard> shard;              // a shard's run: shard.json too (shard_manifest.h)
   // The texts the sweep read when it started: shard.json's digests are theirs. Needed by a shard.
   const files::FileSnapshot* snapshot = nullptr;
+  std::string ursim_robot;  // the robot file of trials run over UR's protocols; empty: in the cell
 };
 
 // Writes results.csv, summary.json, states.dot (with a skill) and, for a shard, shard.json into

@@ -67,8 +67,10 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
 // sweep's time limit.
 std::string trial_rerun_command(const SweepDefinition& sweep, const TrialValues& values,
                                 const std::string& world_path);
+// `ursim_robot`: the robot file the trials ran with over UR's protocols (`smp sweep --ursim`),
+// recorded as "ursim_robot"; empty: they ran in the cell, lockstep ("ursim_robot": null).
 std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
-                         const SweepTiming& timing);
+                         const SweepTiming& timing, const std::string& ursim_robot = "");
 // success_vs_<parameter>.png (and its .dat) for every parameter that is not fixed, into out_dir.
 // Returns the PNGs written. @throw GnuplotError, std::runtime_error for an unwritable folder.
 std::vector<std::string> write_success_plots(const SweepDefinition& sweep,

@@ -63,6 +63,11 @@ struct TrialRunOptions {
   bool reuse = true;
   // Time each trial's load and run, and the physics' share (TrialRun's seconds; benchmarks).
   bool profile = false;
+  // Runs one loaded trial on worker `slot` (0 to jobs - 1: each worker's own, for the whole
+  // sweep) and returns its summary with the ground truth, or throws (the trial's error). Empty:
+  // in the simulated cell in lockstep (sim::CellRun on the run's models, for sweep.max_time s).
+  // Else, e.g. over UR's protocols against an emulated controller (ursweep/).
+  std::function<RunSummary(LoadedTrial& trial, int slot)> run;
 };
 
 struct TrialRun {

@@ -1,0 +1,27 @@
+# The fast DB-25 skill (skills/dconnector_25pin_fast.yaml) on the UR5e: its world
+# (worlds/dconnector_25pin_ur5e.yaml, the e-series' own force/torque sensor) with the start error
+# of sweeps/dconnector_25pin_fast.yaml. In the cell, lockstep: `smp sweep
+# sweeps/dconnector_25pin_fast_ur5e.yaml`; over UR's protocols in real time, each trial on an
+# emulated controller with the driver against it: `smp sweep sweeps/dconnector_25pin_fast_ur5e.yaml
+# --ursim robots/ur5e_ursim.yaml -j 2` (docs/hardware-ur.md). 200 trials on seeds 131000-131199,
+# which nothing was tuned or tried on (the skill was tuned on the ideal servo; the UR5e worlds were
+# tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200).
+sweep: dconnector_25pin_fast_ur5e
+description: >
+  Fast DB-25 insertion by a UR5e, the start error drawn per trial as
+  sweeps/dconnector_25pin_fast.yaml draws it: position error normal about the world's default with
+  0.5 mm (x, y) and 0.3 mm (z) standard deviation, rotation error normal about the default with
+  0.3 deg about each axis.
+skill: ../skills/dconnector_25pin_fast.yaml
+world: ../worlds/dconnector_25pin_ur5e.yaml
+trials: 200
+seed: 131000
+max_time: 30 s
+parameters:
+  dsub.clearance: 0.2 mm
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}

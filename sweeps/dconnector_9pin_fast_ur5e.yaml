@@ -3,9 +3,12 @@
 # sweeps/dconnector_9pin_fast.yaml. In the cell, lockstep: `smp sweep
 # sweeps/dconnector_9pin_fast_ur5e.yaml`; over UR's protocols in real time, each trial on an
 # emulated controller with the driver against it: `smp sweep sweeps/dconnector_9pin_fast_ur5e.yaml
-# --ursim robots/ur5e_ursim.yaml -j 2` (docs/hardware-ur.md). 200 trials on seeds 130000-130199,
-# which nothing was tuned or tried on (the skill was tuned on the ideal servo; the UR5e worlds were
-# tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200).
+# --ursim robots/ur5e_ursim.yaml -j 2` (docs/hardware-ur.md). 200 trials on seeds 132000-132199,
+# which nothing was tuned or tried on: the skill was tuned on the ideal servo; the UR5e worlds were
+# tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200, and the first run of this
+# file, on seeds 130000-130199, led to the skill's contact_force and floor_travel
+# (docs/hardware-ur.md). connector_width is the arm's: its tool stops where its set point does,
+# where the ideal servo's coasts 0.49 mm on (docs/world-files.md).
 sweep: dconnector_9pin_fast_ur5e
 description: >
   Fast DE-9 insertion by a UR5e, the start error drawn per trial as
@@ -15,10 +18,10 @@ description: >
 skill: ../skills/dconnector_9pin_fast.yaml
 world: ../worlds/dconnector_9pin_ur5e.yaml
 trials: 200
-seed: 130000
+seed: 132000
 max_time: 30 s
 parameters:
-  connector_width: 8.76 mm  # an arm stops within 0.07 mm of the edge (docs/hardware-ur.md)
+  connector_width: 8.76 mm
   dsub.clearance: 0.2 mm
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}

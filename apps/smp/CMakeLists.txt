@@ -253,6 +253,13 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
               127.0.0.35 command_link_lost --fault reverse_unread@1.0 --
               --set connector_width=8.76mm)
   set_tests_properties(smp_ursim_fault_reverse_unread PROPERTIES ENVIRONMENT "HALT_BOUNDS=0.2 0.3")
+  # `smp sweep --ursim`: 4 trials over the protocols, two emulated controllers at once
+  # (127.0.0.60-61), against the same 4 in the cell (check_sweep_ursim.sh).
+  add_test(NAME smp_sweep_ursim
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_ursim.sh $<TARGET_FILE:smp_cli>
+                   ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_ursim)
+  set_tests_properties(smp_sweep_ursim PROPERTIES TIMEOUT 180 RESOURCE_LOCK ur_controller_ports
+                                                  RUN_SERIAL TRUE)
 endif()
 
 # Sharded sweeps (issue 17's scale-out, docs/scale-out.md): `smp sweep --shard K/N|slurm|k8s`

@@ -5,6 +5,11 @@
 
 #include <algorithm>
 #include <csignal>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
 
 #include "smp/sim/run_files.h"
 
@@ -65,6 +70,50 @@ TEST(TrialRunner, ResultsAreInTrialOrderAndTheSameForAnyJobs) {
     EXPECT_EQ(*x.summary.insertion_depth_m, *y.summary.insertion_depth_m);
   }
   EXPECT_EQ(results_csv(s, a.results), results_csv(s, b.results));
+}
+
+TEST(TrialRunner, AGivenRunnerRunsEachLoadedTrialOnceOnItsWorkersSlot) {
+  const SweepDefinition s = sweep_of(kDrawn, 3);  // 2 grid points x 3 trials: 0-5
+  std::mutex mutex;
+  std::map<std::size_t, int> slot_of;  // trial: the slot it ran on
+  std::map<std::thread::id, std::set<int>> slots_of_thread;
+  TrialRunOptions options;
+  options.jobs = 3;
+  options.run = [&](LoadedTrial& trial, int slot) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      EXPECT_EQ(slot_of.count(trial.values.index), 0u) << "trial " << trial.values.index;
+      slot_of[trial.values.index] = slot;
+      slots_of_thread[std::this_thread::get_id()].insert(slot);
+    }
+    if (trial.values.index == 4) throw std::runtime_error("the emulator's port is in use");
+    RunSummary r;
+    r.result = "success";
+    r.final_state = trial.skill.name;
+    r.seed = trial.world.seed;  // the trial's, as loaded
+    r.sim_time_s = trial.world.start.position_error.x();
+    return r;
+  };
+  const TrialRun run = run_trials(s, options);
+  ASSERT_EQ(run.results.size(), 6u);
+  EXPECT_FALSE(run.refused);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const TrialResult& r = run.results[i];
+    EXPECT_EQ(r.values.index, i);
+    ASSERT_EQ(slot_of.count(i), 1u);
+    EXPECT_GE(slot_of[i], 0);
+    EXPECT_LT(slot_of[i], 3);
+    if (i == 4) {
+      EXPECT_EQ(r.error, "the emulator's port is in use");  // the trial's error, not the sweep's
+      continue;
+    }
+    EXPECT_EQ(r.error, "");
+    EXPECT_EQ(r.summary.seed, 40 + i);
+    EXPECT_EQ(r.summary.final_state, "dconnector_9pin");
+    EXPECT_EQ(r.summary.sim_time_s, sample_trial(s, i).numbers[0]);  // the drawn value, loaded
+  }
+  for (const auto& [thread, slots] : slots_of_thread)  // a worker keeps its slot
+    EXPECT_EQ(slots.size(), 1u);
 }
 
 TEST(TrialRunner, ABadValueStopsTheSweepAtItsTrialAndIsReportedAtTheParameter) {

@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 file(GLOB SMP_UR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(smp_ur_tests ${SMP_UR_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../support/alloc_counter.cc)
 target_include_directories(smp_ur_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(smp_ur_tests PRIVATE smp::ur smp::ursim smp::sim smp::smp ur_client_library::urcl GTest::gtest
+target_link_libraries(smp_ur_tests PRIVATE smp::ursweep smp::ur smp::ursim smp::sim smp::smp ur_client_library::urcl GTest::gtest
                       GTest::gtest_main)
 target_compile_options(smp_ur_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(smp_ur_tests PRIVATE SMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -24,7 +24,8 @@ description: >
   landing), the plug is in the shell: the twist stops and a stiff push (seat_speed through
   seat_admittance, stalling past the pins' friction) drives it home under a faster x dither (the
   wiggle). Once the push's force passes floor_force, which the pins' and walls' friction cannot
-  give, the plug is on the floor: the correlation of the wiggle with the reference velocity falls
+  give, the plug is on the floor (if it has gone floor_travel down in the shell; sooner, it is on
+  the shell's face or caught at its mouth, and the skill ends blocked): the correlation of the wiggle with the reference velocity falls
   below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
   connector mated, unless a torque about x above jam_torque, or a turn of the tool by jam_tilt off
   the insertion axis since the plug went in, says the plug is jammed tilted in the shell.
@@ -36,7 +37,10 @@ settings:
 parameters:
   goal_detection: true        # false: the paper's Figure 6 run (the motion goes on after mating)
   approach_speed: 10 mm/s     # guarded move along y toward the shell
-  contact_force: 2 N          # opposing force that counts as contact
+  contact_force: 4 N          # opposing force that counts as contact (2 N before issue 34: it
+                              # fired on the UR e-Series sensor's noise, 1.75 N a sample, before
+                              # the plug reached the wall in a run in ten; the compliant y push on
+                              # the wall stalls at 5 N)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
   connector_width: 8.414 mm   # travel along y after contact that means contact lost: the
                               # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
@@ -75,6 +79,10 @@ parameters:
   floor_force: 105 N          # the push's force past which the plug is on the floor: above the
                               # pins' friction and the walls' (moving: at most 89 N), below the
                               # push's stall; the correlation starts only then
+  floor_travel: 6.5 mm        # the tool's travel down in the shell before the floor may count: a
+                              # plug on the shell's face passes floor_force after about 5 mm (the
+                              # grasp's give at 105 N, 5.25 mm at its 20 kN/m), one in the shell
+                              # after 9.5-9.7 mm (4.5 mm of its own and the give)
   upright_slack: 1.5 deg      # the tilt the search and the seat push may take out
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 0.1874 s         # ... for this long (while the seat push goes on)
@@ -249,7 +257,15 @@ states:
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
-  enter:
+  enter:                      # in the shell: the floor counts only floor_travel down
+    run: [wiggle, seat, seat_compliant, floor, upright, tilted]
+    on:
+      seat.over_force: over_force
+      floor.limit: blocked
+      tilted.limit: jammed
+    distance: {beyond: $floor_travel, direction: [0, 0, -1], frame: task, to: in_shell}
+    timeout: {after: 15 s, to: timed_out}
+  in_shell:                   # the same push, its instances running on
     run: [wiggle, seat, seat_compliant, floor, upright, tilted]
     on:
       seat.over_force: over_force
@@ -271,6 +287,9 @@ states:
   jammed:
     final: failure
     reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating, or the tool turned jam_tilt off the axis since the plug went in)
+  blocked:
+    final: failure
+    reason: the seat push passed floor_force before the plug went floor_travel down in the shell (on the shell's face or caught at its mouth)
   no_edge:
     final: failure
     reason: no contact with the mating shell within 30 mm along y

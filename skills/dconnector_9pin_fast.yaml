@@ -17,8 +17,9 @@ description: >
   direct_depth down without landing), the plug is in the shell: the twist stops, the tilt and
   yaw comply, and a stiff push (seat_speed through seat_admittance, stalling past the pins'
   friction) drives it home under a faster x dither (the wiggle). Once the push's force passes
-  floor_force, which the pins' and walls' friction cannot give, the plug is on the floor: the
-  correlation of the wiggle with the reference velocity, computed from then on, falls below 0.95
+  floor_force, which the pins' and walls' friction cannot give, the plug is on the floor (if it
+  has gone floor_travel down in the shell; sooner, it is on the shell's face or caught at its
+  mouth, and the skill ends blocked): the correlation of the wiggle with the reference velocity, computed from then on, falls below 0.95
   as the shell holds the plug in x, and after goal_hold the skill declares the connector mated,
   unless a torque about x above jam_torque says the plug is jammed tilted in the shell. What the
   slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 6.9 mm/s,
@@ -28,14 +29,19 @@ description: >
 
 settings:
   control_period: 1 ms
-  bumpless_time: 50 ms
+  bumpless_time: 10 ms        # (50 ms before issue 34: on an arm the compliant y's term, blended
+                              # out after the edge search over 50 ms, carried the e-Series
+                              # sensor's noise 0.1-0.3 mm past the receptacle's centre)
 
 parameters:
   goal_detection: true        # false: the paper's Figure 6 run (the motion goes on after mating)
   approach_speed: 15 mm/s     # guarded move along y toward the shell (set by hand after the
                               # tune, which did not search it: 10 mm/s took a median 0.29 s)
   contact_force: 2 N          # opposing force that counts as contact
-  edge_debounce: 5 ms         # ... held this long (at 15 mm/s, 0.075 mm into the wall)
+  edge_debounce: 10 ms        # ... held this long: 5 ms fired on the UR e-Series sensor's noise
+                              # (1.75 N a sample, 0.7 N after the 50 Hz low-pass) before the plug
+                              # reached the wall in a run in ten; a higher force counts the edge
+                              # search's width from further into a soft grasp
   connector_width: 8.342 mm   # travel along y after contact that means contact lost: the
                               # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
                               # the flange goes on at 40 mm/s after the event (measured)
@@ -71,6 +77,11 @@ parameters:
   floor_force: 46 N           # the push's force past which the plug is on the floor: above the
                               # pins' friction and the walls' (moving: at most 37 N), below the
                               # push's stall; the correlation starts only then
+  floor_travel: 4.5 mm        # the tool's travel down in the shell before the floor may count: on
+                              # the UR5e a push that landed on the shell's face read as entering
+                              # and passed floor_force there after 3.0 mm (the grasp's give at
+                              # 46 N, 2.3 mm at its 20 kN/m), where a plug in the shell goes
+                              # 7.2-7.4 mm (5 mm of its own and the give)
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 0.1087 s         # ... for this long (while the seat push goes on)
   jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
@@ -225,7 +236,14 @@ states:
       push.over_force: over_force
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
-  enter:
+  enter:                      # in the shell: the floor counts only floor_travel down
+    run: [wiggle, seat, seat_compliant, floor]
+    on:
+      seat.over_force: over_force
+      floor.limit: blocked
+    distance: {beyond: $floor_travel, direction: [0, 0, -1], frame: task, to: in_shell}
+    timeout: {after: 15 s, to: timed_out}
+  in_shell:                   # the same push, its instances running on
     run: [wiggle, seat, seat_compliant, floor]
     on:
       seat.over_force: over_force
@@ -245,6 +263,9 @@ states:
   jammed:
     final: failure
     reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating)
+  blocked:
+    final: failure
+    reason: the seat push passed floor_force before the plug went floor_travel down in the shell (on the shell's face or caught at its mouth)
   no_edge:
     final: failure
     reason: no contact with the mating shell within 30 mm along y

@@ -157,9 +157,10 @@ int sweep(const SweepArgs& a) {
       return kExitBadInput;
     }
     if (a.traces != "none") {
-      print_error("sweep", "--traces runs trials again in lockstep, where they end the same way; "
-                           "a real-time trial over the protocols need not (run one with `smp "
-                           "ursim` and `smp run --robot`)");
+      print_error("sweep",
+                  "--traces runs trials again in lockstep, where they end the same way; "
+                  "a real-time trial over the protocols need not (run one with `smp "
+                  "ursim` and `smp run --robot`)");
       return kExitBadInput;
     }
     ur::RobotLoad robot = ur::load_robot_file(a.ursim);
@@ -220,10 +221,11 @@ int sweep(const SweepArgs& a) {
       return ursweep::run_on_emulated_ur(trial, *slots, slot);
     };
     if (!a.quiet)
-      fmt::print("  each trial in real time over UR's protocols: an emulated controller on "
-                 "127.0.0.{}{}, the driver with {}\n",
-                 slots->first_host, jobs > 1 ? fmt::format("-{}", slots->first_host + jobs - 1) : "",
-                 a.ursim);
+      fmt::print(
+          "  each trial in real time over UR's protocols: an emulated controller on "
+          "127.0.0.{}{}, the driver with {}\n",
+          slots->first_host, jobs > 1 ? fmt::format("-{}", slots->first_host + jobs - 1) : "",
+          a.ursim);
     std::fflush(stdout);
   }
 #endif

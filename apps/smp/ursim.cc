@@ -89,7 +89,8 @@ int ursim(const UrsimArgs& a) {
   std::optional<StopSignals> signals(std::in_place);
   std::unique_ptr<ursim::EmulatedCell> cell;
   try {
-    cell = std::make_unique<ursim::EmulatedCell>(*world.world, std::move(source_config), config, log);
+    cell =
+        std::make_unique<ursim::EmulatedCell>(*world.world, std::move(source_config), config, log);
   } catch (const std::invalid_argument& e) {  // the world's (CellSource)
     print_error("ursim", fmt::format("{}: {}", a.world, e.what()));
     return 2;

@@ -24,7 +24,8 @@ ur::UrRobotConfig slot_robot(const EmulatedUrSlots& slots, int slot) {
   robot.connection.script_sender_port = port + 1;
   robot.connection.trajectory_port = port + 2;
   robot.connection.script_command_port = port + 3;
-  if (robot.link.wrench_source == ur::WrenchSource::kNetFt) robot.netft.host = robot.connection.host;
+  if (robot.link.wrench_source == ur::WrenchSource::kNetFt)
+    robot.netft.host = robot.connection.host;
   return robot;
 }
 

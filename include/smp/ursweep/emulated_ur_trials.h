@@ -15,7 +15,7 @@
 namespace smp::ursweep {
 
 struct EmulatedUrSlots {
-  ur::UrRobotConfig robot;        // the robot file's; each worker's host and driver ports replace its own
+  ur::UrRobotConfig robot;        // the robot file's, but for each worker's host and ports
   int first_host = 60;            // worker k's controllers on 127.0.0.(first_host + k)
   int first_driver_port = 50500;  // worker k's driver listens on first_driver_port + 10 k ...
   double max_time = 30.0;         // s of wall-clock time per trial (the sweep's max_time)

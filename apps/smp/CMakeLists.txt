@@ -106,8 +106,10 @@ if(SMP_BUILD_TESTS)
                 "ARGS=--seed|30110|--set|start.rotation_error.x=3deg|--set|start.rotation_error.y=0deg")
   # The fast DB-25's one false goal in its first 1000 held-out trials (seeds 76000 on, trial
   # 616): a plug caught by one end of the mouth, which the tool's turn (jam_tilt) now tells.
+  # Since the skill's 4 N edge contact (issue 34) trial 616 itself seats; 2.2 mm off in x instead
+  # of its 2.0 the plug is caught 2.6 mm deep (with jam_tilt=30deg: a FALSE GOAL 3.0 mm deep).
   set(trial_616 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 76616
-      --set dsub.clearance=0.2mm --set start.position_error.x=0.002006545442332999
+      --set dsub.clearance=0.2mm --set start.position_error.x=0.0022
       --set start.position_error.y=0.00035751921604028109
       --set start.position_error.z=0.00023183128874142356
       --set start.rotation_error.x=0.010167110494999005

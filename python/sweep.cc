@@ -20,7 +20,7 @@ namespace {
 
 // results.csv's columns that are text whatever their cells (the others are numbers, or text
 // when a cell is not one: a grid of words).
-const std::set<std::string> kTextColumns = {"result", "final_state", "from_state",
+const std::set<std::string> kTextColumns = {"result", "final_state", "from_state", "reason",
                                             "goal",   "error",       "rerun"};
 
 // One column of results.csv: trial and seed as integers, numbers as float64 (an empty cell

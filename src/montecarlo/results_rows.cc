@@ -84,6 +84,7 @@ TrialResult result_of(const SweepDefinition& s, const RowReader& row) {
       row.fail(fmt::format("trial {} ended {} with an error", *trial, result));
   }
   summary.final_state = row.text("final_state");
+  summary.reason = row.text("reason");
   const std::string& seated = row.text("seated");
   if (seated == "1" || seated == "0") {
     summary.seated = seated == "1";

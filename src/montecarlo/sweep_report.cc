@@ -148,8 +148,8 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
   const std::string& world = world_path.empty() ? sweep.world : world_path;
   std::string out = "trial,seed";
   for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
-  out += ",result,final_state,from_state,goal,seated,insertion_depth_m,goal_time_s,sim_time_s,"
-         "peak_force_n,error,rerun\n";
+  out += ",result,final_state,from_state,reason,goal,seated,insertion_depth_m,goal_time_s,"
+         "sim_time_s,peak_force_n,error,rerun\n";
   for (const TrialResult& r : results) {
     out += fmt::format("{},{}", r.values.index, r.values.seed);
     for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
@@ -159,8 +159,9 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
     const RunSummary& s = r.summary;
     // The state the run left for its final state (where a timeout or a fault happened).
     const std::string from = s.transitions.empty() ? "" : s.transitions.back().from;
-    out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
-                       csv_field(s.final_state), csv_field(from), outcome_name(goal_outcome(r)),
+    out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
+                       csv_field(s.final_state), csv_field(from), csv_field(s.reason),
+                       outcome_name(goal_outcome(r)),
                        s.seated ? (*s.seated ? "1" : "0") : "",
                        s.insertion_depth_m ? csv_number(*s.insertion_depth_m) : "",
                        s.goal_time_s ? csv_number(*s.goal_time_s) : "", csv_number(s.sim_time_s),

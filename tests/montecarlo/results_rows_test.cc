@@ -36,6 +36,8 @@ std::vector<TrialResult> results_of(const SweepDefinition& s) {
     r.summary.sim_time_s = 0.1 * static_cast<double>(i) + 1.0 / 3.0;
     r.summary.peak_force_n = 5.0 + 1.0 / static_cast<double>(i + 1);
     r.summary.transitions.push_back({0.5, "approach", r.summary.final_state, "done"});
+    // Why the run ended, as summary.json says it: a robot's fault with a comma to quote.
+    r.summary.reason = i == 5 ? "robot fault: stale_state, 10 cycles" : ok ? "mated" : "time limit";
     if (i == 9) r.error = "MuJoCo refused, \"the model\"\nat line 3";
     out.push_back(r);
   }
@@ -51,6 +53,8 @@ TEST(ResultsRows, ReadBackTheyGiveTheSameSummaryAndTheSameBytes) {
   ASSERT_EQ(back.size(), results.size());
   EXPECT_EQ(back[9].error, results[9].error);
   EXPECT_EQ(back[4].summary.final_state, "lift, \"clear\"");
+  EXPECT_EQ(back[5].summary.reason, "robot fault: stale_state, 10 cycles");
+  EXPECT_EQ(back[0].summary.reason, results[0].summary.reason);
   EXPECT_FALSE(back[11].summary.seated);
   EXPECT_EQ(back[3].summary.sim_time_s, results[3].summary.sim_time_s);  // bit for bit
   EXPECT_EQ(summary_json(s, back, {12.5, 2}), summary_json(s, results, {12.5, 2}));

@@ -10,15 +10,15 @@ namespace smp::montecarlo {
 namespace {
 
 const std::string kHeader =
-    "trial,seed,start.position_error.x,physics.timestep,result,final_state,from_state,goal,"
-    "seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun\n";
+    "trial,seed,start.position_error.x,physics.timestep,result,final_state,from_state,reason,"
+    "goal,seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun\n";
 
 std::string row(int trial, const std::string& timestep, bool success, double goal_time, double peak,
                 const std::string& seed_offset = "") {
   const std::string seed = std::to_string(100 + trial) + seed_offset;
-  return success ? fmt::format("{},{},0.001,{},success,mated,seating,tp,1,0.006,{},{},{},,\n",
+  return success ? fmt::format("{},{},0.001,{},success,mated,seating,mated,tp,1,0.006,{},{},{},,\n",
                                trial, seed, timestep, goal_time, goal_time, peak)
-                 : fmt::format("{},{},0.001,{},failure,timed_out,seating,tn,0,0.001,,30,{},,\n",
+                 : fmt::format("{},{},0.001,{},failure,timed_out,seating,time limit,tn,0,0.001,,30,{},,\n",
                                trial, seed, timestep, peak);
 }
 

@@ -83,13 +83,13 @@ TEST(SweepReport, ResultsCsvHasOneRowPerTrialWithTheExactValues) {
   const auto results = results_of(s);
   const std::string csv = results_csv(s, results);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "trial,seed,start.position_error.x,mode,result,final_state,from_state,goal,seated,"
-            "insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun");
+            "trial,seed,start.position_error.x,mode,result,final_state,from_state,reason,goal,"
+            "seated,insertion_depth_m,goal_time_s,sim_time_s,peak_force_n,error,rerun");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(results.size()) + 1);
   const std::string row0 = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(row0.substr(0, row0.find(',', 5) + 1), "0,10," + results[0].values.texts[0] + ",");
   EXPECT_NE(csv.find("7,17,"), std::string::npos);
-  EXPECT_NE(csv.find(",error,timed_out,,tn,"), std::string::npos);
+  EXPECT_NE(csv.find(",error,timed_out,,,tn,"), std::string::npos);
   EXPECT_NE(csv.find("MuJoCo refused the model"), std::string::npos);
 }
 

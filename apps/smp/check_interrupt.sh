@@ -39,23 +39,25 @@ for sig in TERM INT KILL; do
   # Without goal detection the skill dithers until the time limit (34 s of the cell's time), in
   # real time, so it is still running when the signal comes (in lockstep the cell ran it in
   # 1.9 s, 18x real time, and finished first). The signal comes once the trace holds 200 rows
-  # (0.4 s of cycles, flushed at least every 0.1 s), not after a fixed time: a sanitizer build
-  # on a loaded machine took over 2 s to load the cell, and was killed before its first row.
+  # of the skill's (0.2 s of its cycles, flushed at least every 0.1 s; the tare's rows before
+  # them have no time t, and `smp plot` has nothing to draw of them), not after a fixed time: a
+  # sanitizer build on a loaded machine took over 2 s to load the cell, and was killed first.
   "$smp" run "$skill" --out "$dir" --no-figures --quiet --max-time 600 --realtime \
     --set goal_detection=false &
   pid=$!
   waited=0
   while :; do
-    rows=$(grep -cv '^#' "$dir/trace.csv" 2>/dev/null) || rows=0
-    [ "$rows" -lt 201 ] || break
-    kill -0 "$pid" 2>/dev/null || { echo "smp run ended before the signal ($rows rows)"; exit 1; }
+    rows=$(awk -F, '!/^#/ && $1 != "seq" && $2 != "" { n++ } END { print n + 0 }' \
+      "$dir/trace.csv" 2>/dev/null) || rows=0
+    [ "$rows" -lt 200 ] || break
+    kill -0 "$pid" 2>/dev/null || { echo "smp run ended before the signal ($rows skill rows)"; exit 1; }
     waited=$((waited + 1))
-    [ "$waited" -le 1200 ] || { kill -KILL "$pid"; echo "no 200 rows after 120 s"; exit 1; }
+    [ "$waited" -le 1200 ] || { kill -KILL "$pid"; echo "no 200 skill rows after 120 s"; exit 1; }
     sleep 0.1
   done
   kill -s "$sig" "$pid"
   wait "$pid" || rc=$?
-  echo "SIG$sig after $rows rows: smp run exited $rc"
+  echo "SIG$sig after $rows rows of the skill: smp run exited $rc"
   if [ "$sig" = KILL ]; then
     [ ! -e "$dir/summary.json" ] || { echo "killed outright, yet a summary was written"; exit 1; }
     plotted=$("$smp" plot "$dir/trace.csv" --out "$dir/plot" 2>&1) ||

@@ -25,10 +25,11 @@ description: >
   seat_admittance, stalling past the pins' friction) drives it home under a faster x dither (the
   wiggle). Once the push's force passes floor_force, which the pins' and walls' friction cannot
   give, the plug is on the floor (if it has gone floor_travel down in the shell; sooner, it is on
-  the shell's face or caught at its mouth, and the skill ends blocked): the correlation of the wiggle with the reference velocity falls
-  below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
-  connector mated, unless a torque about x above jam_torque, or a turn of the tool by jam_tilt off
-  the insertion axis since the plug went in, says the plug is jammed tilted in the shell.
+  the shell's face or caught at its mouth, and the skill ends blocked): the correlation of the
+  wiggle with the reference velocity falls below 0.95 as the shell holds the plug in x, and after
+  goal_hold the skill declares the connector mated, unless a torque about x above jam_torque, or a
+  turn of the tool by jam_tilt off the insertion axis since the plug went in, says the plug is
+  jammed tilted in the shell.
 
 settings:
   control_period: 1 ms

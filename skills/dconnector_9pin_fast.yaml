@@ -9,23 +9,23 @@
 # (biased toward -y) with its tip below the top of the receptacle's shell.
 skill: dconnector_9pin_fast
 description: >
-  Find the long edge of the mating shell with a guarded move along y and keep contact; move up
-  the insertion axis until the guarded move reports contact lost (connector_width of travel
-  along y after contact, leaving the plug above the receptacle's centre); then twist about z and
-  dither along x (the search wiggle) with a downward offset (a guarded move) under linear
-  accommodation. Once the push has gone entry_depth below where it landed on the mouth (or
-  direct_depth down without landing), the plug is in the shell: the twist stops, the tilt and
-  yaw comply, and a stiff push (seat_speed through seat_admittance, stalling past the pins'
-  friction) drives it home under a faster x dither (the wiggle). Once the push's force passes
-  floor_force, which the pins' and walls' friction cannot give, the plug is on the floor (if it
-  has gone floor_travel down in the shell; sooner, it is on the shell's face or caught at its
-  mouth, and the skill ends blocked): the correlation of the wiggle with the reference velocity, computed from then on, falls below 0.95
-  as the shell holds the plug in x, and after goal_hold the skill declares the connector mated,
-  unless a torque about x above jam_torque says the plug is jammed tilted in the shell. What the
-  slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 6.9 mm/s,
-  and 41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm against the x
-  dither (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7 Hz whose
-  correlation needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
+  Find the long edge of the mating shell with a guarded move along y and keep contact; move up the
+  insertion axis until the guarded move reports contact lost (connector_width of travel along y
+  after contact, leaving the plug above the receptacle's centre); then twist about z and dither
+  along x (the search wiggle) with a downward offset (a guarded move) under linear accommodation.
+  Once the push has gone entry_depth below where it landed on the mouth (or direct_depth down
+  without landing), the plug is in the shell: the twist stops, the tilt and yaw comply, and a
+  stiff push (seat_speed through seat_admittance, stalling past the pins' friction) drives it home
+  under a faster x dither (the wiggle). Once the push's force passes floor_force, which the pins'
+  and walls' friction cannot give, the plug is on the floor (if it has gone floor_travel down in
+  the shell; sooner, it is on the shell's face or caught at its mouth, and the skill ends
+  blocked): the correlation of the wiggle with the reference velocity, computed from then on,
+  falls below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
+  connector mated, unless a torque about x above jam_torque says the plug is jammed tilted in the
+  shell. What the slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm
+  (here 6.9 mm/s, and 41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm
+  against the x dither (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7
+  Hz whose correlation needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
 
 settings:
   control_period: 1 ms

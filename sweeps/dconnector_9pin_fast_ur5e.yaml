@@ -6,7 +6,7 @@
 # --ursim robots/ur5e_ursim.yaml -j 2` (docs/hardware-ur.md). 200 trials on seeds 132000-132199,
 # which nothing was tuned or tried on: the skill was tuned on the ideal servo; the UR5e worlds were
 # tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200, and the first run of this
-# file, on seeds 130000-130199, led to the skill's contact_force and floor_travel
+# file, on seeds 130000-130199, led to the skill's edge_debounce, bumpless_time and floor_travel
 # (docs/hardware-ur.md). connector_width is the arm's: its tool stops where its set point does,
 # where the ideal servo's coasts 0.49 mm on (docs/world-files.md).
 sweep: dconnector_9pin_fast_ur5e

@@ -120,6 +120,23 @@ if(SMP_BUILD_TESTS)
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EXPECT=jammed
                 TO_STATE=jammed EVENT=tilted.limit "ARGS=${trial_616}")
+  # The fast DE-9 on the UR5e whose push landed on the shell's face and read the grasp's give as
+  # entering (sweeps/dconnector_9pin_fast_ur5e.yaml's first run, seed 130012): the seat push
+  # passes floor_force 3 mm down, short of floor_travel, and the skill says blocked (with
+  # --set floor_travel=1mm the same run is a FALSE GOAL, the plug not in the shell).
+  set(on_the_face --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_9pin_ur5e.yaml --seed 130012
+      --set connector_width=8.76mm --set dsub.clearance=0.2mm
+      --set start.position_error.x=0.00051690251487150206
+      --set start.position_error.y=0.0017284817330328443
+      --set start.position_error.z=0.00055354247593048314
+      --set start.rotation_error.x=0.00059563266744777372
+      --set start.rotation_error.y=-0.0090813223158424383
+      --set start.rotation_error.z=0.01416907986837769)
+  list(JOIN on_the_face "|" on_the_face)
+  smp_cli_check(smp_run_dconnector_9pin_fast_on_the_face_is_blocked check_transition.cmake
+                SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_9pin_fast.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_on_the_face EXPECT=blocked
+                FROM_STATE=enter TO_STATE=blocked EVENT=floor.limit "ARGS=${on_the_face}")
   # The fast D-sub skill (skills/dsub_fast.yaml) with sweeps/dsub_C_fast.yaml's DC-37 numbers,
   # started 1.5 mm off in x and pitched 1.75 deg about y: an end dips into the mouth, the seat push
   # turns the tool 2 deg, the plug is backed out and searched for again, jams again the same way,

@@ -1,5 +1,5 @@
-# `smp run SKILL ARGS` must end as EXPECT says: `seated` (a success with the plug seated) or
-# `jammed` (a failure in 'jammed', not seated); and, given any of FROM_STATE, TO_STATE and EVENT,
+# `smp run SKILL ARGS` must end as EXPECT says: `seated` (a success with the plug seated) or the
+# name of a final failure state (`jammed`, `blocked`: a failure there, not seated); and, given any of FROM_STATE, TO_STATE and EVENT,
 # take a transition that matches all of those given (a jammed plug backed out: enter -> back_out
 # on tilted.limit; what led to the final state: TO_STATE=jammed EVENT=tilted.limit).
 # ARGS: `smp run` arguments separated by '|'.
@@ -17,12 +17,13 @@ if(EXPECT STREQUAL "seated")
   if(NOT (rc EQUAL 0 AND result STREQUAL "success" AND is_seated STREQUAL "ON"))
     message(FATAL_ERROR "expected a seated success (exit ${rc}):\n${summary}")
   endif()
-elseif(EXPECT STREQUAL "jammed")
-  if(NOT (rc EQUAL 1 AND final_state STREQUAL "jammed" AND is_seated STREQUAL "OFF"))
-    message(FATAL_ERROR "expected a failure in 'jammed', not seated (exit ${rc}):\n${summary}")
+elseif(EXPECT)
+  if(NOT (rc EQUAL 1 AND result STREQUAL "failure" AND final_state STREQUAL EXPECT AND
+          is_seated STREQUAL "OFF"))
+    message(FATAL_ERROR "expected a failure in '${EXPECT}', not seated (exit ${rc}):\n${summary}")
   endif()
 else()
-  message(FATAL_ERROR "EXPECT must be seated or jammed, not '${EXPECT}'")
+  message(FATAL_ERROR "EXPECT must be seated or a failure state's name")
 endif()
 if(NOT DEFINED FROM_STATE AND NOT DEFINED TO_STATE AND NOT DEFINED EVENT)
   return()

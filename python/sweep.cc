@@ -7,10 +7,10 @@
 #include <chrono>
 #include <limits>
 #include <optional>
-#include <set>
 #include <thread>
 
 #include "bindings.h"
+#include "smp/montecarlo/results_columns.h"
 #include "smp/montecarlo/results_table.h"
 #include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_runner.h"
@@ -18,34 +18,37 @@
 namespace smp::python {
 namespace {
 
-// results.csv's columns that are text whatever their cells (the others are numbers, or text
-// when a cell is not one: a grid of words).
-const std::set<std::string> kTextColumns = {"result", "final_state", "from_state", "reason",
-                                            "goal",   "error",       "rerun"};
+// A column's cells as a number array, or nothing when a cell is neither a number nor empty.
+std::optional<py::object> number_column(const std::vector<std::string>& cells) {
+  std::vector<double> numbers;
+  for (const std::string& cell : cells) {
+    double v = std::numeric_limits<double>::quiet_NaN();
+    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    if (!cell.empty() && (ec != std::errc() || end != cell.data() + cell.size())) return std::nullopt;
+    numbers.push_back(v);
+  }
+  return number_array(numbers);
+}
 
-// One column of results.csv: trial and seed as integers, numbers as float64 (an empty cell
-// NaN), else str.
-py::object results_column(const montecarlo::ResultsTable& table, std::size_t c) {
+// One column of results.csv, typed by its kind (montecarlo/results_columns.h): trial and seed
+// as integers, numbers and flags as float64 (an empty cell NaN), text as str, a drawn value as
+// numbers unless a cell is not one (a grid of words).
+py::object results_column(const montecarlo::SweepDefinition& sweep,
+                          const montecarlo::ResultsTable& table, std::size_t c) {
   const std::string& name = table.columns[c];
   std::vector<std::string> cells;
   for (const auto& row : table.rows) cells.push_back(row[c]);
-  if (name == "trial" || name == "seed") {
+  using montecarlo::CellKind;
+  const CellKind kind = montecarlo::column_kind(sweep, name).value_or(CellKind::kText);
+  if (kind == CellKind::kWhole) {
     py::array_t<std::uint64_t> out(static_cast<py::ssize_t>(cells.size()));
     auto to = out.mutable_unchecked<1>();
     for (std::size_t r = 0; r < cells.size(); ++r)
       std::from_chars(cells[r].data(), cells[r].data() + cells[r].size(), to(r));
     return out;
   }
-  if (kTextColumns.count(name) == 0) {
-    std::vector<double> numbers;
-    for (const std::string& cell : cells) {
-      double v = std::numeric_limits<double>::quiet_NaN();
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (!cell.empty() && (ec != std::errc() || end != cell.data() + cell.size())) break;
-      numbers.push_back(v);
-    }
-    if (numbers.size() == cells.size()) return number_array(numbers);
-  }
+  if (kind != CellKind::kText)
+    if (std::optional<py::object> numbers = number_column(cells)) return *numbers;
   return text_array(cells);
 }
 
@@ -80,10 +83,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
   montecarlo::SweepDefinition& s = *loaded.sweep;
   if (trials_asked) s.trials = static_cast<int>(*trials_asked);
   const std::size_t total = s.total_trials();
-  if (total > montecarlo::kMaxTrials)
-    throw py::value_error("trials: " + std::to_string(total) + " trials with the " +
-                          std::to_string(s.grid_points()) + " grid points, more than " +
-                          std::to_string(montecarlo::kMaxTrials));
+  if (const auto problem = s.trial_count_problem()) throw py::value_error("trials: " + *problem);
   const montecarlo::TrialShard shard = shard_of(shard_arg, total);
   // The first trial's values are checked before any runs, as `smp sweep` does.
   const montecarlo::TrialLoad first = montecarlo::load_trial(s, 0, &snapshot);
@@ -115,7 +115,7 @@ py::tuple sweep(const py::object& file, const py::object& jobs_arg, const py::ob
       montecarlo::results_csv(s, ran.results, world_path), "results.csv");
   py::dict results;  // in results.csv's column order
   for (std::size_t c = 0; c < table.columns.size(); ++c)
-    results[py::str(table.columns[c])] = results_column(table, c);
+    results[py::str(table.columns[c])] = results_column(s, table, c);
   const std::string summary = montecarlo::summary_json(s, ran.results, {wall, jobs});
   return py::make_tuple(results, json_object(summary));
 }

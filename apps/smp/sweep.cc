@@ -112,16 +112,8 @@ int sweep(const SweepArgs& a) {
   montecarlo::SweepDefinition& s = *loaded.sweep;
   if (a.trials > 0) s.trials = a.trials;
   const std::size_t total = s.total_trials();
-  if (total > montecarlo::kMaxTrials) {  // --trials times the grid points
-    print_error("sweep", fmt::format("--trials {} makes {} trials with the {} grid points, more "
-                                     "than {}", a.trials, total, s.grid_points(),
-                                     montecarlo::kMaxTrials));
-    return kExitBadInput;
-  }
-  if (montecarlo::SeedRange{s.seed, total}.wraps()) {
-    print_error("sweep", fmt::format("--trials {} makes {} trials from seed {}, past the last seed "
-                                     "2^64 - 1 (they would wrap onto seeds 0, 1, ...)",
-                                     a.trials, total, s.seed));
+  if (const auto problem = s.trial_count_problem()) {  // --trials times the grid points
+    print_error("sweep", fmt::format("--trials {} makes {}", a.trials, *problem));
     return kExitBadInput;
   }
   std::optional<montecarlo::TrialShard> shard;

@@ -233,6 +233,17 @@ std::size_t SweepDefinition::total_trials() const {
   return static_cast<std::size_t>(trials) * grid_points();
 }
 
+std::optional<std::string> SweepDefinition::trial_count_problem() const {
+  const std::size_t total = total_trials();
+  if (total > kMaxTrials)
+    return fmt::format("{} trials with the {} grid points, more than {}", total, grid_points(),
+                       kMaxTrials);
+  if (SeedRange{seed, total}.wraps())
+    return fmt::format("{} trials from seed {}, past the last seed 2^64 - 1 (they would wrap "
+                       "onto seeds 0, 1, ...)", total, seed);
+  return std::nullopt;
+}
+
 SweepLoad load_sweep_text(const std::string& text, const std::string& file) {
   SweepLoad out;
   Diagnostics& d = out.diagnostics;

@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <set>
-#include <tuple>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +11,7 @@
 #include <set>
 #include <tuple>
 
+#include "smp/montecarlo/results_columns.h"
 #include "smp/report/gnuplot.h"
 #include "smp/trace/json.h"
 #include "smp/trace/trace_header.h"
@@ -146,10 +144,10 @@ std::string trial_rerun_command(const SweepDefinition& sweep, const TrialValues&
 std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
                         const std::string& world_path) {
   const std::string& world = world_path.empty() ? sweep.world : world_path;
-  std::string out = "trial,seed";
-  for (const SweptParameter& p : sweep.parameters) out += "," + csv_field(p.name);
-  out += ",result,final_state,from_state,reason,goal,seated,insertion_depth_m,goal_time_s,"
-         "sim_time_s,peak_force_n,error,rerun\n";
+  std::string out;
+  for (const std::string& name : results_columns(sweep))
+    out += (out.empty() ? "" : ",") + csv_field(name);
+  out += "\n";
   for (const TrialResult& r : results) {
     out += fmt::format("{},{}", r.values.index, r.values.seed);
     for (std::size_t j = 0; j < sweep.parameters.size(); ++j) {
@@ -159,6 +157,7 @@ std::string results_csv(const SweepDefinition& sweep, const std::vector<TrialRes
     const RunSummary& s = r.summary;
     // The state the run left for its final state (where a timeout or a fault happened).
     const std::string from = s.transitions.empty() ? "" : s.transitions.back().from;
+    // kOutcomeColumns' order (results_columns.h).
     out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{}\n", r.error.empty() ? s.result : "error",
                        csv_field(s.final_state), csv_field(from), csv_field(s.reason),
                        outcome_name(goal_outcome(r)),

@@ -14,6 +14,7 @@
 #include "site_wrench.h"
 #include "smp/sim/arm_model.h"
 #include "smp/sim/arm_servo.h"
+#include "smp/sim/data_pool.h"
 #include "smp/sim/friction_hold.h"
 #include "smp/sim/model_cache.h"
 #include "smp/sim/mujoco_model.h"
@@ -39,7 +40,9 @@ Cell::Cell(const WorldConfig& config, ModelCache* models)
       pin_(pin_force_limit(config, layout_.geometry), config.dsub.pin_friction_stiffness) {
   MjModelPtr model =
       models ? models->model(config_, layout_) : compile_mjcf(make_mjcf(config_, layout_));
-  MjDataPtr data = make_data(model.get());
+  // In a sweep (a cache given), the data this worker's last trial gave back (data_pool.h).
+  MjDataPtr data = models ? pooled_data(model.get()) : make_data(model.get());
+  pooled_ = models != nullptr;
   m_ = model.release();
   d_ = data.release();
   try {
@@ -82,7 +85,11 @@ Cell::Cell(const WorldConfig& config, ModelCache* models)
 }
 
 Cell::~Cell() {
-  mj_deleteData(d_);
+  if (pooled_) {
+    give_back(MjDataPtr(d_), m_);
+  } else {
+    mj_deleteData(d_);
+  }
   mj_deleteModel(m_);
 }
 

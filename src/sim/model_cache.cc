@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "smp/sim/arm_model.h"
+#include "smp/sim/data_pool.h"
 
 namespace smp::sim {
 namespace {
@@ -51,10 +53,9 @@ void set_start_pose(mjModel* m, const Pose& f) {
   // The weld's data as the reader leaves it without relpose: anchor 0, relative pose 0 (to be
   // computed), torque scale kept.
   std::fill(m->eq_data, m->eq_data + 10, 0.0);
-  mjData* d = mj_makeData(m);
-  if (d == nullptr) throw std::runtime_error("MuJoCo: cannot allocate the cell's data");
-  mj_setConst(m, d);
-  mj_deleteData(d);
+  MjDataPtr d = pooled_data(m);  // (this thread's, given back for the trial's cell)
+  mj_setConst(m, d.get());
+  give_back(std::move(d), m);
 }
 
 MjModelPtr copy_of(const mjModel* m) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -70,6 +71,20 @@ std::optional<FieldProblem> check_fields(std::string_view prefix,
     }
   }
   return std::nullopt;
+}
+
+// A constructor's check (a primitive's Params): the first field of p, in table order, that does
+// not fit its table, as value_problem finds it for a file reader.
+// @throw ParamError(type, the field's name, "[where] = value is ...").
+template <class P>
+void validate_fields(std::string_view type, std::span<const ParamSpec<P>> table, const P& p) {
+  for (const ParamSpec<P>& s : table) {
+    if (const auto problem = value_problem(s.info, field_value(s, p))) {
+      throw ParamError(std::string(type), std::string(s.info.name),
+                       problem->where.empty() ? problem->detail
+                                              : problem->where + " " + problem->detail);
+    }
+  }
 }
 
 // Every field's description, in table order (for docs and `smp describe`).

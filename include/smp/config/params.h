@@ -1,7 +1,7 @@
 #pragma once
 // Typed, unit-carrying field descriptions. A configuration struct (a primitive's Params, a world
 // file's section, the supervisor's limits, a sweep file) is described once by a table of
-// ParamSpec<Struct>; the same table validates the struct and tells a reader (without building
+// ParamSpec<Struct>; the same table checks the struct and tells a reader (without building
 // anything) each field's type, quantity, range, default and meaning. smp/config/fields.h checks a
 // whole struct against its table; smp/config/field_reader.h reads one from YAML.
 #include <array>
@@ -229,32 +229,12 @@ auto choice(std::string_view name, std::string_view doc) {
                       f};
 }
 
-// --- checks ---------------------------------------------------------------------------------
+// --- values as text -------------------------------------------------------------------------
 std::string format_value(double v, Quantity q);
 std::string format_value(const Vec3& v, Quantity q);
 
-// Throws ParamError naming the parameter, its value and the valid range.
-void check_real(std::string_view type, const ParamInfo& info, double value);
-void check_vector3(std::string_view type, const ParamInfo& info, const Vec3& value);
-void check_integer(std::string_view type, const ParamInfo& info, int value);
-void check_matrix6(std::string_view type, const ParamInfo& info, const Mat6& value);
-
-// Checks every field of p against its spec. Throws ParamError on the first bad one.
-template <class P, std::size_t N>
-void validate(std::string_view type, const std::array<ParamSpec<P>, N>& specs, const P& p) {
-  for (const ParamSpec<P>& s : specs) {
-    std::visit(
-        [&](const auto& field) {
-          using F = std::decay_t<decltype(field)>;
-          if constexpr (std::is_same_v<F, double P::*>) check_real(type, s.info, p.*field);
-          if constexpr (std::is_same_v<F, Vec3 P::*>) check_vector3(type, s.info, p.*field);
-          if constexpr (std::is_same_v<F, Mat6 P::*>) check_matrix6(type, s.info, p.*field);
-          if constexpr (std::is_same_v<F, int P::*>) check_integer(type, s.info, p.*field);
-          if constexpr (std::is_same_v<F, ChoiceField<P>>) check_integer(type, s.info, field.get(p));
-        },
-        s.field);
-  }
-}
+// (Checking a struct against its table: smp/config/fields.h, one checker for readers and
+// constructors alike.)
 
 // Puts a loader's value into p. Throws ParamError if the value's type does not fit the field.
 template <class P>

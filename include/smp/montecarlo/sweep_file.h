@@ -63,6 +63,10 @@ struct SweepDefinition {
 
   std::size_t grid_points() const;   // product of the grids' sizes (1 without a grid)
   std::size_t total_trials() const;  // trials * grid_points()
+  // Nothing when the trials can run: at most kMaxTrials, seeds that do not wrap past 2^64 - 1;
+  // else why not ("10 trials from seed ..., past the last seed ..."), for a --trials or trials=
+  // that changed them after the file was read (the file's own are checked at their key).
+  std::optional<std::string> trial_count_problem() const;
 };
 
 struct SweepLoad {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "smp/config/fields.h"
 #include "smp/primitives/primitive.h"
 
 namespace smp {
@@ -52,8 +53,7 @@ class PrimitiveBase : public Primitive {
  protected:
   // @throw ParamError naming the first parameter its table refuses.
   explicit PrimitiveBase(const P& p) : p_(p) {
-    // validate() checks a table of fixed size: each spec is checked as a table of one.
-    for (const ParamSpec<P>& s : param_specs()) validate(type_name(), std::array{s}, p_);
+    config::validate_fields(type_name(), param_specs(), p_);
   }
   static std::string_view type_name() { return describe().type; }
   // A check of the type's own failed: @throw ParamError about `param`.

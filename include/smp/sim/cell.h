@@ -143,6 +143,7 @@ class Cell final : public SimulatedRobot, public Haltable {
   Pose tool_T_flange_;  // layout_.flange_T_tool inverted
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
+  bool pooled_ = false;  // d_ is given back to this thread's data pool (data_pool.h) at the end
   double timestep_;  // s
   std::int64_t steps_ = 0;
   mutable bool kinematics_fresh_ = true;

@@ -137,28 +137,28 @@ Twist straight_in(const RobotState& s) {
   return s.t < 3.0 ? Twist(Vec3(0, 0, -0.005), Vec3::Zero()) : Twist::Zero();
 }
 
-WorldConfig part_cell(PartKind kind, double clearance) {
+WorldConfig part_cell(geometry::PartKind kind, double clearance) {
   WorldConfig c = dconnector_9pin(Vec3(0.0003, 0.0, 0.002));
   c.part.kind = kind;
-  if (kind == PartKind::kRoundPeg) c.round_peg.clearance = clearance;
-  if (kind == PartKind::kRectPeg) c.rect_peg.clearance = clearance;
+  if (kind == geometry::PartKind::kRoundPeg) c.round_peg.clearance = clearance;
+  if (kind == geometry::PartKind::kRectPeg) c.rect_peg.clearance = clearance;
   return c;
 }
 
 void BM_StraightIn(benchmark::State& state, WorldConfig c) { run_cell(state, c, straight_in, 3.5); }
-BENCHMARK_CAPTURE(BM_StraightIn, dsub_E, part_cell(PartKind::kDsub, 0.2e-3))
+BENCHMARK_CAPTURE(BM_StraightIn, dsub_E, part_cell(geometry::PartKind::kDsub, 0.2e-3))
     ->Name("BM_SimRealTimeFactor/straight_in/dsub_E")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(BM_StraightIn, round_peg_0_05, part_cell(PartKind::kRoundPeg, 0.05e-3))
+BENCHMARK_CAPTURE(BM_StraightIn, round_peg_0_05, part_cell(geometry::PartKind::kRoundPeg, 0.05e-3))
     ->Name("BM_SimRealTimeFactor/straight_in/round_peg_10mm_0.05mm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(BM_StraightIn, round_peg_0_02, part_cell(PartKind::kRoundPeg, 0.02e-3))
+BENCHMARK_CAPTURE(BM_StraightIn, round_peg_0_02, part_cell(geometry::PartKind::kRoundPeg, 0.02e-3))
     ->Name("BM_SimRealTimeFactor/straight_in/round_peg_10mm_0.02mm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(BM_StraightIn, rect_peg_0_05, part_cell(PartKind::kRectPeg, 0.05e-3))
+BENCHMARK_CAPTURE(BM_StraightIn, rect_peg_0_05, part_cell(geometry::PartKind::kRectPeg, 0.05e-3))
     ->Name("BM_SimRealTimeFactor/straight_in/rect_peg_10mm_0.05mm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

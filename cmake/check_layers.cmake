@@ -9,7 +9,7 @@ if(NOT SMP_SOURCE_DIR)
 endif()
 
 # The core's modules, lowest first: each may include the modules before it in this list.
-set(core_modules spatial diagnostics files robot config primitives skill control trace)
+set(core_modules spatial diagnostics files robot config geometry primitives skill control trace)
 set(below "")
 foreach(module ${core_modules})
   set(allowed_${module} ${below})

@@ -42,12 +42,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  smp::sim::MjcfPartConfig c;
+  smp::geometry::MjcfPartConfig c;
   c.file = file;
   c.depth = 5e-3;        // m
   c.hole_radius = 2e-3;  // m
   try {
-    const smp::sim::PartGeometry g = smp::sim::make_mjcf_part_geometry(c);
+    const smp::geometry::PartGeometry g = smp::sim::make_mjcf_part_geometry(c);
     if (g.plug.empty() || g.fixture.empty()) __builtin_trap();  // a part of nothing
   } catch (const std::invalid_argument&) {
     // refused with a message: fine

@@ -35,8 +35,8 @@ CellScene::CellScene(const sim::WorldConfig& world)
   tip_site_ = sim::id_of(m, mjOBJ_SITE, sim::mjcf_names::kPlugTip);
   for (int axis = 0; axis < 2; ++axis) {
     const Vec3 d = Vec3::Unit(axis);
-    half_extent_ = std::max({half_extent_, sim::support(layout_.geometry.fixture, d),
-                             sim::support(layout_.geometry.fixture, -d)});
+    half_extent_ = std::max({half_extent_, geometry::support(layout_.geometry.fixture, d),
+                             geometry::support(layout_.geometry.fixture, -d)});
   }
   mj_kinematics(m, data_.get());  // as built: the start pose, the part as grasped
 }

@@ -23,8 +23,8 @@ namespace smp::sim {
 namespace {
 
 // N, the contacts' friction over the last stroke (a D-sub's pins; none for other parts).
-double pin_force_limit(const WorldConfig& c, const PartGeometry& g) {
-  return c.part.kind == PartKind::kDsub ? c.dsub.pin_force_per_contact * g.contacts : 0.0;
+double pin_force_limit(const WorldConfig& c, const geometry::PartGeometry& g) {
+  return c.part.kind == geometry::PartKind::kDsub ? c.dsub.pin_force_per_contact * g.contacts : 0.0;
 }
 
 }  // namespace
@@ -181,7 +181,7 @@ void Cell::step_physics() noexcept {
 void Cell::apply_pin_friction() noexcept {
   const Pose& r = layout_.task_T_receptacle;
   const Vec3 tip = r.orientation.conjugate() * (Vec3(d_->site_xpos + 3 * tip_site_) - r.position);
-  const bool inside = layout_.geometry.outline.contains(Vec2(tip.x(), tip.y()));
+  const bool inside = layout_.geometry.outline.contains(geometry::Vec2(tip.x(), tip.y()));
   const bool engaged =
       inside && -tip.z() >= layout_.geometry.depth - config_.dsub.pin_engagement_length;
   const Vec3 f = r.orientation * Vec3(0.0, 0.0, pin_.update(tip.z(), engaged));

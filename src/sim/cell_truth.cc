@@ -33,7 +33,7 @@ Vec3 Cell::tip_in_receptacle(const Pose& part) const noexcept {
 }
 
 double Cell::depth_of(const Vec3& tip) const noexcept {
-  if (!layout_.geometry.outline.contains(Vec2(tip.x(), tip.y()))) return 0.0;
+  if (!layout_.geometry.outline.contains(geometry::Vec2(tip.x(), tip.y()))) return 0.0;
   return std::max(0.0, -tip.z());
 }
 

@@ -7,11 +7,11 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "smp/geometry/connector_geometry.h"
+#include "smp/geometry/peg_geometry.h"
 #include "smp/sim/arm_mjcf.h"
 #include "smp/sim/arm_model.h"
-#include "smp/sim/connector_geometry.h"
 #include "smp/sim/mjcf_part.h"
-#include "smp/sim/peg_geometry.h"
 #include "smp/sim/shape_mjcf.h"
 
 namespace smp::sim {
@@ -77,13 +77,14 @@ std::string flange_visuals(const WorldConfig& c) {
 }
 
 std::string gripper_visuals(const WorldConfig& c, const CellLayout& l) {
-  const PartGeometry& g = l.geometry;
+  const geometry::PartGeometry& g = l.geometry;
   const double reach = c.grasp.sensor_to_grasp;  // m
   // m: the plug's half width across the jaws and along them, about the grasp point.
-  const double half_y = std::max(support(g.plug, Vec3::UnitY()), support(g.plug, -Vec3::UnitY())) -
+  const double half_y = std::max(geometry::support(g.plug, Vec3::UnitY()),
+                                 geometry::support(g.plug, -Vec3::UnitY())) -
                         std::abs(g.grasp_point.y());
-  const double half_x =
-      std::min(0.012, std::max(support(g.plug, Vec3::UnitX()), support(g.plug, -Vec3::UnitX())));
+  const double half_x = std::min(0.012, std::max(geometry::support(g.plug, Vec3::UnitX()),
+                                                 geometry::support(g.plug, -Vec3::UnitX())));
   const double jaw = 0.004;                                      // m, a jaw's thickness
   const double jaw_half_height = std::max(g.grip_reach, 0.004);  // m
   const double palm_z = -reach + jaw_half_height + 0.003;        // m, the palm's centre
@@ -111,12 +112,13 @@ std::string gripper_visuals(const WorldConfig& c, const CellLayout& l) {
 
 }  // namespace
 
-PartGeometry make_part_geometry(const WorldConfig& c) {
+geometry::PartGeometry make_part_geometry(const WorldConfig& c) {
   switch (c.part.kind) {
-    case PartKind::kDsub: return make_dsub_geometry(c.part, c.dsub);
-    case PartKind::kRoundPeg: return make_round_peg_geometry(c.part, c.round_peg);
-    case PartKind::kRectPeg: return make_rect_peg_geometry(c.part, c.rect_peg);
-    case PartKind::kMjcf: return make_mjcf_part_geometry(c.mjcf);
+    case geometry::PartKind::kDsub: return geometry::make_dsub_geometry(c.part, c.dsub);
+    case geometry::PartKind::kRoundPeg:
+      return geometry::make_round_peg_geometry(c.part, c.round_peg);
+    case geometry::PartKind::kRectPeg: return geometry::make_rect_peg_geometry(c.part, c.rect_peg);
+    case geometry::PartKind::kMjcf: return make_mjcf_part_geometry(c.mjcf);
   }
   throw std::invalid_argument("part.kind: not a part kind");
 }
@@ -141,7 +143,7 @@ CellLayout make_layout(const WorldConfig& c) {
 
 std::string make_mjcf(const WorldConfig& c, const CellLayout& l, MjcfPurpose purpose) {
   const bool rendering = purpose == MjcfPurpose::kRendering;
-  const PartGeometry& g = l.geometry;
+  const geometry::PartGeometry& g = l.geometry;
   const PhysicsConfig& p = c.physics;
   std::string x;
   x.reserve(8192);
@@ -164,8 +166,8 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l, MjcfPurpose pur
                  c.part.friction, solimp(p.contact_solimp), contact_timeconst(p),
                  p.contact_dampratio);
   std::string meshes;
-  for (const Shape& s : g.fixture) meshes += mjcf_mesh_asset(s, "fixture_");
-  for (const Shape& s : g.plug) meshes += mjcf_mesh_asset(s, "plug_");
+  for (const geometry::Shape& s : g.fixture) meshes += mjcf_mesh_asset(s, "fixture_");
+  for (const geometry::Shape& s : g.plug) meshes += mjcf_mesh_asset(s, "plug_");
   if (!meshes.empty()) fmt::format_to(out, "  <asset>\n    {}\n  </asset>\n", meshes);
   if (rendering) x += render_head();
 
@@ -178,7 +180,7 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l, MjcfPurpose pur
   // The receptacle: fixed (a body without joints is part of the world).
   fmt::format_to(out, "    <body name=\"receptacle\" pos=\"{}\" quat=\"{}\">\n",
                  vec(l.task_T_receptacle.position), quat(l.task_T_receptacle.orientation));
-  for (const Shape& s : g.fixture)
+  for (const geometry::Shape& s : g.fixture)
     fmt::format_to(out, "      {}\n", mjcf_geom(s, "fixture_", Vec3::Zero(), world));
   fmt::format_to(out, "    </body>\n");
 
@@ -236,7 +238,7 @@ std::string make_mjcf(const WorldConfig& c, const CellLayout& l, MjcfPurpose pur
   }
   fmt::format_to(out, "          <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{}\"/>\n",
                  c.part.mass, vec(box_inertia(c.part.mass, g.inertia_box)));
-  for (const Shape& s : g.plug)
+  for (const geometry::Shape& s : g.plug)
     fmt::format_to(out, "          {}\n", mjcf_geom(s, "plug_", grasp, part));
   fmt::format_to(out, "          <site name=\"{}\" pos=\"{}\"/>\n", mjcf_names::kPlugTip,
                  vec(-grasp));

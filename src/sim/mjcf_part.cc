@@ -144,11 +144,11 @@ Owner find_owner(const LoadedModel& x, const std::string& body, const std::strin
 
 // The collision geoms of the body and the bodies below it, in the frame `frame` (world frame of
 // the file).
-std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
-                             const std::string& field, const char* role) {
+std::vector<geometry::Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
+                                       const std::string& field, const char* role) {
   static constexpr const char* kTypeNames[] = {"plane",     "height field", "sphere", "capsule",
                                                "ellipsoid", "cylinder",     "box",    "mesh"};
-  std::vector<Shape> out;
+  std::vector<geometry::Shape> out;
   const mjModel* m = x.m.get();
   for (int g = 0; g < m->ngeom; ++g) {
     if (!x.inside(m->geom_bodyid[g], body)) continue;
@@ -165,21 +165,23 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
           type >= 0 && type <= mjGEOM_MESH ? kTypeNames[type] : "geom of no kind");
     const Pose p = frame.inverse() * x.geom_pose(g);
     const double* size = m->geom_size + 3 * g;
-    Shape s = Shape::box(name.empty() ? fmt::format("geom{}", g) : fmt::format("{}_{}", g, name),
-                         p.position, Vec3(size[0], size[1], size[2]), p.orientation);
+    geometry::Shape s = geometry::Shape::box(
+        name.empty() ? fmt::format("geom{}", g) : fmt::format("{}_{}", g, name), p.position,
+        Vec3(size[0], size[1], size[2]), p.orientation);
     switch (type) {
       case mjGEOM_SPHERE:
-        s.kind = Shape::Kind::kSphere;
+        s.kind = geometry::Shape::Kind::kSphere;
         s.half_size = Vec3::Constant(size[0]);
         break;
       case mjGEOM_CAPSULE:
       case mjGEOM_CYLINDER:
-        s.kind = type == mjGEOM_CAPSULE ? Shape::Kind::kCapsule : Shape::Kind::kCylinder;
+        s.kind = type == mjGEOM_CAPSULE ? geometry::Shape::Kind::kCapsule
+                                        : geometry::Shape::Kind::kCylinder;
         s.half_size = Vec3(size[0], size[0], size[1]);
         break;
-      case mjGEOM_ELLIPSOID: s.kind = Shape::Kind::kEllipsoid; break;
+      case mjGEOM_ELLIPSOID: s.kind = geometry::Shape::Kind::kEllipsoid; break;
       case mjGEOM_MESH: {
-        s.kind = Shape::Kind::kConvexMesh;
+        s.kind = geometry::Shape::Kind::kConvexMesh;
         s.half_size = Vec3::Zero();
         const int mesh = m->geom_dataid[g];
         const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
@@ -191,7 +193,7 @@ std::vector<Shape> shapes_of(const LoadedModel& x, int body, const Pose& frame,
     }
     // The cell is a 1 m table: a geom that reaches farther (or not a finite number) is a typo.
     for (int i = 0; i < 6; ++i) {
-      const double r = support(s, (i < 3 ? 1.0 : -1.0) * Vec3::Unit(i % 3));
+      const double r = geometry::support(s, (i < 3 ? 1.0 : -1.0) * Vec3::Unit(i % 3));
       if (!std::isfinite(r))
         refuse(
             "{}: {}: geom {} of the {} is not where a finite number puts it (its size, position "
@@ -219,7 +221,7 @@ std::string file_name(const std::string& path) {
 
 }  // namespace
 
-PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
+geometry::PartGeometry make_mjcf_part_geometry(const geometry::MjcfPartConfig& c) {
   const LoadedModel plug_file = load(c.file, "mjcf.file");
   const bool one_file = c.fixture_file.empty() || c.fixture_file == c.file;
   const LoadedModel fixture_file =
@@ -247,7 +249,7 @@ PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
         "which the tip counts as in the hole (more than 0)",
         format_value(c.hole_radius, Quantity::kLength));
 
-  PartGeometry g;
+  geometry::PartGeometry g;
   const Pose tip = plug_file.site_pose(plug.site);
   const Pose mating = fx.site_pose(fixture.site);
   g.name = fmt::format("{} into {}, {}", c.plug_body, c.fixture_body, file_name(c.file));
@@ -272,12 +274,12 @@ PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& c) {
   }
 
   const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
-  g.inertia_box =
-      Vec3(support(g.plug, x) + support(g.plug, -x), support(g.plug, y) + support(g.plug, -y),
-           support(g.plug, z) + support(g.plug, -z));
+  g.inertia_box = Vec3(geometry::support(g.plug, x) + geometry::support(g.plug, -x),
+                       geometry::support(g.plug, y) + geometry::support(g.plug, -y),
+                       geometry::support(g.plug, z) + geometry::support(g.plug, -z));
   g.grip_reach = 0.5 * g.inertia_box.z();
   g.depth = c.depth;
-  g.mating_face_height = support(g.fixture, -z);  // its lowest point on the table
+  g.mating_face_height = geometry::support(g.fixture, -z);  // its lowest point on the table
   if (!(g.mating_face_height > 0.0))
     refuse(
         "mjcf.mating_site: nothing of the fixture '{}' is below its mating site "

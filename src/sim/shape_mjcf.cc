@@ -13,36 +13,37 @@ std::string quat(const Quat& q) { return fmt::format("{} {} {} {}", q.w(), q.x()
 
 }  // namespace
 
-std::string mjcf_geom(const Shape& s, const std::string& prefix, const Vec3& origin, GeomClass c) {
+std::string mjcf_geom(const geometry::Shape& s, const std::string& prefix, const Vec3& origin,
+                      GeomClass c) {
   const std::string where = fmt::format("name=\"{}{}\" pos=\"{}\" quat=\"{}\"", prefix, s.name,
                                         vec(s.position - origin), quat(s.orientation));
   const std::string collides =
       fmt::format("contype=\"{}\" conaffinity=\"{}\"", c.contype, c.conaffinity);
   switch (s.kind) {
-    case Shape::Kind::kBox:
+    case geometry::Shape::Kind::kBox:
       return fmt::format("<geom type=\"box\" {} size=\"{}\" {}/>", where, vec(s.half_size),
                          collides);
-    case Shape::Kind::kCylinder:
+    case geometry::Shape::Kind::kCylinder:
       return fmt::format("<geom type=\"cylinder\" {} size=\"{} {}\" {}/>", where, s.half_size.x(),
                          s.half_size.z(), collides);
-    case Shape::Kind::kConvexMesh:
+    case geometry::Shape::Kind::kConvexMesh:
       return fmt::format("<geom type=\"mesh\" mesh=\"{}{}\" {} {}/>", prefix, s.name, where,
                          collides);
-    case Shape::Kind::kSphere:
+    case geometry::Shape::Kind::kSphere:
       return fmt::format("<geom type=\"sphere\" {} size=\"{}\" {}/>", where, s.half_size.x(),
                          collides);
-    case Shape::Kind::kCapsule:
+    case geometry::Shape::Kind::kCapsule:
       return fmt::format("<geom type=\"capsule\" {} size=\"{} {}\" {}/>", where, s.half_size.x(),
                          s.half_size.z(), collides);
-    case Shape::Kind::kEllipsoid:
+    case geometry::Shape::Kind::kEllipsoid:
       return fmt::format("<geom type=\"ellipsoid\" {} size=\"{}\" {}/>", where, vec(s.half_size),
                          collides);
   }
   return {};
 }
 
-std::string mjcf_mesh_asset(const Shape& s, const std::string& prefix) {
-  if (s.kind != Shape::Kind::kConvexMesh) return {};
+std::string mjcf_mesh_asset(const geometry::Shape& s, const std::string& prefix) {
+  if (s.kind != geometry::Shape::Kind::kConvexMesh) return {};
   std::string v;
   for (const Vec3& p : s.vertices) fmt::format_to(std::back_inserter(v), "{} ", vec(p));
   if (!v.empty()) v.pop_back();

@@ -22,8 +22,8 @@ constexpr Range at_least(double lo) {
   return Range::closed(lo, std::numeric_limits<double>::infinity());
 }
 
-const std::array<ParamSpec<PartConfig>, 5>& part_fields() {
-  using P = PartConfig;
+const std::array<ParamSpec<geometry::PartConfig>, 5>& part_fields() {
+  using P = geometry::PartConfig;
   static const std::array<ParamSpec<P>, 5> t{
       choice<&P::kind>("kind",
                        "dsub (section dsub:), round_peg (round_peg:), rect_peg (rect_peg:) or "
@@ -39,8 +39,8 @@ const std::array<ParamSpec<PartConfig>, 5>& part_fields() {
   return t;
 }
 
-const std::array<ParamSpec<DsubConfig>, 6>& dsub_fields() {
-  using P = DsubConfig;
+const std::array<ParamSpec<geometry::DsubConfig>, 6>& dsub_fields() {
+  using P = geometry::DsubConfig;
   static const std::array<ParamSpec<P>, 6> t{
       choice<&P::shell>("shell",
                         "shell size, standard density: E (DE-9), A (DA-15), B (DB-25), C (DC-37) "
@@ -85,8 +85,8 @@ std::array<ParamSpec<P>, N + M> joined(const std::array<ParamSpec<P>, N>& a,
   return out;
 }
 
-const std::array<ParamSpec<RoundPegConfig>, 9>& round_peg_fields() {
-  using P = RoundPegConfig;
+const std::array<ParamSpec<geometry::RoundPegConfig>, 9>& round_peg_fields() {
+  using P = geometry::RoundPegConfig;
   static const std::array<ParamSpec<P>, 9> t = joined(
       std::array<ParamSpec<P>, 4>{
           real("diameter", &P::diameter, Q::kLength, Range::open_closed(0, 0.2), "of the peg"),
@@ -101,8 +101,8 @@ const std::array<ParamSpec<RoundPegConfig>, 9>& round_peg_fields() {
   return t;
 }
 
-const std::array<ParamSpec<RectPegConfig>, 10>& rect_peg_fields() {
-  using P = RectPegConfig;
+const std::array<ParamSpec<geometry::RectPegConfig>, 10>& rect_peg_fields() {
+  using P = geometry::RectPegConfig;
   static const std::array<ParamSpec<P>, 10> t = joined(
       std::array<ParamSpec<P>, 5>{
           real("width", &P::width, Q::kLength, Range::open_closed(0, 0.2),
@@ -120,8 +120,8 @@ const std::array<ParamSpec<RectPegConfig>, 10>& rect_peg_fields() {
   return t;
 }
 
-const std::array<ParamSpec<MjcfPartConfig>, 9>& mjcf_fields() {
-  using P = MjcfPartConfig;
+const std::array<ParamSpec<geometry::MjcfPartConfig>, 9>& mjcf_fields() {
+  using P = geometry::MjcfPartConfig;
   static const std::array<ParamSpec<P>, 9> t{
       text("file", &P::file, "the MJCF file of the plug and the fixture (relative: to this file)",
            true),
@@ -354,8 +354,8 @@ const std::vector<config::Section<WorldConfig>>& world_sections() {
 
 std::vector<config::FieldProblem> world_rule_problems(const WorldConfig& c) {
   std::vector<config::FieldProblem> out;
-  const DsubConfig& k = c.dsub;
-  if (c.part.kind == PartKind::kDsub && k.pin_engagement_length > k.depth) {
+  const geometry::DsubConfig& k = c.dsub;
+  if (c.part.kind == geometry::PartKind::kDsub && k.pin_engagement_length > k.depth) {
     out.push_back({"dsub.pin_engagement_length",
                    fmt::format("dsub.pin_engagement_length = {} must be <= dsub.depth = {}",
                                format_value(k.pin_engagement_length, Q::kLength),
@@ -379,7 +379,8 @@ std::vector<config::FieldProblem> world_rule_problems(const WorldConfig& c) {
     const std::string message = e.what();
     std::string first = message.substr(0, message.find_first_of(" ("));
     if (first.ends_with(':')) first.pop_back();
-    const std::string section(ChoiceNames<PartKind>::names[static_cast<std::size_t>(c.part.kind)]);
+    const std::string section(
+        ChoiceNames<geometry::PartKind>::names[static_cast<std::size_t>(c.part.kind)]);
     out.push_back({first.find('.') != std::string::npos ? first : section, message});
   }
   return out;

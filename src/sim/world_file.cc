@@ -42,15 +42,15 @@ const std::array<ParamSpec<WorldHeader>, 3>& header_fields() {
 }
 
 // The part kind whose section `key` is, if it is one.
-std::optional<PartKind> kind_of_section(const std::string& key) {
-  const auto& names = ChoiceNames<PartKind>::names;
+std::optional<geometry::PartKind> kind_of_section(const std::string& key) {
+  const auto& names = ChoiceNames<geometry::PartKind>::names;
   for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == key) return static_cast<PartKind>(i);
+    if (names[i] == key) return static_cast<geometry::PartKind>(i);
   return std::nullopt;
 }
 
-std::string choice_name(PartKind k) {
-  return std::string(ChoiceNames<PartKind>::names[static_cast<std::size_t>(k)]);
+std::string choice_name(geometry::PartKind k) {
+  return std::string(ChoiceNames<geometry::PartKind>::names[static_cast<std::size_t>(k)]);
 }
 
 // The message for a world file of before the part kinds: what to write instead of its
@@ -114,7 +114,7 @@ std::string unknown_override_field(const std::string& dotted) {
 
 // The part's MJCF files: a relative path the world file writes is from the file's folder; one a
 // --set gives, from the working directory (as any path on the command line).
-void resolve_part_files(MjcfPartConfig& c, const std::string& world_file,
+void resolve_part_files(geometry::MjcfPartConfig& c, const std::string& world_file,
                         const config::FieldSources& sources) {
   const std::filesystem::path folder = std::filesystem::path(world_file).parent_path();
   for (const auto& [field, path] :

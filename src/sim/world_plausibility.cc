@@ -19,20 +19,20 @@ constexpr double kNoiseTrips = 3.0;       // max_force within this many noise si
 std::string v(double x, Q q) { return format_value(x, q); }
 
 // The xy half-extent (m) of the fixture's shapes about the hole's axis.
-double fixture_reach(const PartGeometry& g) {
+double fixture_reach(const geometry::PartGeometry& g) {
   double r = 0.0;
-  for (const Shape& s : g.fixture)
+  for (const geometry::Shape& s : g.fixture)
     r = std::max(r, s.position.head<2>().norm() + s.half_size.head<2>().norm());
   return r;
 }
 
 }  // namespace
 
-double converged_timestep(PartKind kind) noexcept {
+double converged_timestep(geometry::PartKind kind) noexcept {
   // The study: 0.25 ms for the D-subs (DE-9, DB-25), the round peg and the hex shaft (their
   // impact force falls with the step: the contacts' time constant is 2 steps); the square peg
   // the same at 0.5 ms as at 0.125 ms, in its goal and physics-drawn sweeps.
-  return kind == PartKind::kRectPeg ? 0.5e-3 : 0.25e-3;
+  return kind == geometry::PartKind::kRectPeg ? 0.5e-3 : 0.25e-3;
 }
 
 std::vector<config::FieldProblem> world_plausibility_problems(const WorldConfig& c) {
@@ -81,8 +81,9 @@ std::vector<config::FieldProblem> world_plausibility_problems(const WorldConfig&
                                   v(m, Q::kMass), v(c.grasp.gripper_mass, Q::kMass),
                                   v(c.servo.flange_mass, Q::kMass), kMassRatio)});
   }
-  const Vec2 start = Vec2(c.receptacle.x, c.receptacle.y) + c.start.position.head<2>() +
-                     c.start.position_error.head<2>();  // m, task x, y: from the table's centre
+  const geometry::Vec2 start =
+      geometry::Vec2(c.receptacle.x, c.receptacle.y) + c.start.position.head<2>() +
+      c.start.position_error.head<2>();  // m, task x, y: from the table's centre
   if (!(start.cwiseAbs().maxCoeff() <= kTableHalfSize)) {
     out.push_back({"start.position_error",
                    fmt::format("the tool starts at x, y = [{:.4g}, {:.4g}] m, beyond the table's "

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "cell_support.h"
+#include "smp/geometry/connector_geometry.h"
 #include "smp/sim/arm_servo.h"
-#include "smp/sim/connector_geometry.h"
 
 namespace smp::sim {
 namespace {
@@ -248,7 +248,8 @@ TEST(ArmCell, StraightDownWithZeroErrorSeatsTheDe9) {
   c.start.position = Vec3(0, 0, 0.005);
   Cell cell(c);
   const double face = test::face_z(cell);
-  const double pins = c.dsub.pin_force_per_contact * connector_table(DShell::kE).contacts;
+  const double pins =
+      c.dsub.pin_force_per_contact * geometry::connector_table(geometry::DShell::kE).contacts;
   const double stop_z = face - c.dsub.depth - (pins + 10.0) / c.grasp.linear_stiffness;
   test::run(cell, 3.0, [&](const RobotState& s, bool&) {
     const bool going = cell.servo().pose().position.z() > stop_z;

@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "cell_support.h"
-#include "smp/sim/connector_geometry.h"
+#include "smp/geometry/connector_geometry.h"
 
 namespace smp::sim {
 namespace {
@@ -26,7 +26,7 @@ TEST_P(Approaches, StayFiniteBoundedAndOutsideTheWall) {
   // Far enough to reach the speed at the servo's acceleration limit (v^2 / 2a, 12.5 mm at
   // 0.5 m/s), plus 10 mm.
   const double run_up = a.speed * a.speed / (2.0 * c.servo.max_linear_acceleration) + 0.01;
-  const ConnectorGeometry g = make_connector_geometry(c.part, c.dsub);
+  const geometry::ConnectorGeometry g = geometry::make_connector_geometry(c.part, c.dsub);
   const double wall_face = g.receptacle_outside.offset[0];  // outer face of the wide wall, y
   const double plug_half = 0.5 * g.plug.height();
   const Vec3 direction = a.sideways ? Vec3(0, -1, 0) : Vec3(0, 0, -1);

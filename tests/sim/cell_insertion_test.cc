@@ -6,12 +6,12 @@
 #include <cstdio>
 
 #include "cell_support.h"
-#include "smp/sim/connector_geometry.h"
+#include "smp/geometry/connector_geometry.h"
 
 namespace smp::sim {
 namespace {
 
-class Insertion : public ::testing::TestWithParam<DShell> {};
+class Insertion : public ::testing::TestWithParam<geometry::DShell> {};
 
 TEST_P(Insertion, StraightDownWithZeroErrorSeats) {
   WorldConfig c;
@@ -21,7 +21,7 @@ TEST_P(Insertion, StraightDownWithZeroErrorSeats) {
   const double face = test::face_z(cell);
   // Down at 5 mm/s until the set point is past the full depth by what makes the grasp springs
   // push the plug onto the floor with 10 N more than the pins' friction, then hold.
-  const double pins = c.dsub.pin_force_per_contact * connector_table(GetParam()).contacts;
+  const double pins = c.dsub.pin_force_per_contact * geometry::connector_table(GetParam()).contacts;
   const double stop_z = face - c.dsub.depth - (pins + 10.0) / c.grasp.linear_stiffness;
   double most_pin_force = 0.0;
   bool seated_early = false;
@@ -41,8 +41,8 @@ TEST_P(Insertion, StraightDownWithZeroErrorSeats) {
   // And the plug stands on the cavity's floor (with what the pins' friction leaves of the push).
   EXPECT_GT(cell.contact_force().z(), 0.5);
   std::printf("[ insertion %s ] depth %.4f mm (full %.1f mm), tilt %.2e rad, floor force %.2f N\n",
-              connector_table(GetParam()).name, cell.insertion_depth() * 1e3, c.dsub.depth * 1e3,
-              cell.tilt(), cell.contact_force().z());
+              geometry::connector_table(GetParam()).name, cell.insertion_depth() * 1e3,
+              c.dsub.depth * 1e3, cell.tilt(), cell.contact_force().z());
 }
 
 TEST(Insertion, PlugBesideTheCavityIsNotInserted) {
@@ -55,10 +55,11 @@ TEST(Insertion, PlugBesideTheCavityIsNotInserted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shells, Insertion,
-                         ::testing::Values(DShell::kE, DShell::kA, DShell::kB, DShell::kC,
-                                           DShell::kD),
+                         ::testing::Values(geometry::DShell::kE, geometry::DShell::kA,
+                                           geometry::DShell::kB, geometry::DShell::kC,
+                                           geometry::DShell::kD),
                          [](const auto& info) {
-                           std::string name = connector_table(info.param).name;
+                           std::string name = geometry::connector_table(info.param).name;
                            std::erase(name, '-');
                            return name;
                          });

@@ -2,13 +2,14 @@
 #include <gtest/gtest.h>
 
 #include "cell_support.h"
-#include "smp/sim/connector_geometry.h"
+#include "smp/geometry/connector_geometry.h"
 
 namespace smp::sim {
 namespace {
 
 TEST(CellModel, EveryShellAndGraspLoads) {
-  for (DShell t : {DShell::kE, DShell::kA, DShell::kB, DShell::kC, DShell::kD}) {
+  for (geometry::DShell t : {geometry::DShell::kE, geometry::DShell::kA, geometry::DShell::kB,
+                             geometry::DShell::kC, geometry::DShell::kD}) {
     for (GraspKind g : {GraspKind::kRigid, GraspKind::kCompliant}) {
       WorldConfig c;
       c.dsub.shell = t;
@@ -17,7 +18,8 @@ TEST(CellModel, EveryShellAndGraspLoads) {
       // A free flange (7 positions) and, compliant, 6 grasp joints.
       EXPECT_EQ(cell.qpos().size(), g == GraspKind::kCompliant ? 13u : 7u);
       EXPECT_EQ(cell.qvel().size(), g == GraspKind::kCompliant ? 12u : 6u);
-      EXPECT_NE(make_mjcf(c, cell.layout()).find(connector_table(t).name), std::string::npos);
+      EXPECT_NE(make_mjcf(c, cell.layout()).find(geometry::connector_table(t).name),
+                std::string::npos);
     }
   }
 }

@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
+#include "smp/geometry/peg_geometry.h"
 #include "smp/sim/mjcf.h"
-#include "smp/sim/peg_geometry.h"
 #include "smp/sim/shape_mjcf.h"
 #include "smp/sim/world_file.h"
 
@@ -45,13 +45,13 @@ std::string write(const std::filesystem::path& path, const std::string& text) {
 // The shapes as geoms of a body `frame` (pose in its parent) whose site `site` (pose in the
 // body) is the shapes' owner frame: each geom at site * shape.
 std::string body_xml(const std::string& name, const Pose& frame, const std::string& site,
-                     const Pose& site_pose, const std::vector<Shape>& shapes,
+                     const Pose& site_pose, const std::vector<geometry::Shape>& shapes,
                      const std::string& prefix, const std::string& extra = "") {
   std::string x = fmt::format("    <body name=\"{}\" pos=\"{}\" quat=\"{}\">\n", name,
                               vec(frame.position), quat(frame.orientation));
   x += fmt::format("      <site name=\"{}\" pos=\"{}\" quat=\"{}\"/>\n", site,
                    vec(site_pose.position), quat(site_pose.orientation));
-  for (Shape s : shapes) {
+  for (geometry::Shape s : shapes) {
     s.position = site_pose * s.position;
     s.orientation = site_pose.orientation * s.orientation;
     x += "      " + mjcf_geom(s, prefix, Vec3::Zero(), {1, 1}) + "\n";
@@ -59,11 +59,11 @@ std::string body_xml(const std::string& name, const Pose& frame, const std::stri
   return x + extra + "    </body>\n";
 }
 
-std::string model_xml(const std::vector<Shape>& plug, const std::vector<Shape>& fixture,
-                      const std::string& bodies) {
+std::string model_xml(const std::vector<geometry::Shape>& plug,
+                      const std::vector<geometry::Shape>& fixture, const std::string& bodies) {
   std::string assets;
-  for (const Shape& s : plug) assets += "    " + mjcf_mesh_asset(s, "p_") + "\n";
-  for (const Shape& s : fixture) assets += "    " + mjcf_mesh_asset(s, "f_") + "\n";
+  for (const geometry::Shape& s : plug) assets += "    " + mjcf_mesh_asset(s, "p_") + "\n";
+  for (const geometry::Shape& s : fixture) assets += "    " + mjcf_mesh_asset(s, "f_") + "\n";
   return "<mujoco>\n  <compiler angle=\"radian\"/>\n  <asset>\n" + assets +
          "  </asset>\n  <worldbody>\n    <geom type=\"plane\" size=\"1 1 0.1\"/>\n" + bodies +
          "  </worldbody>\n</mujoco>\n";
@@ -71,18 +71,19 @@ std::string model_xml(const std::vector<Shape>& plug, const std::vector<Shape>& 
 
 // Two convex shapes are the same where their support functions agree in every direction: here,
 // 200 random directions, to `tolerance` (m).
-void expect_same_shape(const Shape& a, const Shape& b, double tolerance) {
+void expect_same_shape(const geometry::Shape& a, const geometry::Shape& b, double tolerance) {
   EXPECT_EQ(a.kind, b.kind) << a.name;
   std::mt19937 rng(7);
   std::normal_distribution<double> n;
   for (int i = 0; i < 200; ++i) {
     const Vec3 u = Vec3(n(rng), n(rng), n(rng)).normalized();
-    ASSERT_NEAR(support(a, u), support(b, u), tolerance) << a.name << " along " << u.transpose();
+    ASSERT_NEAR(geometry::support(a, u), geometry::support(b, u), tolerance)
+        << a.name << " along " << u.transpose();
   }
 }
 
-MjcfPartConfig config(const std::string& file) {
-  MjcfPartConfig c;
+geometry::MjcfPartConfig config(const std::string& file) {
+  geometry::MjcfPartConfig c;
   c.file = file;
   c.depth = 10e-3;
   c.hole_radius = 5e-3;
@@ -92,7 +93,8 @@ MjcfPartConfig config(const std::string& file) {
 // The built-in square peg's shapes (boxes and chamfer meshes), written as a user's file with
 // both bodies turned and moved and their sites off the bodies' origins, come back as they were.
 TEST(MjcfPart, ShapesComeBackInTheSitesFramesWhereverTheFilePutsThem) {
-  const PartGeometry built = make_rect_peg_geometry(PartConfig{}, RectPegConfig{});
+  const geometry::PartGeometry built =
+      geometry::make_rect_peg_geometry(geometry::PartConfig{}, geometry::RectPegConfig{});
   const Pose plug_frame(Vec3(0.3, -0.2, 0.5), turned(2.0, Vec3(1, 2, 3)));
   const Pose tip_site(Vec3(0.01, 0.02, -0.03), turned(-0.7, Vec3(0, 1, 1)));
   const Pose fixture_frame(Vec3(-0.1, 0.05, 0.02), turned(0.4, Vec3(3, -1, 2)));
@@ -105,9 +107,9 @@ TEST(MjcfPart, ShapesComeBackInTheSitesFramesWhereverTheFilePutsThem) {
                                                     "p_", grasp_site + "      <freejoint/>\n") +
                                                body_xml("fixture", fixture_frame, "mating",
                                                         mating_site, built.fixture, "f_")));
-  MjcfPartConfig c = config(file);
+  geometry::MjcfPartConfig c = config(file);
   c.grasp_site = "jaws";
-  const PartGeometry g = make_mjcf_part_geometry(c);
+  const geometry::PartGeometry g = make_mjcf_part_geometry(c);
   ASSERT_EQ(g.plug.size(), built.plug.size());
   ASSERT_EQ(g.fixture.size(), built.fixture.size());
   // MuJoCo keeps mesh vertices as floats: 1e-9 m is a 25,000th of the clearance.
@@ -117,31 +119,32 @@ TEST(MjcfPart, ShapesComeBackInTheSitesFramesWhereverTheFilePutsThem) {
   EXPECT_LT((g.grasp_point - built.grasp_point).norm(), 1e-12);
   EXPECT_NEAR(g.mating_face_height, built.mating_face_height, 1e-9);
   EXPECT_DOUBLE_EQ(g.depth, 10e-3);
-  EXPECT_TRUE(g.outline.contains(Vec2(4.9e-3, 0)));
-  EXPECT_FALSE(g.outline.contains(Vec2(5.1e-3, 0)));
+  EXPECT_TRUE(g.outline.contains(geometry::Vec2(4.9e-3, 0)));
+  EXPECT_FALSE(g.outline.contains(geometry::Vec2(5.1e-3, 0)));
 }
 
 // Every geom kind MuJoCo collides as a convex shape, each turned its own way, read back; the
 // grasp without a site is the centre of mass of a plug of one density (closed form: the
 // volume-weighted centre of a box and a sphere).
 TEST(MjcfPart, EveryConvexGeomKindAndTheCentreOfMass) {
-  std::vector<Shape> plug{
-      Shape::box("b", Vec3(0, 0, 0.01), Vec3(0.004, 0.003, 0.01), turned(0.3, Vec3(0, 0, 1))),
-      Shape::box("s", Vec3(0.002, 0, 0.025), Vec3::Zero())};
-  plug[1].kind = Shape::Kind::kSphere;
+  std::vector<geometry::Shape> plug{
+      geometry::Shape::box("b", Vec3(0, 0, 0.01), Vec3(0.004, 0.003, 0.01),
+                           turned(0.3, Vec3(0, 0, 1))),
+      geometry::Shape::box("s", Vec3(0.002, 0, 0.025), Vec3::Zero())};
+  plug[1].kind = geometry::Shape::Kind::kSphere;
   plug[1].half_size = Vec3::Constant(0.005);
-  std::vector<Shape> fixture{
-      Shape::cylinder("c", Vec3(0, 0, -0.005), 0.01, 0.005, turned(0.2, Vec3(1, 0, 0))),
-      Shape::box("cap", Vec3(0.02, 0, -0.01), Vec3(0.002, 0.002, 0.006),
-                 turned(0.5, Vec3(1, 1, 0))),
-      Shape::box("ell", Vec3(-0.02, 0.01, -0.008), Vec3(0.003, 0.004, 0.005),
-                 turned(1.0, Vec3(0, 1, 2))),
-      Shape::convex_mesh("m", Vec3(0, 0.02, -0.01),
-                         {Vec3(0, 0, 0), Vec3(0.004, 0, 0), Vec3(0, 0.004, 0), Vec3(0, 0, 0.006),
-                          Vec3(0.003, 0.003, 0.004)})};
-  fixture[1].kind = Shape::Kind::kCapsule;
+  std::vector<geometry::Shape> fixture{
+      geometry::Shape::cylinder("c", Vec3(0, 0, -0.005), 0.01, 0.005, turned(0.2, Vec3(1, 0, 0))),
+      geometry::Shape::box("cap", Vec3(0.02, 0, -0.01), Vec3(0.002, 0.002, 0.006),
+                           turned(0.5, Vec3(1, 1, 0))),
+      geometry::Shape::box("ell", Vec3(-0.02, 0.01, -0.008), Vec3(0.003, 0.004, 0.005),
+                           turned(1.0, Vec3(0, 1, 2))),
+      geometry::Shape::convex_mesh("m", Vec3(0, 0.02, -0.01),
+                                   {Vec3(0, 0, 0), Vec3(0.004, 0, 0), Vec3(0, 0.004, 0),
+                                    Vec3(0, 0, 0.006), Vec3(0.003, 0.003, 0.004)})};
+  fixture[1].kind = geometry::Shape::Kind::kCapsule;
   fixture[1].half_size.y() = fixture[1].half_size.x();
-  fixture[2].kind = Shape::Kind::kEllipsoid;
+  fixture[2].kind = geometry::Shape::Kind::kEllipsoid;
   fixture[3].orientation = turned(0.8, Vec3(2, 1, 0));
   const std::string file = write(
       test_dir() / "kinds.xml",
@@ -150,7 +153,7 @@ TEST(MjcfPart, EveryConvexGeomKindAndTheCentreOfMass) {
                          Pose(Vec3(0, 0, 0.001), Quat::Identity()), plug, "p_") +
                     body_xml("fixture", Pose(Vec3(0, 0, 0.02), Quat::Identity()), "mating",
                              Pose(Vec3(0.001, 0, 0), turned(0.1, Vec3(0, 0, 1))), fixture, "f_")));
-  const PartGeometry g = make_mjcf_part_geometry(config(file));
+  const geometry::PartGeometry g = make_mjcf_part_geometry(config(file));
   ASSERT_EQ(g.plug.size(), 2u);
   ASSERT_EQ(g.fixture.size(), 4u);
   for (std::size_t i = 0; i < plug.size(); ++i) expect_same_shape(g.plug[i], plug[i], 1e-9);
@@ -159,7 +162,7 @@ TEST(MjcfPart, EveryConvexGeomKindAndTheCentreOfMass) {
   const double box = 0.008 * 0.006 * 0.02, sphere = 4.0 / 3.0 * M_PI * 0.005 * 0.005 * 0.005;
   const Vec3 centre = (box * plug[0].position + sphere * plug[1].position) / (box + sphere);
   EXPECT_LT((g.grasp_point - centre).norm(), 1e-9) << g.grasp_point.transpose();
-  EXPECT_NEAR(g.mating_face_height, support(fixture, -Vec3::UnitZ()), 1e-9);
+  EXPECT_NEAR(g.mating_face_height, geometry::support(fixture, -Vec3::UnitZ()), 1e-9);
   EXPECT_NEAR(g.inertia_box.z(), 0.03, 1e-9) << "the box's bottom to the sphere's top";
 }
 
@@ -167,13 +170,13 @@ TEST(MjcfPart, TheShippedHexPartLoadsFromItsWorldFile) {
   const WorldLoad w = load_world_file(std::string(SMP_SOURCE_DIR) + "/worlds/hex_peg.yaml");
   ASSERT_TRUE(w.world) << w.diagnostics.text();
   EXPECT_TRUE(w.diagnostics.all().empty()) << w.diagnostics.text();
-  const PartGeometry g = make_part_geometry(*w.world);
+  const geometry::PartGeometry g = make_part_geometry(*w.world);
   EXPECT_EQ(g.name, "hex_shaft into hex_bore, hex_peg.xml");
   ASSERT_EQ(g.plug.size(), 1u) << "the visual marker is left out";
   EXPECT_EQ(g.fixture.size(), 13u) << "6 chamfers, 6 walls, the floor plate";
   // 10 mm across the shaft's flats; the bore 10.05 mm; the mouth 12 mm above the table.
-  EXPECT_NEAR(support(g.plug, Vec3::UnitX()), 5e-3, 1e-9);
-  EXPECT_NEAR(support(g.plug, turned(M_PI / 6, Vec3::UnitZ()) * Vec3::UnitX()),
+  EXPECT_NEAR(geometry::support(g.plug, Vec3::UnitX()), 5e-3, 1e-9);
+  EXPECT_NEAR(geometry::support(g.plug, turned(M_PI / 6, Vec3::UnitZ()) * Vec3::UnitX()),
               5e-3 / std::cos(M_PI / 6), 1e-9);
   EXPECT_NEAR(g.mating_face_height, 12e-3, 1e-9);
   EXPECT_LT((g.grasp_point - Vec3(0, 0, 10e-3)).norm(), 1e-9) << "the prism's centre";

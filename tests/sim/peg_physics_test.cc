@@ -16,8 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "smp/geometry/peg_geometry.h"
 #include "smp/sim/mjcf_part.h"
-#include "smp/sim/peg_geometry.h"
 #include "smp/sim/shape_mjcf.h"
 
 namespace smp::sim {
@@ -51,7 +51,7 @@ struct Drive {
 // m, fixture frame: the mating face's centre at the origin, the table at -mating_face_height.
 class PegSim {
  public:
-  PegSim(const PartGeometry& g, const Vec3& tip_start, const Drive& drive)
+  PegSim(const geometry::PartGeometry& g, const Vec3& tip_start, const Drive& drive)
       : start_(tip_start),
         u_(std::cos(drive.yaw), std::sin(drive.yaw), 0.0),
         v_dir_(-std::sin(drive.yaw), std::cos(drive.yaw), 0.0),
@@ -108,13 +108,13 @@ class PegSim {
   }
 
  private:
-  std::string mjcf(const PartGeometry& g, const Drive& drive) {
+  std::string mjcf(const geometry::PartGeometry& g, const Drive& drive) {
     std::string assets, fixture, plug;
-    for (const Shape& s : g.fixture) {
+    for (const geometry::Shape& s : g.fixture) {
       assets += "    " + mjcf_mesh_asset(s, "fixture_") + "\n";
       fixture += "      " + mjcf_geom(s, "fixture_", Vec3::Zero(), {2, 1}) + "\n";
     }
-    for (const Shape& s : g.plug) {
+    for (const geometry::Shape& s : g.plug) {
       assets += "    " + mjcf_mesh_asset(s, "plug_") + "\n";
       plug += "      " + mjcf_geom(s, "plug_", Vec3::Zero(), {1, 2}) + "\n";
     }
@@ -176,25 +176,26 @@ class PegSim {
   std::string error_;
 };
 
-RoundPegConfig round_peg(double clearance) {
-  RoundPegConfig c;  // 10 mm, 10 mm deep, 0.5 mm x 45 deg hole chamfer
+geometry::RoundPegConfig round_peg(double clearance) {
+  geometry::RoundPegConfig c;  // 10 mm, 10 mm deep, 0.5 mm x 45 deg hole chamfer
   c.clearance = clearance;
   return c;
 }
 
 // The axis's excess (m) over the free play's polygon: max over the round hole's faces of
 // n_i . p less clearance / 2 (> 0: past resting on a wall).
-double round_excess(const RoundPegConfig& c, const Vec2& p) {
-  const int n = round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
+double round_excess(const geometry::RoundPegConfig& c, const geometry::Vec2& p) {
+  const int n = geometry::round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
   double most = -1.0;
   for (int i = 0; i < n; ++i)
-    most = std::max(most, p.dot(Vec2(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n))));
+    most = std::max(most,
+                    p.dot(geometry::Vec2(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n))));
   return most - 0.5 * c.clearance;
 }
 
 // Free play along `yaw`: the peg held at mid-depth, pushed gently (0.5 N) onto the wall one way,
 // then the other; its travel between the two rests (m).
-double measured_free_play(const PartGeometry& g, double yaw) {
+double measured_free_play(const geometry::PartGeometry& g, double yaw) {
   Drive drive;
   drive.yaw = yaw;
   drive.u = {1e4, 0.5, 5.0};  // saturated: a constant 0.5 N along u
@@ -223,11 +224,12 @@ double measured_free_play(const PartGeometry& g, double yaw) {
 constexpr double kFreePlayTolerance = 1e-6;  // m
 
 TEST(PegPhysics, RoundFreePlayMatchesTheClosedForm) {
-  const RoundPegConfig c = round_peg(0.05e-3);
-  const PartGeometry g = make_round_peg_geometry(PartConfig{}, c);
-  const int n = round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
+  const geometry::RoundPegConfig c = round_peg(0.05e-3);
+  const geometry::PartGeometry g = geometry::make_round_peg_geometry(geometry::PartConfig{}, c);
+  const int n = geometry::round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
   for (double yaw : {0.0, M_PI / n, 0.5 * M_PI / n, 1.0, 2.5}) {
-    const double measured = measured_free_play(g, yaw), expected = round_peg_free_play(c, yaw);
+    const double measured = measured_free_play(g, yaw),
+                 expected = geometry::round_peg_free_play(c, yaw);
     std::cout << "round free play at " << yaw << " rad: " << measured * 1e6 << " um, closed form "
               << expected * 1e6 << " um\n";
     EXPECT_NEAR(measured, expected, kFreePlayTolerance) << yaw;
@@ -236,11 +238,12 @@ TEST(PegPhysics, RoundFreePlayMatchesTheClosedForm) {
 }
 
 TEST(PegPhysics, RectFreePlayMatchesTheClosedFormAcrossFacesAndCorners) {
-  RectPegConfig c;
+  geometry::RectPegConfig c;
   c.clearance = 0.05e-3;
-  const PartGeometry g = make_rect_peg_geometry(PartConfig{}, c);
+  const geometry::PartGeometry g = geometry::make_rect_peg_geometry(geometry::PartConfig{}, c);
   for (double yaw : {0.0, 0.5 * M_PI, 0.25 * M_PI, std::atan(0.5)}) {
-    const double measured = measured_free_play(g, yaw), expected = rect_peg_free_play(c, yaw);
+    const double measured = measured_free_play(g, yaw),
+                 expected = geometry::rect_peg_free_play(c, yaw);
     std::cout << "rect free play at " << yaw << " rad: " << measured * 1e6 << " um, closed form "
               << expected * 1e6 << " um\n";
     EXPECT_NEAR(measured, expected, kFreePlayTolerance) << yaw;
@@ -249,8 +252,8 @@ TEST(PegPhysics, RectFreePlayMatchesTheClosedFormAcrossFacesAndCorners) {
 
 // The user's own part, worlds/parts/hex_peg.xml: a hexagonal shaft 10 mm across flats in a bore
 // 0.05 mm wider, both with flats facing x at 0, 60, 120 deg.
-PartGeometry hex_part() {
-  MjcfPartConfig c;
+geometry::PartGeometry hex_part() {
+  geometry::MjcfPartConfig c;
   c.file = std::string(SMP_SOURCE_DIR) + "/worlds/parts/hex_peg.xml";
   c.plug_body = "hex_shaft";
   c.fixture_body = "hex_bore";
@@ -270,7 +273,7 @@ double hex_free_play(double clearance, double yaw) {
 }
 
 TEST(MjcfPartPhysics, HexFreePlayMatchesTheClosedFormAcrossFlatsAndCorners) {
-  const PartGeometry g = hex_part();
+  const geometry::PartGeometry g = hex_part();
   for (double yaw : {0.0, M_PI / 6, M_PI / 12, M_PI / 3, 2.0}) {
     const double measured = measured_free_play(g, yaw), expected = hex_free_play(0.05e-3, yaw);
     std::cout << "hex free play at " << yaw << " rad: " << measured * 1e6 << " um, closed form "
@@ -283,9 +286,9 @@ TEST(MjcfPartPhysics, HexFreePlayMatchesTheClosedFormAcrossFlatsAndCorners) {
 // at 10 mm/s to the floor, and pressed there: the axis never leaves the free play by more than
 // the contacts' penetration, which stays below 0.05 mm.
 TEST(PegPhysics, TightRoundPegPushedSidewaysAndDownNeverLeavesTheHole) {
-  const RoundPegConfig c = round_peg(0.02e-3);
-  const PartGeometry g = make_round_peg_geometry(PartConfig{}, c);
-  const int n = round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
+  const geometry::RoundPegConfig c = round_peg(0.02e-3);
+  const geometry::PartGeometry g = geometry::make_round_peg_geometry(geometry::PartConfig{}, c);
+  const int n = geometry::round_hole_wall_count(0.5 * (c.diameter + c.clearance), c.clearance);
   for (double yaw : {0.0, M_PI / n, 0.7}) {
     Drive drive;
     drive.yaw = yaw;
@@ -304,7 +307,7 @@ TEST(PegPhysics, TightRoundPegPushedSidewaysAndDownNeverLeavesTheHole) {
                std::min(10e-3 * t, c.depth) * Vec3::UnitZ());
       sim.step();
       const Vec3 p = sim.tip();
-      excess = std::max(excess, round_excess(c, Vec2(p.x(), p.y())));
+      excess = std::max(excess, round_excess(c, geometry::Vec2(p.x(), p.y())));
       penetration = std::max(penetration, sim.penetration());
     }
     std::cout << "0.02 mm clearance, push at " << yaw << " rad: axis past the free play by at most "
@@ -322,7 +325,8 @@ struct Insertion {
   const char* name;
   Part part;
   bool through;
-  Vec2 offset;  // m, of the start (and of the lateral actuators' target) from the hole's axis
+  geometry::Vec2
+      offset;  // m, of the start (and of the lateral actuators' target) from the hole's axis
 };
 
 class StraightInsertion : public ::testing::TestWithParam<Insertion> {};
@@ -332,15 +336,15 @@ class StraightInsertion : public ::testing::TestWithParam<Insertion> {};
 TEST_P(StraightInsertion, ReachesTheSeatedDepth) {
   const Insertion& in = GetParam();
   const double clearance = 0.05e-3;  // every part here: total, across a face or a flat
-  PartGeometry g;
+  geometry::PartGeometry g;
   if (in.part == Part::kRect) {
-    RectPegConfig c;
+    geometry::RectPegConfig c;
     c.through = in.through;
-    g = make_rect_peg_geometry(PartConfig{}, c);
+    g = geometry::make_rect_peg_geometry(geometry::PartConfig{}, c);
   } else if (in.part == Part::kRound) {
-    RoundPegConfig c = round_peg(clearance);
+    geometry::RoundPegConfig c = round_peg(clearance);
     c.through = in.through;
-    g = make_round_peg_geometry(PartConfig{}, c);
+    g = geometry::make_round_peg_geometry(geometry::PartConfig{}, c);
   } else {
     g = hex_part();
   }
@@ -360,7 +364,7 @@ TEST_P(StraightInsertion, ReachesTheSeatedDepth) {
     deepest = std::max(deepest, -sim.tip().z());
   }
   const Vec3 tip = sim.tip();
-  EXPECT_TRUE(g.outline.contains(Vec2(tip.x(), tip.y())));
+  EXPECT_TRUE(g.outline.contains(geometry::Vec2(tip.x(), tip.y())));
   if (in.through) {
     EXPECT_GE(-tip.z(), g.depth) << "through, to flush and past";
     EXPECT_NEAR(-tip.z(), end, 0.05e-3);
@@ -368,30 +372,32 @@ TEST_P(StraightInsertion, ReachesTheSeatedDepth) {
     EXPECT_NEAR(-tip.z(), g.depth, 0.05e-3) << "on the floor";
     EXPECT_LT(deepest, g.depth + 0.05e-3);
   }
-  EXPECT_LT(Vec2(tip.x(), tip.y()).norm(), clearance) << "in the hole, the chamfer moved it";
+  EXPECT_LT(geometry::Vec2(tip.x(), tip.y()).norm(), clearance)
+      << "in the hole, the chamfer moved it";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Pegs, StraightInsertion,
     ::testing::Values(
-        Insertion{"round_on_axis", Part::kRound, false, Vec2(0, 0)},
-        Insertion{"round_off_axis", Part::kRound, false, Vec2(0.3e-3, 0)},
-        Insertion{"round_off_axis_diagonal", Part::kRound, false, Vec2(-0.2e-3, 0.22e-3)},
-        Insertion{"round_through", Part::kRound, true, Vec2(0, 0.3e-3)},
-        Insertion{"rect_on_axis", Part::kRect, false, Vec2(0, 0)},
-        Insertion{"rect_off_axis", Part::kRect, false, Vec2(0, -0.3e-3)},
-        Insertion{"rect_off_axis_corner", Part::kRect, false, Vec2(0.25e-3, 0.25e-3)},
+        Insertion{"round_on_axis", Part::kRound, false, geometry::Vec2(0, 0)},
+        Insertion{"round_off_axis", Part::kRound, false, geometry::Vec2(0.3e-3, 0)},
+        Insertion{"round_off_axis_diagonal", Part::kRound, false, geometry::Vec2(-0.2e-3, 0.22e-3)},
+        Insertion{"round_through", Part::kRound, true, geometry::Vec2(0, 0.3e-3)},
+        Insertion{"rect_on_axis", Part::kRect, false, geometry::Vec2(0, 0)},
+        Insertion{"rect_off_axis", Part::kRect, false, geometry::Vec2(0, -0.3e-3)},
+        Insertion{"rect_off_axis_corner", Part::kRect, false, geometry::Vec2(0.25e-3, 0.25e-3)},
         // The user's own part from MJCF, across a flat and toward a corner.
-        Insertion{"hex_mjcf_on_axis", Part::kHex, false, Vec2(0, 0)},
-        Insertion{"hex_mjcf_off_axis", Part::kHex, false, Vec2(0.3e-3, 0)},
-        Insertion{"hex_mjcf_off_axis_corner", Part::kHex, false, Vec2(0.15e-3, 0.26e-3)}),
+        Insertion{"hex_mjcf_on_axis", Part::kHex, false, geometry::Vec2(0, 0)},
+        Insertion{"hex_mjcf_off_axis", Part::kHex, false, geometry::Vec2(0.3e-3, 0)},
+        Insertion{"hex_mjcf_off_axis_corner", Part::kHex, false, geometry::Vec2(0.15e-3, 0.26e-3)}),
     [](const ::testing::TestParamInfo<Insertion>& i) { return std::string(i.param.name); });
 
 // The cost: physics steps per second of wall time, the round peg inside its hole pressed on the
 // wall (every sector a collision pair to test).
 TEST(PegPhysics, StepsPerSecondInsideTheRoundHole) {
   for (double clearance : {0.05e-3, 0.02e-3}) {
-    const PartGeometry g = make_round_peg_geometry(PartConfig{}, round_peg(clearance));
+    const geometry::PartGeometry g =
+        geometry::make_round_peg_geometry(geometry::PartConfig{}, round_peg(clearance));
     Drive drive;
     drive.u = {1e4, 2.0, 5.0};
     drive.z = {2e4, 20.0, 50.0};

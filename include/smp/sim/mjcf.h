@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_geometry.h"
 #include "smp/sim/world_config.h"
 #include "smp/spatial/pose.h"
 
@@ -37,10 +37,10 @@ inline constexpr std::array<const char*, 6> kGraspJoints{"grasp_x",  "grasp_y", 
 
 // The part and its fixture of the world's part.kind (part_geometry.h); throws
 // std::invalid_argument for a config that makes no fitting pair.
-PartGeometry make_part_geometry(const WorldConfig& c);
+geometry::PartGeometry make_part_geometry(const WorldConfig& c);
 
 struct CellLayout {
-  PartGeometry geometry;
+  geometry::PartGeometry geometry;
   Pose task_T_receptacle;    // the mating face's centre, z up, the hole's x along x turned by yaw
   Pose flange_T_sensor;      // the sensor's measuring point (site ft), flange frame
   Pose sensor_T_grasp;       // the jaws' centre = the plug body's origin when as grasped

@@ -12,8 +12,8 @@
 // plug and fixes the fixture). The fixture stands on the table by its lowest point.
 #include <cstddef>
 
-#include "smp/sim/part_config.h"
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_config.h"
+#include "smp/geometry/part_geometry.h"
 
 namespace smp::sim {
 
@@ -37,6 +37,6 @@ inline constexpr unsigned long kMaxMjcfSamples = 1ul << 22;
 // parts/hex.xml has no site named 'tipp' (did you mean 'tip'?)"): a file that cannot be read or
 // is not an MJCF model, a body or site that is not there or not where it must be, a plug or
 // fixture with no collision geom, a plane or height field, a joint inside the plug or fixture.
-PartGeometry make_mjcf_part_geometry(const MjcfPartConfig& mjcf);
+geometry::PartGeometry make_mjcf_part_geometry(const geometry::MjcfPartConfig& mjcf);
 
 }  // namespace smp::sim

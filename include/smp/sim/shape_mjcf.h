@@ -3,7 +3,7 @@
 // small model both write, so that they collide the same.
 #include <string>
 
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_geometry.h"
 
 namespace smp::sim {
 
@@ -20,10 +20,10 @@ struct GeomClass {
 
 // `<geom .../>` of one shape, named prefix + shape.name, at its position less `origin` (m, the
 // owner's frame: the body's origin in it).
-std::string mjcf_geom(const Shape& shape, const std::string& prefix, const Vec3& origin,
+std::string mjcf_geom(const geometry::Shape& shape, const std::string& prefix, const Vec3& origin,
                       GeomClass collides);
 // `<mesh .../>` for the <asset> section when the shape is a kConvexMesh (named prefix +
 // shape.name, the geom's mesh), else "".
-std::string mjcf_mesh_asset(const Shape& shape, const std::string& prefix);
+std::string mjcf_mesh_asset(const geometry::Shape& shape, const std::string& prefix);
 
 }  // namespace smp::sim

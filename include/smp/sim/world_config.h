@@ -18,8 +18,8 @@
 
 #include "smp/config/fields.h"
 #include "smp/control/supervisor.h"
+#include "smp/geometry/part_config.h"
 #include "smp/robot/resolved_rate.h"
-#include "smp/sim/part_config.h"
 #include "smp/spatial/types.h"
 
 namespace smp::sim {
@@ -198,11 +198,11 @@ struct TruthConfig {
 };
 
 struct WorldConfig {
-  PartConfig part;
-  DsubConfig dsub;           // read when part.kind is dsub
-  RoundPegConfig round_peg;  // when round_peg
-  RectPegConfig rect_peg;    // when rect_peg
-  MjcfPartConfig mjcf;       // when mjcf
+  geometry::PartConfig part;
+  geometry::DsubConfig dsub;           // read when part.kind is dsub
+  geometry::RoundPegConfig round_peg;  // when round_peg
+  geometry::RectPegConfig rect_peg;    // when rect_peg
+  geometry::MjcfPartConfig mjcf;       // when mjcf
   ReceptacleConfig receptacle;
   PlugStartConfig start;
   SensorConfig sensor;
@@ -240,11 +240,11 @@ void validate(const WorldConfig& c);
 
 namespace smp {
 template <>
-struct ChoiceNames<sim::PartKind> {
+struct ChoiceNames<geometry::PartKind> {
   static constexpr std::array<std::string_view, 4> names{"dsub", "round_peg", "rect_peg", "mjcf"};
 };
 template <>
-struct ChoiceNames<sim::DShell> {
+struct ChoiceNames<geometry::DShell> {
   static constexpr std::array<std::string_view, 5> names{"E", "A", "B", "C", "D"};
 };
 template <>

@@ -15,6 +15,6 @@ std::vector<config::FieldProblem> world_plausibility_problems(const WorldConfig&
 // s: the coarsest physics step whose results the timestep study found the same as at 0.125 ms
 // for this part kind (docs/results.md, "Which timestep": success, goal times and peak forces of
 // its goal and physics-drawn sweeps). A world with a coarser step is warned.
-double converged_timestep(PartKind kind) noexcept;
+double converged_timestep(geometry::PartKind kind) noexcept;
 
 }  // namespace smp::sim

@@ -1,4 +1,4 @@
-#include "smp/sim/connector_geometry.h"
+#include "smp/geometry/connector_geometry.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 constexpr double kEps = 1e-12;  // m, rounding of the box arithmetic
@@ -225,4 +225,4 @@ TEST(Geometry, RejectsANonPositiveClearance) {
 }
 
 }  // namespace
-}  // namespace smp::sim
+}  // namespace smp::geometry

@@ -1,10 +1,10 @@
-#include "smp/sim/connector_geometry.h"
+#include "smp/geometry/connector_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 // Sources in the header. mm as published.
@@ -158,4 +158,4 @@ PartGeometry make_dsub_geometry(const PartConfig& part, const DsubConfig& c) {
   return p;
 }
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

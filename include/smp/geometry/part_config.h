@@ -7,7 +7,7 @@
 
 #include "smp/spatial/types.h"
 
-namespace smp::sim {
+namespace smp::geometry {
 
 enum class PartKind {
   kDsub,      // a D-subminiature plug into its receptacle (section dsub:)
@@ -40,7 +40,6 @@ struct DsubConfig {
   double pin_engagement_length = 3.0e-3;  // m, before the floor
   double pin_friction_stiffness = 2.0e4;  // N/m, pre-sliding stiffness of that friction
 };
-
 
 // Chamfers: width (m) measured across the face it cuts into, normal to the axis (0: none);
 // angle (rad) from the axis of the hole. A 45-degree chamfer of width w is w deep too.
@@ -85,4 +84,4 @@ struct MjcfPartConfig {
   double hole_radius = 0.0;  // m, ground truth counts a depth within this of the hole's axis
 };
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

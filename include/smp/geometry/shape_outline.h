@@ -4,10 +4,10 @@
 // Both are convex polygons, counter-clockwise, m. Setup and reporting only.
 #include <vector>
 
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_geometry.h"
 #include "smp/spatial/pose.h"
 
-namespace smp::sim {
+namespace smp::geometry {
 
 using Polygon = std::vector<Vec2>;
 
@@ -20,4 +20,4 @@ Polygon section_at_y0(const Shape& s, const Pose& place);
 // The convex hull of points (Andrew's monotone chain), counter-clockwise, no repeated point.
 Polygon convex_hull(std::vector<Vec2> points);
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

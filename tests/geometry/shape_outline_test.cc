@@ -1,11 +1,11 @@
 // Outlines of shapes for drawings: against the shapes' closed forms.
-#include "smp/sim/shape_outline.h"
+#include "smp/geometry/shape_outline.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 double area(const Polygon& p) {  // shoelace, > 0 counter-clockwise
@@ -60,4 +60,4 @@ TEST(ShapeOutline, TheHullKeepsTheCornersOnly) {
 }
 
 }  // namespace
-}  // namespace smp::sim
+}  // namespace smp::geometry

@@ -1,4 +1,4 @@
-#include "smp/sim/peg_geometry.h"
+#include "smp/geometry/peg_geometry.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 constexpr double kRingOverlap = 0.1e-3;  // m, each sector reaches this far past its face's ends
@@ -93,9 +93,9 @@ double inside_departure(double r, int n) { return r * (1.0 - std::cos(kPi / n));
 template <typename Departure>
 int smallest_count(double guess, double r, double bound, Departure departure) {
   if (!(guess <= kMaxRoundHoleWalls))  // also NaN
-    throw std::invalid_argument(fmt::format(
-        "a polygon within {} m of a {} m circle needs more than {} sides", bound, r,
-        kMaxRoundHoleWalls));
+    throw std::invalid_argument(
+        fmt::format("a polygon within {} m of a {} m circle needs more than {} sides", bound, r,
+                    kMaxRoundHoleWalls));
   int n = std::max(kMinRoundHoleWalls, static_cast<int>(std::ceil(guess)));
   while (departure(r, n) > bound) ++n;
   while (n > kMinRoundHoleWalls && departure(r, n - 1) <= bound) --n;
@@ -111,12 +111,12 @@ void require(bool ok, const std::string& message) {
 // `limit_text` ("part.wall_thickness (0.001 m): ...").
 void check_chamfer(const char* section, const char* which, double width, double angle,
                    const std::string& limit_text, double limit) {
-  require(width >= 0.0, fmt::format("{}.{}_chamfer_width must be >= 0 m (got {} m)", section,
-                                    which, width));
+  require(width >= 0.0,
+          fmt::format("{}.{}_chamfer_width must be >= 0 m (got {} m)", section, which, width));
   if (!(width > 0.0)) return;
   require(angle > 0.0 && angle < 0.5 * kPi,
-          fmt::format("{}.{}_chamfer_angle must be between 0 and 90 degrees (got {} deg)",
-                      section, which, angle / kDegree));
+          fmt::format("{}.{}_chamfer_angle must be between 0 and 90 degrees (got {} deg)", section,
+                      which, angle / kDegree));
   require(width < limit, fmt::format("{}.{}_chamfer_width ({} m) must be less than {}", section,
                                      which, width, limit_text));
 }
@@ -309,4 +309,4 @@ double rect_peg_free_play(const RectPegConfig& c, double direction) {
   return c.clearance / most;
 }
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

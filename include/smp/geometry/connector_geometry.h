@@ -13,10 +13,10 @@
 // centre of the mating face (the top of the walls), z up, the cavity below it.
 #include <array>
 
-#include "smp/sim/part_config.h"
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_config.h"
+#include "smp/geometry/part_geometry.h"
 
-namespace smp::sim {
+namespace smp::geometry {
 
 // One shell's D, outside, from its dimension table.
 struct DShellSize {
@@ -106,4 +106,4 @@ ConnectorGeometry make_connector_geometry(const PartConfig& part, const DsubConf
 // The same as the cell's part: the D boxes and housing, the walls and base, the cavity's outline.
 PartGeometry make_dsub_geometry(const PartConfig& part, const DsubConfig& c);
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

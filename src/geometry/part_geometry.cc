@@ -1,11 +1,11 @@
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-namespace smp::sim {
+namespace smp::geometry {
 
 Shape Shape::box(std::string name, const Vec3& position, const Vec3& half_size,
                  const Quat& orientation) {
@@ -71,4 +71,4 @@ bool HoleOutline::contains(const Vec2& p) const noexcept {
   return true;
 }
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

@@ -1,4 +1,4 @@
-#include "smp/sim/peg_geometry.h"
+#include "smp/geometry/peg_geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 constexpr double kEps = 1e-12;  // m, rounding of the box arithmetic
@@ -514,7 +514,8 @@ TEST(PegGeometryErrors, EachBadRoundFieldIsNamed) {
   bad([](RoundPegConfig& c) { c.clearance = -0.01e-3; }, "round_peg.clearance");
   bad([](RoundPegConfig& c) { c.clearance = std::nan(""); }, "round_peg.clearance");
   // So fine that the polygon within a tenth of it would need 1120 faces (at most 720).
-  bad([](RoundPegConfig& c) { c.clearance = 0.2e-6; }, "round_peg.clearance (0.0002 mm) is too fine");
+  bad([](RoundPegConfig& c) { c.clearance = 0.2e-6; },
+      "round_peg.clearance (0.0002 mm) is too fine");
   bad([](RoundPegConfig& c) { c.depth = 0; }, "round_peg.depth");
   bad([](RoundPegConfig& c) { c.length = 11e-3; }, "round_peg.length");
   bad([](RoundPegConfig& c) { c.hole_chamfer_width = 1.2e-3; },
@@ -571,4 +572,4 @@ TEST(PegGeometryErrors, EachBadRectFieldIsNamed) {
 }
 
 }  // namespace
-}  // namespace smp::sim
+}  // namespace smp::geometry

@@ -13,7 +13,7 @@
 
 #include "smp/spatial/types.h"
 
-namespace smp::sim {
+namespace smp::geometry {
 
 using Vec2 = Eigen::Vector2d;
 
@@ -75,4 +75,4 @@ struct PartGeometry {
   int contacts = 0;  // electrical contacts whose friction acts over the last stroke (0: none)
 };
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

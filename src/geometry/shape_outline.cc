@@ -1,9 +1,9 @@
-#include "smp/sim/shape_outline.h"
+#include "smp/geometry/shape_outline.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace smp::sim {
+namespace smp::geometry {
 namespace {
 
 constexpr int kCylinderSides = 48;  // the drawn circle's polygon
@@ -103,4 +103,4 @@ Polygon section_at_y0(const Shape& s, const Pose& place) {
   return convex_hull(std::move(xz));
 }
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

@@ -32,10 +32,10 @@
 // inside the grip); the inertia box is that part's extent (grip width across, top - depth tall).
 // A chamfer on the peg's tip makes its lowest (chamfer depth) a convex-mesh frustum, for the
 // round peg a polygon inscribed in the true circle within a tenth of the clearance.
-#include "smp/sim/part_config.h"
-#include "smp/sim/part_geometry.h"
+#include "smp/geometry/part_config.h"
+#include "smp/geometry/part_geometry.h"
 
-namespace smp::sim {
+namespace smp::geometry {
 
 inline constexpr int kMinRoundHoleWalls = 8;
 // The most faces a round hole (or vertices a peg's tip ring) may take: a clearance so fine that
@@ -67,4 +67,4 @@ PartGeometry make_rect_peg_geometry(const PartConfig& part, const RectPegConfig&
 double round_peg_free_play(const RoundPegConfig& peg, double direction);
 double rect_peg_free_play(const RectPegConfig& peg, double direction);
 
-}  // namespace smp::sim
+}  // namespace smp::geometry

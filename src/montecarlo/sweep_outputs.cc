@@ -7,6 +7,7 @@
 
 #include "smp/files/write_file.h"
 #include "smp/montecarlo/shard_manifest.h"
+#include "smp/montecarlo/sweep_sensitivity.h"
 #include "smp/trace/json.h"
 
 namespace smp::montecarlo {
@@ -47,6 +48,7 @@ std::vector<std::string> write_sweep_figures(const SweepDefinition& sweep,
   if (results.empty()) return warnings;
   try {
     write_success_plots(sweep, results, out);
+    write_sensitivity_plot(sweep, sweep_sensitivity(sweep, results), out);
   } catch (const std::exception& e) {
     warnings.push_back(fmt::format("no plots: {}", e.what()));
   }

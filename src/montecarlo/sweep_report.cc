@@ -14,6 +14,7 @@
 #include <set>
 #include <tuple>
 
+#include "smp/montecarlo/sweep_sensitivity.h"
 #include "smp/report/gnuplot.h"
 #include "smp/trace/json.h"
 #include "smp/trace/trace_header.h"
@@ -235,6 +236,10 @@ std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialRe
     }
     parameters.push_back(std::move(q));
   }
+  // What the outcome depends on most (sweep_sensitivity.h), after every key above.
+  const SweepSensitivity sensitivity = sweep_sensitivity(sweep, results);
+  j["sensitivity_measure"] = sensitivity_measure(sensitivity);
+  j["sensitivity"] = sensitivity_json(sensitivity);
   return json::text(j);
 }
 

@@ -2,7 +2,7 @@
 // A sweep's output folder (docs/sweeps.md, docs/scale-out.md), as `smp sweep` and `smp sweep
 // merge` write it: results.csv, summary.json, states.dot (the skill's machine with how many
 // trials took each transition) and, for a shard, shard.json; then the figures,
-// success_vs_<parameter>.png and states.png. Reporting code.
+// success_vs_<parameter>.png, sensitivity.png and states.png. Reporting code.
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +41,8 @@ std::string write_sweep_outputs(const SweepDefinition& sweep,
 // success_vs_<parameter>.png for every parameter that is not fixed (sweep_report.h), then
 // states.png from `states_dot` (none when it is ""), into `out`; nothing without results. A
 // figure that cannot be drawn (gnuplot or Graphviz missing or failing) is not an error: returns
-// why, one message each ("no plots: ...", "no state graph: ...").
+// why, one message each ("no plots: ...", "no state graph: ..."). With the success plots,
+// sensitivity.png (sweep_sensitivity.h).
 std::vector<std::string> write_sweep_figures(const SweepDefinition& sweep,
                                              const std::vector<TrialResult>& results,
                                              const std::string& states_dot, const std::string& out);

@@ -69,6 +69,8 @@ std::string trial_rerun_command(const SweepDefinition& sweep, const TrialValues&
                                 const std::string& world_path);
 // `ursim_robot`: the robot file the trials ran with over UR's protocols (`smp sweep --ursim`),
 // recorded as "ursim_robot"; empty: they ran in the cell, lockstep ("ursim_robot": null).
+// Last, "sensitivity_measure" and "sensitivity": what the outcome depends on
+// (sweep_sensitivity.h).
 std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialResult>& results,
                          const SweepTiming& timing, const std::string& ursim_robot = "");
 // success_vs_<parameter>.png (and its .dat) for every parameter that is not fixed, into out_dir.

@@ -14,6 +14,7 @@
 #include "smp/montecarlo/shard_choice.h"
 #include "smp/montecarlo/sweep_outputs.h"
 #include "smp/montecarlo/sweep_report.h"
+#include "smp/montecarlo/sweep_sensitivity.h"
 #include "smp/montecarlo/trial_runner.h"
 #ifdef SMP_WITH_UR
 #include "smp/ur/robot_file.h"
@@ -275,6 +276,10 @@ int sweep(const SweepArgs& a) {
       60.0 * static_cast<double>(done.size()) / std::max(wall, 1e-9), jobs, jobs == 1 ? "" : "s",
       errors ? fmt::format("; {} trials could not run (see results.csv)", errors) : "",
       interrupted ? fmt::format("; interrupted after {} of {} trials", done.size(), share) : "");
+  // What the failures depend on (none printed without failures or a drawn parameter).
+  for (const std::string& line :
+       montecarlo::sensitivity_lines(montecarlo::sweep_sensitivity(s, done)))
+    fmt::print("{}\n", line);
   std::fflush(stdout);
   const bool traced =
       a.traces == "none" || interrupted || write_traces(s, world_path, done, a, out);

@@ -6,6 +6,7 @@
 #include "smp/montecarlo/statistics.h"
 #include "smp/montecarlo/sweep_merge.h"
 #include "smp/montecarlo/sweep_outputs.h"
+#include "smp/montecarlo/sweep_sensitivity.h"
 #include "smp/montecarlo/trial_runner.h"
 
 namespace smp::cli {
@@ -53,6 +54,9 @@ int sweep_merge(const SweepMergeArgs& a) {
         100.0 * static_cast<double>(t.successes) / static_cast<double>(total), 100.0 * ci.low,
         100.0 * ci.high, t.count(GoalOutcome::kFalsePositive),
         t.errors ? fmt::format("; {} trials could not run (see results.csv)", t.errors) : "");
+    for (const std::string& line :
+         montecarlo::sensitivity_lines(montecarlo::sweep_sensitivity(s, merged.results)))
+      fmt::print("{}\n", line);
   }
   return t.errors ? kExitFailure : kExitSuccess;
 }

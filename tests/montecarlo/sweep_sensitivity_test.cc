@@ -41,7 +41,7 @@ std::vector<TrialResult> threshold_results(const SweepDefinition& s, int always 
   return out;
 }
 
-const ParameterSensitivity& named(const SweepSensitivity& s, const std::string& name) {
+const ParameterSensitivity& ranked_parameter(const SweepSensitivity& s, const std::string& name) {
   for (const ParameterSensitivity& p : s.ranking)
     if (p.name == name) return p;
   throw std::runtime_error("no " + name + " in the ranking");
@@ -136,7 +136,7 @@ TEST(SweepSensitivity, KnownThresholdRanksFirstWithItsClosedFormInformation) {
   // shuffles' mean estimates that bias (chi-squared with bins - 1 degrees of freedom over 2 N
   // ln 2; 999 of them give it to 2 %): within 15 %.
   for (const auto& [name, bins] : {std::pair<std::string, double>{"b", 8}, {"c", 4}}) {
-    const ParameterSensitivity& x = named(sens, name);
+    const ParameterSensitivity& x = ranked_parameter(sens, name);
     const double bias = (bins - 1.0) / (2.0 * 400.0 * std::log(2.0));
     EXPECT_GT(x.permutation_p, 0.05) << name;
     EXPECT_EQ(x.evidence, SensitivityEvidence::kNoEvidence) << name;
@@ -144,9 +144,9 @@ TEST(SweepSensitivity, KnownThresholdRanksFirstWithItsClosedFormInformation) {
     EXPECT_NEAR(x.permutation_mean_bits, bias, 0.15 * bias) << name;
     EXPECT_LT(x.mutual_information_bits, a.mutual_information_bits / 10.0) << name;
   }
-  EXPECT_FALSE(named(sens, "c").numeric);  // a grid of names
-  EXPECT_EQ(named(sens, "c").bins.size(), 4u);
-  EXPECT_EQ(named(sens, "c").bins[2].label, "blue");
+  EXPECT_FALSE(ranked_parameter(sens, "c").numeric);  // a grid of names
+  EXPECT_EQ(ranked_parameter(sens, "c").bins.size(), 4u);
+  EXPECT_EQ(ranked_parameter(sens, "c").bins[2].label, "blue");
 }
 
 TEST(SweepSensitivity, AnOutcomeThatDidNotVaryRanksWithoutNumbers) {

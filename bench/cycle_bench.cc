@@ -37,7 +37,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Setup {
-  SkillDefinition skill;
+  skill::SkillDefinition skill;
   WorldConfig world;
   test::Recording recording;
 };
@@ -46,15 +46,16 @@ const Setup& setup() {
   static const Setup s = [] {
     Setup out;
     const std::string root = SMP_SOURCE_DIR;
-    SkillLoad skill = load_skill_file(root + "/skills/dconnector_9pin.yaml", {{"goal_detection", "false"}});
+    skill::SkillLoad skill = skill::load_skill_file(root + "/skills/dconnector_9pin.yaml",
+                                                    {{"goal_detection", "false"}});
     WorldLoad world = load_world_file(root + "/worlds/dconnector_9pin.yaml");
     if (!skill.skill || !world.world) throw std::runtime_error(skill.diagnostics.text() + world.diagnostics.text());
     out.skill = *skill.skill;
     out.world = *world.world;
     Cell cell(out.world);
     test::RecordingRobot robot(cell, out.recording, 60'000);
-    SensingChain sensing(out.skill.sensing);
-    SkillMachine machine(out.skill);
+    skill::SensingChain sensing(out.skill.sensing);
+    skill::SkillMachine machine(out.skill);
     ControlCycle cycle(robot, sensing, machine, 2.0, out.world.supervisor);
     while (!cycle.ended() && cycle.time() < 60.0) {
       cycle.step();
@@ -108,8 +109,8 @@ void BM_Cycle(benchmark::State& state) {
     allocations = episodes = running = 0;
     while (ns.size() < kCycles) {  // one episode: a fresh skill on the recording
       test::ReplayRobot robot(s.recording);
-      SensingChain sensing(s.skill.sensing);
-      SkillMachine machine(s.skill);
+      skill::SensingChain sensing(s.skill.sensing);
+      skill::SkillMachine machine(s.skill);
       ControlCycle cycle(robot, sensing, machine, 2.0, s.world.supervisor);
       TraceRecorder recorder(trace, machine);
       const smp::test::AllocationScope scope;

@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  smp::SkillLoad r = smp::load_skill_text(text, "fuzz.yaml");
+  smp::skill::SkillLoad r = smp::skill::load_skill_text(text, "fuzz.yaml");
   if (!r.skill) {
     if (!r.diagnostics.has_errors()) __builtin_trap();  // refused without saying why
     for (const smp::Diagnostic& d : r.diagnostics.all()) {
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    smp::SkillMachine machine(std::move(*r.skill));
+    smp::skill::SkillMachine machine(std::move(*r.skill));
     machine.start();
     for (int k = 0; k < 50 && !machine.finished(); ++k) {
       machine.bus().t = k * machine.bus().dt;

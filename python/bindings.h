@@ -33,7 +33,8 @@ void raise_if_errors(const Diagnostics& d);
 // {"name": value} as the CLI's --set name=value texts: a bool as true/false, a number as the
 // shortest text that reads back to it, a str as it is, a sequence as [a, b, c].
 std::vector<std::string> set_texts(const py::handle& overrides);
-std::vector<Override> parse_set_texts(const std::vector<std::string>& sets);  // @throw ValueError
+std::vector<skill::Override> parse_set_texts(
+    const std::vector<std::string>& sets);  // @throw ValueError
 
 // A path from a str or an os.PathLike (bytes too, as os.fspath takes them).
 // @throw TypeError "NAME: expected a path (str or os.PathLike), got int", ValueError "NAME: the

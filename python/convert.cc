@@ -97,9 +97,9 @@ std::vector<std::string> set_texts(const py::handle& overrides) {
   return sets;
 }
 
-std::vector<Override> parse_set_texts(const std::vector<std::string>& sets) {
+std::vector<skill::Override> parse_set_texts(const std::vector<std::string>& sets) {
   std::string bad;
-  auto parsed = parse_overrides(sets, &bad);
+  auto parsed = skill::parse_overrides(sets, &bad);
   if (!parsed) throw py::value_error("an override expects name=value, got '" + bad + "'");
   return std::move(*parsed);
 }

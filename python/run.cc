@@ -37,7 +37,7 @@ py::tuple run(const py::object& skill, const py::object& world, const py::object
 
   sim::RunFiles files =
       sim::load_run_files(skill_path, world.is_none() ? "" : path_text(world, "world"),
-                          split_overrides(parse_set_texts(sets)));
+                          skill::split_overrides(parse_set_texts(sets)));
   raise_if_errors(files.skill.diagnostics);
   raise_if_errors(files.world->diagnostics);
   sim::WorldConfig& config = *files.world->world;

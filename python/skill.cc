@@ -21,14 +21,15 @@ Skill load_skill(const py::object& path, const py::object& overrides) {
   Skill s;
   s.path = path_text(path);
   s.sets = set_texts(overrides);
-  const SkillLoad load = load_skill_file(s.path, split_overrides(parse_set_texts(s.sets)).skill);
+  const skill::SkillLoad load =
+      skill::load_skill_file(s.path, skill::split_overrides(parse_set_texts(s.sets)).skill);
   raise_if_errors(load.diagnostics);
-  const SkillDefinition& d = *load.skill;
+  const skill::SkillDefinition& d = *load.skill;
   s.name = d.name;
   s.description = d.description;
   s.control_period = d.control_period;
-  for (const StateDef& state : d.states) s.states.push_back(state.name);
-  for (const InstanceDef& instance : d.instances) s.instances.push_back(instance.name);
+  for (const skill::StateDef& state : d.states) s.states.push_back(state.name);
+  for (const skill::InstanceDef& instance : d.instances) s.instances.push_back(instance.name);
   return s;
 }
 

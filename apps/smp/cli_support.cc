@@ -55,10 +55,10 @@ bool finish_trace(const char* command, const TraceRecorder& trace, const std::st
   return false;
 }
 
-std::optional<std::vector<Override>> parse_sets(const char* command,
-                                                const std::vector<std::string>& sets) {
+std::optional<std::vector<skill::Override>> parse_sets(const char* command,
+                                                       const std::vector<std::string>& sets) {
   std::string bad;
-  auto parsed = parse_overrides(sets, &bad);
+  auto parsed = skill::parse_overrides(sets, &bad);
   if (!parsed) print_error(command, fmt::format("--set expects name=value, got '{}'", bad));
   return parsed;
 }

@@ -42,8 +42,8 @@ CLI::Validator whole_number(long long low, long long high);
 CLI::Validator positive_seconds();
 
 // The --set values, parsed; nothing (after printing the error) when one is not name=value.
-std::optional<std::vector<Override>> parse_sets(const char* command,
-                                                const std::vector<std::string>& sets);
+std::optional<std::vector<skill::Override>> parse_sets(const char* command,
+                                                       const std::vector<std::string>& sets);
 
 // Exit codes of every command (README, docs/cli.md).
 inline constexpr int kExitSuccess = 0;      // the skill succeeded, every trial ran, identical

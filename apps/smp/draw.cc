@@ -25,7 +25,7 @@ CLI::App* add_draw(CLI::App& app, DrawArgs& a) {
 int draw(const DrawArgs& a) {
   const auto sets = parse_sets("draw", a.sets);
   if (!sets) return kExitBadInput;
-  const sim::WorldLoad w = sim::load_world_file(a.world, split_overrides(*sets).world);
+  const sim::WorldLoad w = sim::load_world_file(a.world, skill::split_overrides(*sets).world);
   if (print_diagnostics(w.diagnostics)) return kExitBadInput;
   const sim::WorldConfig& c = *w.world;
   const geometry::PartGeometry g = sim::make_part_geometry(c);

@@ -24,17 +24,18 @@ CLI::App* add_graph(CLI::App& app, GraphArgs& a) {
 int graph(const GraphArgs& a) {
   const auto sets = parse_sets("graph", a.sets);
   if (!sets) return kExitBadInput;
-  const SkillLoad load = load_skill_file(a.skill, split_overrides(*sets).skill);
+  const skill::SkillLoad load =
+      skill::load_skill_file(a.skill, skill::split_overrides(*sets).skill);
   if (print_diagnostics(load.diagnostics)) return kExitBadInput;
   const std::string out =
       a.out.empty() ? fmt::format("{}_states.{}", load.skill->name, a.format) : a.out;
-  const std::string dot = skill_dot(*load.skill);
+  const std::string dot = report::skill_dot(*load.skill);
   try {
     if (a.format == "dot")
       files::write_file_atomically(out, dot);
     else
-      render_dot(dot, out, a.format);
-  } catch (const GraphvizError& e) {
+      report::render_dot(dot, out, a.format);
+  } catch (const report::GraphvizError& e) {
     print_error("graph", e.what());
     return kExitFailure;
   }

@@ -31,7 +31,7 @@ CLI::App* add_plot(CLI::App& app, PlotArgs& args) {
 }
 
 int plot(const PlotArgs& args) {
-  FigureOptions options;
+  report::FigureOptions options;
   if (args.threshold_given) options.threshold = args.threshold;
   options.correlation = args.correlation;
   if (!args.axis.empty()) options.axis = args.axis[0];
@@ -49,13 +49,13 @@ int plot(const PlotArgs& args) {
                  "smp plot: note: {} has {} rows: drawn from every {}th and every "
                  "transition, event and fault\n",
                  args.trace, trace.file_rows, trace.every);
-    if (correlation_column(trace, options).empty() && options.correlation.empty()) {
+    if (report::correlation_column(trace, options).empty() && options.correlation.empty()) {
       fmt::print(stderr, "smp plot: note: {} {}: no fig5b, fig6a\n", args.trace,
-                 trace_skill(trace) ? "is of a skill without a correlation instance"
-                                    : "has no correlation column (*.value)");
+                 report::trace_skill(trace) ? "is of a skill without a correlation instance"
+                                            : "has no correlation column (*.value)");
     }
-    for (const std::string& f : write_figures(trace, out, options)) fmt::print("{}\n", f);
-  } catch (const GnuplotError& e) {
+    for (const std::string& f : report::write_figures(trace, out, options)) fmt::print("{}\n", f);
+  } catch (const report::GnuplotError& e) {
     print_error("plot", e.what());
     return 1;
   } catch (const std::exception& e) {

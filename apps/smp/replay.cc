@@ -73,7 +73,7 @@ int replay(const ReplayArgs& a) {
   sets.insert(sets.end(), a.sets.begin(), a.sets.end());
   const auto parsed = parse_sets("replay", sets);
   if (!parsed) return 2;
-  const SplitOverrides split = split_overrides(*parsed);
+  const skill::SplitOverrides split = skill::split_overrides(*parsed);
 
   const std::vector<std::string> skill_lines = header_values(recorded_header, "skill-file");
   if (a.skill.empty() && skill_lines.empty()) {
@@ -82,8 +82,9 @@ int replay(const ReplayArgs& a) {
   }
   const std::string skill_name =
       a.skill.empty() ? fmt::format("{} (skill-file)", a.trace) : a.skill;
-  SkillLoad skill = a.skill.empty() ? load_skill_text(joined(skill_lines), skill_name, split.skill)
-                                    : load_skill_file(a.skill, split.skill);
+  skill::SkillLoad skill =
+      a.skill.empty() ? skill::load_skill_text(joined(skill_lines), skill_name, split.skill)
+                      : skill::load_skill_file(a.skill, split.skill);
   if (print_diagnostics(skill.diagnostics)) return 2;
 
   // The supervisor's limits: the world file's of a run in the cell, the robot file's of a run

@@ -59,7 +59,7 @@ int run(const RunArgs& a) {
   if (!sets) return 2;
   const std::optional<render::VideoOptions> video = video_options("run", a.video_options);
   if (!video) return kExitBadInput;
-  sim::RunFiles files = sim::load_run_files(a.skill, a.world, split_overrides(*sets));
+  sim::RunFiles files = sim::load_run_files(a.skill, a.world, skill::split_overrides(*sets));
   if (print_diagnostics(files.skill.diagnostics)) return 2;
   if (print_diagnostics(files.world->diagnostics)) return 2;
   const std::string& world_path = files.world_path;
@@ -75,7 +75,7 @@ int run(const RunArgs& a) {
     return 2;
   }
   fs::create_directories(out);
-  const SkillMachine& skill = run->skill();
+  const skill::SkillMachine& skill = run->skill();
   sim::RunColumns run_columns(world);  // ground truth, and the arm's joints with robot: puma560
   std::vector<std::pair<std::string, const double*>> extra = run_columns.columns();
   std::unique_ptr<TraceRecorder> trace;
@@ -93,8 +93,8 @@ int run(const RunArgs& a) {
                world.seed, out);
   }
   // The states as they happen, printed off the cycle's thread (it must not print in real time).
-  std::unique_ptr<LiveTransitions> live;
-  if (!a.quiet) live = std::make_unique<LiveTransitions>(skill);
+  std::unique_ptr<report::LiveTransitions> live;
+  if (!a.quiet) live = std::make_unique<report::LiveTransitions>(skill);
   std::optional<StopSignals> signals(std::in_place);  // until summary.json is written
   const auto observe = [&](const ControlCycle& c, const sim::Cell& cell) {
     run_columns.update(c, cell);
@@ -128,9 +128,9 @@ int run(const RunArgs& a) {
   }
   if (a.figures && recorded) {
     try {
-      FigureOptions options;
-      write_figures(*recorded, out, options);
-    } catch (const FiguresIncomplete& e) {
+      report::FigureOptions options;
+      report::write_figures(*recorded, out, options);
+    } catch (const report::FiguresIncomplete& e) {
       print_warning("run", fmt::format("figures: {}", e.what()));
     } catch (const std::exception& e) {
       print_warning("run", fmt::format("no figures: {}", e.what()));

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 int run_on_robot(const RunArgs& a) {
   const auto sets = parse_sets("run", a.sets);
   if (!sets) return 2;
-  const SplitOverrides split = split_overrides(*sets);
+  const skill::SplitOverrides split = skill::split_overrides(*sets);
   if (!split.world.empty()) {
     print_error("run", fmt::format("--set {}: with --robot there is no world file to set it in "
                                    "(the robot file's fields are set in the file)",
@@ -34,7 +34,7 @@ int run_on_robot(const RunArgs& a) {
     print_error("run", "--robot runs on the arm: --world, --seed and --video are for the cell");
     return 2;
   }
-  SkillLoad skill = load_skill_file(a.skill, split.skill);
+  skill::SkillLoad skill = skill::load_skill_file(a.skill, split.skill);
   if (print_diagnostics(skill.diagnostics)) return 2;
   ur::RobotLoad robot = ur::load_robot_file(a.robot);
   if (print_diagnostics(robot.diagnostics)) return 2;
@@ -53,7 +53,7 @@ int run_on_robot(const RunArgs& a) {
     return 2;
   }
   fs::create_directories(out);
-  const SkillMachine& machine = run->skill();
+  const skill::SkillMachine& machine = run->skill();
   ur::UrColumns columns;
   std::unique_ptr<TraceRecorder> trace;
   try {
@@ -73,8 +73,8 @@ int run_on_robot(const RunArgs& a) {
       fmt::print("  the skill's control period {:g} ms runs at the controller's {:g} ms\n",
                  period * 1e3, ur::UrRobot::kPeriod * 1e3);
   }
-  std::unique_ptr<LiveTransitions> live;
-  if (!a.quiet) live = std::make_unique<LiveTransitions>(machine);
+  std::unique_ptr<report::LiveTransitions> live;
+  if (!a.quiet) live = std::make_unique<report::LiveTransitions>(machine);
   std::optional<StopSignals> signals(std::in_place);
   RealtimeOptions options;
   options.max_time = a.max_time;
@@ -97,8 +97,9 @@ int run_on_robot(const RunArgs& a) {
   signals.reset();
   if (a.figures) {
     try {
-      write_figures(read_trace_thinned(trace_path, kMaxFigureRows), out, FigureOptions{});
-    } catch (const FiguresIncomplete& e) {
+      report::write_figures(read_trace_thinned(trace_path, kMaxFigureRows), out,
+                            report::FigureOptions{});
+    } catch (const report::FiguresIncomplete& e) {
       print_warning("run", fmt::format("figures: {}", e.what()));
     } catch (const std::exception& e) {
       print_warning("run", fmt::format("no figures: {}", e.what()));

@@ -49,7 +49,7 @@ bool first_trial_loads(const montecarlo::SweepDefinition& sweep) {
 }
 
 // Loads one file of its kind, prints its messages and one line if it is valid; true if valid.
-bool validate_one(const std::string& file, const SplitOverrides& sets) {
+bool validate_one(const std::string& file, const skill::SplitOverrides& sets) {
   switch (kind_of(file)) {
     case FileKind::kWorld: {
       const sim::WorldLoad w = sim::load_world_file(file, sets.world);
@@ -76,16 +76,17 @@ bool validate_one(const std::string& file, const SplitOverrides& sets) {
     }
     case FileKind::kSkill: break;
   }
-  const SkillLoad r = load_skill_file(file, sets.skill);
+  const skill::SkillLoad r = skill::load_skill_file(file, sets.skill);
   print_diagnostics(r.diagnostics);
   if (r.skill) {
     // What the file wrote, and apart from it what the loader made: the states' timeouts and
     // distances, the sensing chain's stages.
     std::size_t written = 0, hidden = 0, sensing = 0, finals = 0;
-    for (const InstanceDef& i : r.skill->instances)
-      ++(i.role == InstanceRole::kPrimitive ? written
-                                            : i.role == InstanceRole::kHidden ? hidden : sensing);
-    for (const StateDef& st : r.skill->states) finals += st.final;
+    for (const skill::InstanceDef& i : r.skill->instances)
+      ++(i.role == skill::InstanceRole::kPrimitive ? written
+         : i.role == skill::InstanceRole::kHidden  ? hidden
+                                                   : sensing);
+    for (const skill::StateDef& st : r.skill->states) finals += st.final;
     fmt::print("{}: ok ({}: {} primitives, {} states of which {} final; and {} state timeouts "
                "and distances{})\n",
                file, r.skill->name, written, r.skill->states.size(), finals, hidden,
@@ -99,7 +100,7 @@ bool validate_one(const std::string& file, const SplitOverrides& sets) {
 int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
   const auto overrides = parse_sets("validate", sets);
   if (!overrides) return 2;
-  const SplitOverrides split = split_overrides(*overrides);
+  const skill::SplitOverrides split = skill::split_overrides(*overrides);
   int invalid = 0;
   for (const std::string& file : files) invalid += validate_one(file, split) ? 0 : 1;
   if (files.size() > 1) fmt::print("{} of {} files valid\n", files.size() - invalid, files.size());

@@ -14,7 +14,7 @@ const char* phase_name(CyclePhase phase) noexcept {
   return "?";
 }
 
-ControlCycle::ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill,
+ControlCycle::ControlCycle(RobotIo& robot, skill::SensingChain& sensing, skill::SkillMachine& skill,
                            double max_settle, const SupervisorLimits& limits)
     : robot_(robot),
       sensing_(sensing),

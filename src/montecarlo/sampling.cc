@@ -79,21 +79,21 @@ TrialValues sample_trial(const SweepDefinition& sweep, std::size_t index) {
 }
 
 void overrides_of(const SweepDefinition& sweep, const TrialValues& values,
-                  std::vector<Override>& skill, std::vector<Override>& world) {
-  std::vector<Override> all;
+                  std::vector<skill::Override>& skill, std::vector<skill::Override>& world) {
+  std::vector<skill::Override> all;
   for (std::size_t j = 0; j < sweep.parameters.size(); ++j)
     all.push_back({sweep.parameters[j].name, values.texts[j]});
-  SplitOverrides split = split_overrides(all);
+  skill::SplitOverrides split = skill::split_overrides(all);
   skill = std::move(split.skill);
   world = std::move(split.world);
 }
 
 std::vector<std::string> override_texts(const SweepDefinition& sweep, const TrialValues& values) {
-  std::vector<Override> skill, world;
+  std::vector<skill::Override> skill, world;
   overrides_of(sweep, values, skill, world);
   std::vector<std::string> texts;
   for (const auto* list : {&skill, &world})
-    for (const Override& o : *list) texts.push_back(o.name + "=" + o.value);
+    for (const skill::Override& o : *list) texts.push_back(o.name + "=" + o.value);
   return texts;
 }
 

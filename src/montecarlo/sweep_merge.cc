@@ -64,7 +64,7 @@ MergedSweep merge_shards(const std::vector<std::string>& folders, const std::str
   return merged;
 }
 
-SweepOutputOptions merged_outputs(const MergedSweep& merged, const SkillDefinition* skill) {
+SweepOutputOptions merged_outputs(const MergedSweep& merged, const skill::SkillDefinition* skill) {
   SweepOutputOptions o;
   o.timing = merged.timing;
   o.world_path = merged.world_path;

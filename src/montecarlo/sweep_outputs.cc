@@ -33,9 +33,9 @@ std::string write_sweep_outputs(const SweepDefinition& sweep,
   }
   if (options.skill == nullptr) return "";
   // The state machine with how many trials took each transition: where the skill fails.
-  const TransitionCounts counts =
+  const report::TransitionCounts counts =
       options.transitions ? *options.transitions : transition_counts(results);
-  const std::string states_dot = skill_dot(*options.skill, &counts);
+  const std::string states_dot = report::skill_dot(*options.skill, &counts);
   files::write_file_atomically((folder / "states.dot").string(), states_dot);
   return states_dot;
 }
@@ -54,8 +54,8 @@ std::vector<std::string> write_sweep_figures(const SweepDefinition& sweep,
   }
   if (states_dot.empty()) return warnings;
   try {
-    render_dot(states_dot, std::filesystem::path(out) / "states.png", "png");
-  } catch (const GraphvizError& e) {
+    report::render_dot(states_dot, std::filesystem::path(out) / "states.png", "png");
+  } catch (const report::GraphvizError& e) {
     warnings.push_back(fmt::format("no state graph: {}", e.what()));
   }
   return warnings;

@@ -125,8 +125,8 @@ SweepTally tally(const std::vector<TrialResult>& results) {
   return t;
 }
 
-TransitionCounts transition_counts(const std::vector<TrialResult>& results) {
-  TransitionCounts c;
+report::TransitionCounts transition_counts(const std::vector<TrialResult>& results) {
+  report::TransitionCounts c;
   c.trials = results.size();
   for (const TrialResult& r : results) {
     std::set<std::tuple<std::string, std::string, std::string>> taken;
@@ -248,12 +248,12 @@ std::vector<std::string> write_success_plots(const SweepDefinition& sweep,
   std::vector<std::string> written;
   const fs::path out(out_dir);
   fs::create_directories(out);
-  std::optional<gnuplot::Terminal> terminal;
+  std::optional<report::gnuplot::Terminal> terminal;
   for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
     const SweptParameter& p = sweep.parameters[k];
     const Distribution& d = p.distribution;
     if (d.kind == DistributionKind::kFixed) continue;
-    if (!terminal) terminal = gnuplot::find_terminal(program);
+    if (!terminal) terminal = report::gnuplot::find_terminal(program);
     const auto bins = success_by_parameter(sweep, results, k);
     bool numeric = true;
     for (const SuccessBin& b : bins) numeric = numeric && std::isfinite(b.centre);
@@ -270,19 +270,22 @@ std::vector<std::string> write_success_plots(const SweepDefinition& sweep,
     std::string script = fmt::format("set terminal {} size 900,540 {}\n", terminal->name,
                                      terminal->name == "pngcairo" ? "font 'Sans,11'" : "");
     script += "set termoption noenhanced\n";
-    script += fmt::format("set output {}\n", gnuplot::quoted(stem + ".png"));
-    script += fmt::format("set title {}\n", gnuplot::quoted(fmt::format(
-                                                "{}: success rate against {} ({} trials, 95 % Wilson intervals)",
-                                                sweep.name, p.name, results.size())));
-    script += fmt::format("set xlabel {}\nset ylabel 'success rate (%)'\nset yrange [0:110]\n",
-                          gnuplot::quoted(numeric ? fmt::format("{} ({})", p.name, unit) : p.name));
+    script += fmt::format("set output {}\n", report::gnuplot::quoted(stem + ".png"));
+    script += fmt::format("set title {}\n",
+                          report::gnuplot::quoted(fmt::format(
+                              "{}: success rate against {} ({} trials, 95 % Wilson intervals)",
+                              sweep.name, p.name, results.size())));
+    script += fmt::format(
+        "set xlabel {}\nset ylabel 'success rate (%)'\nset yrange [0:110]\n",
+        report::gnuplot::quoted(numeric ? fmt::format("{} ({})", p.name, unit) : p.name));
     script += "set grid\nset key bottom right\nset offsets graph 0.05, graph 0.05, 0, 0\n";
     const std::string x = numeric ? "1" : "0";
     script += fmt::format(
         "plot {f} using {x}:2:3:4{tics} with yerrorbars pt 7 ps 1.2 lc rgb '#1f77b4' title "
-        "'success rate (label: successes/trials)', \\\n     {f} using {x}:2 with lines lc rgb '#1f77b4' notitle, \\\n"
+        "'success rate (label: successes/trials)', \\\n     {f} using {x}:2 with lines lc rgb "
+        "'#1f77b4' notitle, \\\n"
         "     {f} using {x}:(103):6 with labels font ',9' tc rgb '#505050' notitle\n",
-        fmt::arg("f", gnuplot::quoted(stem + ".dat")), fmt::arg("x", x),
+        fmt::arg("f", report::gnuplot::quoted(stem + ".dat")), fmt::arg("x", x),
         fmt::arg("tics", numeric ? "" : ":xticlabels(7)"));
     if (!numeric) {  // the label column of a categorical grid: the value as written
       data.clear();
@@ -295,7 +298,7 @@ std::vector<std::string> write_success_plots(const SweepDefinition& sweep,
       std::ofstream(out / (stem + ".dat")) << data;
     }
     std::ofstream(out / (stem + ".gp")) << script;
-    gnuplot::draw(program, out, stem + ".gp", out / (stem + ".png"));
+    report::gnuplot::draw(program, out, stem + ".gp", out / (stem + ".png"));
     written.push_back((out / (stem + ".png")).string());
   }
   return written;

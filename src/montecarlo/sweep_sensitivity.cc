@@ -275,7 +275,7 @@ std::string write_sensitivity_plot(const SweepDefinition& sweep, const SweepSens
   namespace fs = std::filesystem;
   const std::size_t panels = std::min(top, s.ranking.size());
   if (panels == 0) return "";
-  const gnuplot::Terminal terminal = gnuplot::find_terminal(program);
+  const report::gnuplot::Terminal terminal = report::gnuplot::find_terminal(program);
   const fs::path out(out_dir);
   fs::create_directories(out);
   // One block per panel (gnuplot's `index`): x (a categorical grid: the value's position),
@@ -287,7 +287,7 @@ std::string write_sensitivity_plot(const SweepDefinition& sweep, const SweepSens
   script += "set termoption noenhanced\nset output 'sensitivity.png'\n";
   script += fmt::format(
       "set multiplot layout 1,{} title {}\n", panels,
-      gnuplot::quoted(fmt::format(
+      report::gnuplot::quoted(fmt::format(
           "{}: success rate against the {} parameter{} it depends on most ({}/{} succeeded, 95 % "
           "Wilson intervals)",
           sweep.name, panels == 1 ? "one" : std::to_string(panels), panels == 1 ? "" : "s",
@@ -310,24 +310,25 @@ std::string write_sensitivity_plot(const SweepDefinition& sweep, const SweepSens
         p.evidence == SensitivityEvidence::kOutcomeDidNotVary
             ? std::string("the outcome did not vary")
             : fmt::format("{:.3f} bits, {}", p.mutual_information_bits, p_text(p));
-    script += fmt::format("set title {}\n",
-                          gnuplot::quoted(fmt::format("{}. {}: {}", r + 1, p.name, measure)));
     script +=
-        fmt::format("set xlabel {}\n", gnuplot::quoted(p.numeric && !p.unit.empty()
-                                                           ? fmt::format("{} ({})", p.name, p.unit)
-                                                           : p.name));
+        fmt::format("set title {}\n",
+                    report::gnuplot::quoted(fmt::format("{}. {}: {}", r + 1, p.name, measure)));
+    script += fmt::format("set xlabel {}\n",
+                          report::gnuplot::quoted(p.numeric && !p.unit.empty()
+                                                      ? fmt::format("{} ({})", p.name, p.unit)
+                                                      : p.name));
     script += "set xtics autofreq\n";
     script += fmt::format(
         "plot {f} index {i} using 1:2:3:4{tics} with yerrorbars pt 7 ps 1.0 lc rgb '#1f77b4' "
         "notitle, \\\n     {f} index {i} using 1:2 with lines lc rgb '#1f77b4' notitle, \\\n"
         "     {f} index {i} using 1:(104):6 with labels font ',8' tc rgb '#505050' notitle\n",
-        fmt::arg("f", gnuplot::quoted("sensitivity.dat")), fmt::arg("i", r),
+        fmt::arg("f", report::gnuplot::quoted("sensitivity.dat")), fmt::arg("i", r),
         fmt::arg("tics", p.numeric ? "" : ":xticlabels(7)"));
   }
   script += "unset multiplot\n";
   std::ofstream(out / "sensitivity.dat") << data;
   std::ofstream(out / "sensitivity.gp") << script;
-  gnuplot::draw(program, out, "sensitivity.gp", out / "sensitivity.png");
+  report::gnuplot::draw(program, out, "sensitivity.gp", out / "sensitivity.png");
   return (out / "sensitivity.png").string();
 }
 

@@ -34,7 +34,7 @@ Diagnostic trial_error(const SweepDefinition& s, const TrialValues& v, const Dia
 TrialLoad load_trial(const SweepDefinition& s, std::size_t index, files::FileSnapshot* snapshot) {
   TrialLoad out;
   TrialValues v = sample_trial(s, index);
-  SplitOverrides sets;
+  skill::SplitOverrides sets;
   overrides_of(s, v, sets.skill, sets.world);
   sim::RunFiles files = sim::load_run_files(s.skill, s.world, sets, snapshot);
   for (const Diagnostics* d :

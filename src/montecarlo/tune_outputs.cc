@@ -262,7 +262,7 @@ std::string write_convergence_plot(const TuneDefinition& tune,
                                    const std::vector<EvaluationRecord>& records,
                                    const std::string& out_dir, const std::string& program) {
   const fs::path out(out_dir);
-  const gnuplot::Terminal terminal = gnuplot::find_terminal(program);
+  const report::gnuplot::Terminal terminal = report::gnuplot::find_terminal(program);
   std::string data =
       "# evaluation best_fitness_s best_feasible_objective_s objective_s_if_feasible\n";
   double best = INFINITY, feasible = INFINITY;
@@ -281,7 +281,7 @@ std::string write_convergence_plot(const TuneDefinition& tune,
   script += "set termoption noenhanced\nset output 'convergence.png'\n";
   script += fmt::format(
       "set title {}\n",
-      gnuplot::quoted(fmt::format("{}: best so far against evaluation ({} training trials each)",
+      report::gnuplot::quoted(fmt::format("{}: best so far against evaluation ({} training trials each)",
                                   tune.name, tune.training.total_trials())));
   script += "set xlabel 'evaluation'\nset ylabel 's'\nset grid\nset key top right\n";
   script += fmt::format(
@@ -292,7 +292,7 @@ std::string write_convergence_plot(const TuneDefinition& tune,
       "feasible candidate'\n",
       time_statistic_name(tune.objective.time));
   std::ofstream(out / "convergence.gp") << script;
-  gnuplot::draw(program, out, "convergence.gp", out / "convergence.png");
+  report::gnuplot::draw(program, out, "convergence.gp", out / "convergence.png");
   return (out / "convergence.png").string();
 }
 

@@ -199,7 +199,7 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
   if (!skill_text) throw std::runtime_error(tune.skill + ": cannot read it again");
   const std::string best_text = best_skill_text(tune, *skill_text, s.best_values.texts);
   const std::string best_path = (out / "best.yaml").string();
-  const SkillLoad check = load_skill_text(best_text, best_path);
+  const skill::SkillLoad check = skill::load_skill_text(best_text, best_path);
   if (!check.skill) {
     outcome.error =
         fmt::format("best.yaml does not load: {}", check.diagnostics.all().empty()

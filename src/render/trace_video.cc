@@ -77,9 +77,9 @@ sim::WorldLoad world_of_trace(const Trace& trace) {
   for (const std::string& l : lines) text += l + "\n";
   const std::vector<std::string> worlds = header_values(trace.header, "world");
   const std::string name = worlds.empty() ? trace.path + " (world-file)" : worlds.front();
-  std::vector<Override> world_sets;
-  if (auto parsed = parse_overrides(header_values(trace.header, "set")))
-    world_sets = split_overrides(*parsed).world;
+  std::vector<skill::Override> world_sets;
+  if (auto parsed = skill::parse_overrides(header_values(trace.header, "set")))
+    world_sets = skill::split_overrides(*parsed).world;
   return sim::load_world_text(text, name, world_sets);
 }
 

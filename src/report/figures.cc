@@ -16,7 +16,7 @@
 
 #include "smp/report/skill_correlations.h"
 
-namespace smp {
+namespace smp::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -339,7 +339,7 @@ std::string file_part(const std::string& name) {
 
 std::vector<GoalFigure> goal_figures(const Trace& trace, const FigureOptions& options) {
   std::vector<SkillCorrelation> skill;
-  const std::optional<SkillDefinition> def = trace_skill(trace);
+  const std::optional<skill::SkillDefinition> def = trace_skill(trace);
   if (def) {
     for (SkillCorrelation& c : skill_correlations(*def))
       if (trace.has(c.column)) skill.push_back(std::move(c));
@@ -635,4 +635,4 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
   return written;
 }
 
-}  // namespace smp
+}  // namespace smp::report

@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-namespace smp::gnuplot {
+namespace smp::report::gnuplot {
 
 std::string quoted(std::string_view s) {
   std::string out = "'";
@@ -56,4 +56,4 @@ void draw(const std::string& program, const std::filesystem::path& work,
   }
 }
 
-}  // namespace smp::gnuplot
+}  // namespace smp::report::gnuplot

@@ -6,19 +6,19 @@
 
 #include "smp/primitives/event.h"
 
-namespace smp {
+namespace smp::report {
 
-std::string start_line(const SkillDefinition& skill, double tare_time) {
+std::string start_line(const skill::SkillDefinition& skill, double tare_time) {
   return fmt::format("  {:8.3f} s  start in '{}' (sensor tared for {:.3f} s)\n", 0.0,
                      skill.states[skill.initial].name, tare_time);
 }
 
-std::string transition_line(const SkillDefinition& skill, const TransitionRecord& t) {
+std::string transition_line(const skill::SkillDefinition& skill, const skill::TransitionRecord& t) {
   return fmt::format("  {:8.3f} s  {} -> {} on {}.{}\n", t.t, skill.states[t.from].name,
                      skill.states[t.to].name, skill.instances[t.instance].name, event_name(t.event));
 }
 
-LiveTransitions::LiveTransitions(const SkillMachine& skill, std::FILE* out)
+LiveTransitions::LiveTransitions(const skill::SkillMachine& skill, std::FILE* out)
     : skill_(skill), out_(out), records_(skill.transitions().data()) {
   printer_ = std::thread([this] {
     while (!done_.load(std::memory_order_acquire)) {
@@ -48,7 +48,7 @@ void LiveTransitions::finish() {
 
 void LiveTransitions::print_new() {
   if (!started_.load(std::memory_order_acquire)) return;
-  const SkillDefinition& d = skill_.definition();
+  const skill::SkillDefinition& d = skill_.definition();
   if (!announced_) {
     std::fputs(start_line(d, tare_).c_str(), out_);
     announced_ = true;
@@ -58,4 +58,4 @@ void LiveTransitions::print_new() {
   std::fflush(out_);
 }
 
-}  // namespace smp
+}  // namespace smp::report

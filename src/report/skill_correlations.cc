@@ -8,11 +8,11 @@
 #include "smp/skill/overrides.h"
 #include "smp/trace/trace_header.h"
 
-namespace smp {
+namespace smp::report {
 namespace {
 
 // The value an instance has for the parameter `name`: the file's, else the type's default.
-const ParamValue* param(const InstanceDef& def, std::string_view name) {
+const ParamValue* param(const skill::InstanceDef& def, std::string_view name) {
   for (std::size_t i = 0; i < def.info->params.size(); ++i) {
     if (def.info->params[i].name != name) continue;
     for (const auto& [index, value] : def.values)
@@ -23,8 +23,8 @@ const ParamValue* param(const InstanceDef& def, std::string_view name) {
 }
 
 // The instance bound to the first port of `instance_type`, or nothing.
-const InstanceDef* bound(const SkillDefinition& skill, const InstanceDef& def,
-                         std::string_view instance_type) {
+const skill::InstanceDef* bound(const skill::SkillDefinition& skill, const skill::InstanceDef& def,
+                                std::string_view instance_type) {
   std::size_t k = 0;  // bindings follow the ports that read an instance, in port order
   for (const PortInfo& port : def.info->inputs) {
     if (port.instance_type.empty()) continue;
@@ -36,7 +36,7 @@ const InstanceDef* bound(const SkillDefinition& skill, const InstanceDef& def,
 }
 
 // 'x', 'y' or 'z' of the largest linear amplitude component; nothing when all are zero.
-std::optional<char> linear_axis(const InstanceDef& dither) {
+std::optional<char> linear_axis(const skill::InstanceDef& dither) {
   const ParamValue* v = param(dither, "linear_amplitude");
   if (v == nullptr || !std::holds_alternative<Vec3>(*v)) return std::nullopt;
   const Vec3& a = std::get<Vec3>(*v);
@@ -55,9 +55,9 @@ std::string joined(const std::vector<std::string>& lines) {
 
 }  // namespace
 
-std::vector<SkillCorrelation> skill_correlations(const SkillDefinition& skill) {
+std::vector<SkillCorrelation> skill_correlations(const skill::SkillDefinition& skill) {
   std::vector<SkillCorrelation> out;
-  for (const InstanceDef& def : skill.instances) {
+  for (const skill::InstanceDef& def : skill.instances) {
     if (def.info == nullptr || def.info->type != "correlation") continue;
     SkillCorrelation c;
     c.instance = def.name;
@@ -67,7 +67,7 @@ std::vector<SkillCorrelation> skill_correlations(const SkillDefinition& skill) {
     if (const ParamValue* x = param(def, "crossing");
         x && std::holds_alternative<std::string_view>(*x))
       c.below = std::get<std::string_view>(*x) != "above";
-    if (const InstanceDef* dither = bound(skill, def, "dither")) {
+    if (const skill::InstanceDef* dither = bound(skill, def, "dither")) {
       c.dither = dither->name;
       c.axis = linear_axis(*dither);
     }
@@ -76,17 +76,17 @@ std::vector<SkillCorrelation> skill_correlations(const SkillDefinition& skill) {
   return out;
 }
 
-std::optional<SkillDefinition> trace_skill(const Trace& trace, std::string* why) {
+std::optional<skill::SkillDefinition> trace_skill(const Trace& trace, std::string* why) {
   const std::vector<std::string> lines = header_values(trace.header, "skill-file");
   if (lines.empty()) return std::nullopt;
   std::string bad;
-  const auto overrides = parse_overrides(header_values(trace.header, "set"), &bad);
+  const auto overrides = skill::parse_overrides(header_values(trace.header, "set"), &bad);
   if (!overrides) {
     if (why != nullptr) *why = "the recorded --set '" + bad + "' is not name=value";
     return std::nullopt;
   }
-  SkillLoad load = load_skill_text(joined(lines), trace.path + " (skill-file)",
-                                   split_overrides(*overrides).skill);
+  skill::SkillLoad load = skill::load_skill_text(joined(lines), trace.path + " (skill-file)",
+                                                 skill::split_overrides(*overrides).skill);
   if (!load.skill) {
     if (why != nullptr) *why = load.diagnostics.text();
     return std::nullopt;
@@ -94,4 +94,4 @@ std::optional<SkillDefinition> trace_skill(const Trace& trace, std::string* why)
   return std::move(load.skill);
 }
 
-}  // namespace smp
+}  // namespace smp::report

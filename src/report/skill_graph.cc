@@ -13,7 +13,7 @@
 
 #include "smp/report/gnuplot.h"
 
-namespace smp {
+namespace smp::report {
 namespace {
 
 // A DOT string: in double quotes, with \ and " escaped and a line break as DOT's \n.
@@ -31,7 +31,7 @@ std::string dot_quoted(std::string_view s) {
 }
 
 template <class T>
-std::optional<T> param(const InstanceDef& d, std::string_view name) {
+std::optional<T> param(const skill::InstanceDef& d, std::string_view name) {
   for (const auto& [index, value] : d.values)
     if (d.info->params[index].name == name && std::holds_alternative<T>(value))
       return std::get<T>(value);
@@ -42,7 +42,7 @@ std::optional<T> param(const InstanceDef& d, std::string_view name) {
 }
 
 // "find_edge/distance" as "4.2 mm down"; "... along [1, 0, 0] (tool)" for another direction.
-std::string distance_label(const InstanceDef& d) {
+std::string distance_label(const skill::InstanceDef& d) {
   const double limit = param<double>(d, "limit").value_or(NAN);
   const Vec3 u = param<Vec3>(d, "direction").value_or(Vec3::Zero());
   const bool task = param<std::string_view>(d, "frame").value_or("tool") == "task";
@@ -56,16 +56,16 @@ std::string distance_label(const InstanceDef& d) {
 
 // What a transition's event says: "edge.contact", a state's timeout as "after 10 s", its
 // distance as "4.2 mm down".
-std::string event_label(const SkillDefinition& skill, const TransitionDef& t) {
-  const InstanceDef& d = skill.instances[t.instance];
-  if (d.role == InstanceRole::kHidden && d.info->type == "timeout")
+std::string event_label(const skill::SkillDefinition& skill, const skill::TransitionDef& t) {
+  const skill::InstanceDef& d = skill.instances[t.instance];
+  if (d.role == skill::InstanceRole::kHidden && d.info->type == "timeout")
     return fmt::format("after {:g} s", param<double>(d, "duration").value_or(NAN));
-  if (d.role == InstanceRole::kHidden && d.info->type == "distance_limit")
+  if (d.role == skill::InstanceRole::kHidden && d.info->type == "distance_limit")
     return distance_label(d);
   return fmt::format("{}.{}", d.name, event_name(t.event));
 }
 
-std::string state_node(const SkillDefinition& skill, const StateDef& s) {
+std::string state_node(const skill::SkillDefinition& skill, const skill::StateDef& s) {
   if (s.final) {
     return fmt::format(
         "  {} [shape=box, style=\"rounded,filled\", peripheries=2, fillcolor={}, label={}];\n",
@@ -74,7 +74,7 @@ std::string state_node(const SkillDefinition& skill, const StateDef& s) {
   }
   std::string runs;
   for (const std::size_t i : s.run) {
-    if (skill.instances[i].role == InstanceRole::kHidden) continue;
+    if (skill.instances[i].role == skill::InstanceRole::kHidden) continue;
     runs += (runs.empty() ? "" : ", ") + skill.instances[i].name;
   }
   return fmt::format("  {} [shape=box, style=rounded, label={}];\n", dot_quoted(s.name),
@@ -83,7 +83,7 @@ std::string state_node(const SkillDefinition& skill, const StateDef& s) {
 
 }  // namespace
 
-std::string skill_dot(const SkillDefinition& skill, const TransitionCounts* counts) {
+std::string skill_dot(const skill::SkillDefinition& skill, const TransitionCounts* counts) {
   std::string out;
   auto it = std::back_inserter(out);
   fmt::format_to(it, "digraph {} {{\n", dot_quoted(skill.name));
@@ -95,13 +95,13 @@ std::string skill_dot(const SkillDefinition& skill, const TransitionCounts* coun
   fmt::format_to(it, "  edge [fontname=\"Helvetica\", fontsize=10];\n");
   fmt::format_to(it, "  start [shape=point, width=0.12];\n  start -> {};\n",
                  dot_quoted(skill.states[skill.initial].name));
-  for (const StateDef& s : skill.states) fmt::format_to(it, "{}", state_node(skill, s));
-  for (const StateDef& s : skill.states) {
-    for (const TransitionDef& t : s.transitions) {
+  for (const skill::StateDef& s : skill.states) fmt::format_to(it, "{}", state_node(skill, s));
+  for (const skill::StateDef& s : skill.states) {
+    for (const skill::TransitionDef& t : s.transitions) {
       const std::string& to = skill.states[t.target].name;
       std::string label = event_label(skill, t), style;
       if (counts) {
-        const InstanceDef& d = skill.instances[t.instance];
+        const skill::InstanceDef& d = skill.instances[t.instance];
         const auto found = counts->taken.find(
             {s.name, to, fmt::format("{}.{}", d.name, event_name(t.event))});
         const std::size_t n = found == counts->taken.end() ? 0 : found->second;
@@ -145,4 +145,4 @@ void render_dot(const std::string& dot_text, const std::filesystem::path& out,
   fs::rename(partial, out);
 }
 
-}  // namespace smp
+}  // namespace smp::report

@@ -11,7 +11,7 @@
 namespace smp::sim {
 namespace {
 
-const WorldConfig& checked(const WorldConfig& world, const SkillDefinition& skill) {
+const WorldConfig& checked(const WorldConfig& world, const skill::SkillDefinition& skill) {
   if (std::abs(world.physics.control_period - skill.control_period) > 1e-12) {
     throw std::invalid_argument(
         fmt::format("the skill's control period {:g} s differs from the world's {:g} s",
@@ -22,7 +22,7 @@ const WorldConfig& checked(const WorldConfig& world, const SkillDefinition& skil
 
 }  // namespace
 
-CellRun::CellRun(SkillDefinition skill, const WorldConfig& world, ModelCache* models)
+CellRun::CellRun(skill::SkillDefinition skill, const WorldConfig& world, ModelCache* models)
     : cell_(checked(world, skill), models),
       sensing_(skill.sensing),
       skill_(std::move(skill)),
@@ -31,7 +31,7 @@ CellRun::CellRun(SkillDefinition skill, const WorldConfig& world, ModelCache* mo
 namespace {
 
 // The ground truth and the times every summary of a cell run has.
-void add_truth(RunSummary& s, const Cell& cell, const SkillMachine& skill, double wall_time,
+void add_truth(RunSummary& s, const Cell& cell, const skill::SkillMachine& skill, double wall_time,
                double peak_force) {
   s.seed = cell.config().seed;
   s.sim_time_s = skill.bus().t;

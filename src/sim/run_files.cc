@@ -14,9 +14,9 @@ std::string default_world_path(const std::string& skill_path, const std::string&
 }
 
 RunFiles load_run_files(const std::string& skill_path, const std::string& world_path,
-                        const SplitOverrides& overrides, files::FileSnapshot* snapshot) {
+                        const skill::SplitOverrides& overrides, files::FileSnapshot* snapshot) {
   RunFiles files;
-  files.skill = load_skill_file(skill_path, overrides.skill, snapshot);
+  files.skill = skill::load_skill_file(skill_path, overrides.skill, snapshot);
   if (!files.skill.skill) return files;
   files.world_path =
       world_path.empty() ? default_world_path(skill_path, files.skill.skill->name) : world_path;

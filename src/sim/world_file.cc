@@ -130,7 +130,7 @@ void resolve_part_files(geometry::MjcfPartConfig& c, const std::string& world_fi
 std::vector<ParamInfo> world_header_fields() { return config::field_infos(header_fields()); }
 
 WorldLoad load_world_text(const std::string& text, const std::string& file,
-                          const std::vector<Override>& overrides) {
+                          const std::vector<skill::Override>& overrides) {
   WorldLoad out;
   Diagnostics& d = out.diagnostics;
   auto root = config::parse_yaml(text, file, d, "a world file");
@@ -141,7 +141,7 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
   // read by a reader of their own, whose messages are at the --set.
   config::FieldSources sources;
   std::deque<ValueReader> override_readers;
-  for (const Override& o : overrides) {
+  for (const skill::Override& o : overrides) {
     const auto dot = o.name.find('.');
     const std::string origin = fmt::format("--set {}={}", o.name, o.value);
     if (dot == std::string::npos || !root->IsMap()) {
@@ -276,7 +276,7 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
   return out;
 }
 
-WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides,
+WorldLoad load_world_file(const std::string& path, const std::vector<skill::Override>& overrides,
                           files::FileSnapshot* snapshot) {
   WorldLoad r;
   const auto text = config::read_config_file(path, r.diagnostics, "a world file", snapshot);

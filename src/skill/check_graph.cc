@@ -8,7 +8,7 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 // A transition on a timeout's event (only the timeout primitive raises it): the state's
@@ -52,4 +52,4 @@ void check_graph(const SkillDefinition& def, Diagnostics& d) {
   }
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

@@ -5,7 +5,7 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 // The type's parameter a sugar field sets: `after` is a timeout's duration, `beyond` a
@@ -47,4 +47,4 @@ void desugar(SkillFileSchema& schema) {
   }
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

@@ -9,7 +9,7 @@
 
 #include "smp/primitives/registry.h"
 
-namespace smp {
+namespace smp::skill {
 namespace {
 
 // The type's Params with the file's values put in (index i of the definition = spec i).
@@ -97,4 +97,4 @@ std::unique_ptr<Primitive> build_primitive(const InstanceDef& def, std::span<Pri
   throw ParamError(std::string(def.info->type), "type", "has no builder");
 }
 
-}  // namespace smp
+}  // namespace smp::skill

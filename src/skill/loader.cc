@@ -7,7 +7,7 @@
 #include "smp/config/value_reader.h"
 #include "smp/config/yaml_text.h"
 
-namespace smp {
+namespace smp::skill {
 
 std::optional<Override> parse_override(std::string_view text) {
   const auto eq = text.find('=');
@@ -20,21 +20,21 @@ namespace {
 constexpr std::size_t kMaxInstances = 64;
 
 // The passes (see passes.h), each on what the one before left; nothing when an error stops them.
-std::optional<SkillDefinition> read_skill(const YAML::Node& root, config::SkillFileContext& c,
+std::optional<SkillDefinition> read_skill(const YAML::Node& root, skill::SkillFileContext& c,
                                           const std::vector<Override>& overrides) {
-  auto schema = config::parse_skill_file(root, c);
+  auto schema = skill::parse_skill_file(root, c);
   if (!schema) return std::nullopt;
-  config::desugar(*schema);
+  skill::desugar(*schema);
   SkillDefinition def;
   def.file = c.file;
   def.name = schema->name;
   def.description = schema->description;
-  if (schema->settings) config::read_skill_settings(c.values, *schema->settings, def);
-  config::read_skill_parameters(schema->parameters, overrides, c);
-  config::ParamPlaces places;
-  config::read_instances(*schema, c, def, places);
-  config::resolve_states(*schema, c, def);
-  config::resolve_bindings(*schema, c, def);
+  if (schema->settings) skill::read_skill_settings(c.values, *schema->settings, def);
+  skill::read_skill_parameters(schema->parameters, overrides, c);
+  skill::ParamPlaces places;
+  skill::read_instances(*schema, c, def, places);
+  skill::resolve_states(*schema, c, def);
+  skill::resolve_bindings(*schema, c, def);
   for (const auto& [name, p] : c.values.parameters()) {
     if (!p.used)
       c.diagnostics.warning(p.origin, fmt::format("skill parameter '{}' is never used", name));
@@ -46,9 +46,9 @@ std::optional<SkillDefinition> read_skill(const YAML::Node& root, config::SkillF
                                     def.instances.size(), kMaxInstances));
   }
   if (c.diagnostics.has_errors()) return std::nullopt;
-  config::check_graph(def, c.diagnostics);
+  skill::check_graph(def, c.diagnostics);
   if (c.diagnostics.has_errors()) return std::nullopt;
-  config::trial_build(def, places, c.diagnostics);
+  skill::trial_build(def, places, c.diagnostics);
   if (c.diagnostics.has_errors()) return std::nullopt;
   return def;
 }
@@ -61,7 +61,7 @@ SkillLoad load_skill_text(std::string_view text, const std::string& file,
   try {
     const auto root = config::parse_yaml(text, file, result.diagnostics);
     if (!root) return result;
-    config::SkillFileContext context(file, result.diagnostics);
+    skill::SkillFileContext context(file, result.diagnostics);
     result.skill = read_skill(*root, context, overrides);
     if (result.diagnostics.has_errors()) result.skill.reset();
   } catch (const std::exception& e) {
@@ -79,4 +79,4 @@ SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& 
   return text ? load_skill_text(*text, path, overrides) : r;
 }
 
-}  // namespace smp
+}  // namespace smp::skill

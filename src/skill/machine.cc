@@ -5,7 +5,7 @@
 
 #include "smp/skill/factory.h"
 
-namespace smp {
+namespace smp::skill {
 
 SkillMachine::SkillMachine(SkillDefinition def) : def_(std::move(def)) {
   if (def_.instances.size() > 64) throw std::invalid_argument("a skill may have at most 64 instances");
@@ -158,4 +158,4 @@ const double* SkillMachine::sensing_output(std::string_view name) const {
   return nullptr;
 }
 
-}  // namespace smp
+}  // namespace smp::skill

@@ -1,6 +1,6 @@
 #include "smp/skill/overrides.h"
 
-namespace smp {
+namespace smp::skill {
 
 bool names_world_field(std::string_view name) noexcept {
   return name.find('.') != std::string_view::npos;
@@ -27,4 +27,4 @@ std::optional<std::vector<Override>> parse_overrides(const std::vector<std::stri
   return parsed;
 }
 
-}  // namespace smp
+}  // namespace smp::skill

@@ -7,7 +7,7 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 const std::vector<std::string> kTopKeys{"skill",   "description", "settings", "parameters",
@@ -24,7 +24,7 @@ bool is_identifier(const std::string& s) {
   });
 }
 
-bool identifier(const MapEntry& e, const std::string& what, SkillFileContext& c) {
+bool identifier(const config::MapEntry& e, const std::string& what, SkillFileContext& c) {
   if (is_identifier(e.key)) return true;
   c.values.error(e.key_node, fmt::format("{} name '{}' must be letters, digits and '_', not "
                                          "starting with a digit",
@@ -32,15 +32,16 @@ bool identifier(const MapEntry& e, const std::string& what, SkillFileContext& c)
   return false;
 }
 
-const MapEntry* find_key(const std::vector<MapEntry>& entries, const std::string& key) {
-  const auto it =
-      std::find_if(entries.begin(), entries.end(), [&](const MapEntry& e) { return e.key == key; });
+const config::MapEntry* find_key(const std::vector<config::MapEntry>& entries,
+                                 const std::string& key) {
+  const auto it = std::find_if(entries.begin(), entries.end(),
+                               [&](const config::MapEntry& e) { return e.key == key; });
   return it == entries.end() ? nullptr : &*it;
 }
 
-std::vector<ParamSchema> fields_of(const std::vector<MapEntry>& entries) {
+std::vector<ParamSchema> fields_of(const std::vector<config::MapEntry>& entries) {
   std::vector<ParamSchema> v;
-  for (const MapEntry& e : entries) v.push_back({e.key, e.key, e.key_node, e.value});
+  for (const config::MapEntry& e : entries) v.push_back({e.key, e.key, e.key_node, e.value});
   return v;
 }
 
@@ -48,7 +49,7 @@ std::vector<SkillParameterSchema> parse_parameters(const YAML::Node& n, SkillFil
   std::vector<SkillParameterSchema> parameters;
   const auto entries = c.values.mapping(n, "parameters");
   if (!entries) return parameters;
-  for (const MapEntry& e : *entries) {
+  for (const config::MapEntry& e : *entries) {
     if (!identifier(e, "parameter", c)) continue;
     if (!e.value.IsScalar() && !e.value.IsSequence()) {
       c.values.error(e.value, fmt::format("parameter '{}': expected a value (a number, a quantity, "
@@ -66,7 +67,7 @@ std::vector<PrimitiveSchema> parse_sensing(const YAML::Node& n, SkillFileContext
   const auto entries = c.values.mapping(n, "sensing");
   if (!entries) return stages;
   c.values.unknown_keys(*entries, kSensingStages, "sensing");
-  for (const MapEntry& e : *entries) {
+  for (const config::MapEntry& e : *entries) {
     if (std::find(kSensingStages.begin(), kSensingStages.end(), e.key) == kSensingStages.end()) {
       continue;
     }
@@ -84,12 +85,12 @@ std::vector<PrimitiveSchema> parse_primitives(const YAML::Node& n, SkillFileCont
   const auto entries = c.values.mapping(n, "primitives");
   if (!entries) return primitives;
   if (entries->empty()) c.values.error(n, "primitives: a skill needs at least one primitive");
-  for (const MapEntry& e : *entries) {
+  for (const config::MapEntry& e : *entries) {
     if (!identifier(e, "primitive", c)) continue;
     const std::string what = fmt::format("primitive '{}'", e.key);
     const auto body = c.values.mapping(e.value, what);
     if (!body) continue;
-    const MapEntry* type = find_key(*body, "type");
+    const config::MapEntry* type = find_key(*body, "type");
     if (type == nullptr) {
       c.values.error(e.key_node, fmt::format("{}: missing required key 'type' (one of {})", what,
                                              one_of(user_primitive_types())));
@@ -102,7 +103,7 @@ std::vector<PrimitiveSchema> parse_primitives(const YAML::Node& n, SkillFileCont
                       type->value.IsScalar() ? type->value.Scalar() : "",
                       type->value,
                       {}};
-    for (const MapEntry& b : *body) {
+    for (const config::MapEntry& b : *body) {
       if (&b != type) p.body.push_back({b.key, b.key, b.key_node, b.value});
     }
     primitives.push_back(std::move(p));
@@ -128,7 +129,7 @@ void parse_event_transitions(const YAML::Node& n, SkillFileContext& c, StateSche
   const std::string what = fmt::format("state '{}': 'on'", state.name);
   const auto entries = c.values.mapping(n, what);
   if (!entries) return;
-  for (const MapEntry& e : *entries) {
+  for (const config::MapEntry& e : *entries) {
     const auto dot = e.key.find('.');
     if (dot == std::string::npos) {
       c.values.error(e.key_node, fmt::format("{}: '{}' should be PRIMITIVE.EVENT, e.g. "
@@ -147,8 +148,8 @@ void parse_event_transitions(const YAML::Node& n, SkillFileContext& c, StateSche
       t.to = e.value;
     } else if (const auto fields = c.values.mapping(e.value, t.to_what)) {
       c.values.unknown_keys(*fields, {"to", "when"}, t.to_what);
-      if (const MapEntry* to = find_key(*fields, "to")) t.to = to->value;
-      if (const MapEntry* when = find_key(*fields, "when")) t.when = when->value;
+      if (const config::MapEntry* to = find_key(*fields, "to")) t.to = to->value;
+      if (const config::MapEntry* when = find_key(*fields, "when")) t.when = when->value;
       if (!t.to) c.values.error(e.key_node, t.to_what + ": missing required key 'to'");
     }
     state.transitions.push_back(std::move(t));
@@ -156,7 +157,7 @@ void parse_event_transitions(const YAML::Node& n, SkillFileContext& c, StateSche
 }
 
 // `timeout: {after, to}` or `distance: {beyond, direction, frame, to}`, kept as written.
-void parse_limit_transition(const MapEntry& b, SkillFileContext& c, StateSchema& state) {
+void parse_limit_transition(const config::MapEntry& b, SkillFileContext& c, StateSchema& state) {
   const bool timeout = b.key == "timeout";
   const std::string what = fmt::format("state '{}': '{}'", state.name, b.key);
   const auto fields = c.values.mapping(b.value, what);
@@ -168,7 +169,7 @@ void parse_limit_transition(const MapEntry& b, SkillFileContext& c, StateSchema&
   t.label = state.name + "/" + b.key;
   t.key_node = b.key_node;
   t.to_what = what + ": 'to'";
-  for (const MapEntry& f : *fields) {
+  for (const config::MapEntry& f : *fields) {
     if (f.key == "to") {
       t.to = f.value;
     } else if (std::find(allowed.begin(), allowed.end(), f.key) != allowed.end()) {
@@ -190,7 +191,7 @@ void parse_state(const YAML::Node& n, SkillFileContext& c, StateSchema& state) {
   const auto body = c.values.mapping(n, what);
   if (!body) return;
   c.values.unknown_keys(*body, kStateKeys, what);
-  for (const MapEntry& b : *body) {
+  for (const config::MapEntry& b : *body) {
     if (b.key == "run") {
       state.run = parse_run(b.value, what, c);
     } else if (b.key == "final") {
@@ -207,7 +208,7 @@ void parse_state(const YAML::Node& n, SkillFileContext& c, StateSchema& state) {
     }
   }
   // Transitions, in declaration order.
-  for (const MapEntry& b : *body) {
+  for (const config::MapEntry& b : *body) {
     if (b.key == "on") parse_event_transitions(b.value, c, state);
     if (b.key == "timeout" || b.key == "distance") parse_limit_transition(b, c, state);
   }
@@ -219,7 +220,7 @@ std::vector<StateSchema> parse_states(const YAML::Node& n, SkillFileContext& c) 
   if (!entries) return states;
   if (entries->empty()) c.values.error(n, "states: a skill needs at least one state");
   std::vector<YAML::Node> bodies;
-  for (const MapEntry& e : *entries) {
+  for (const config::MapEntry& e : *entries) {
     if (!identifier(e, "state", c)) continue;
     states.push_back({e.key, e.key_node, {}, {}, {}, false, false, ""});
     bodies.push_back(e.value);
@@ -247,22 +248,22 @@ std::optional<SkillFileSchema> parse_skill_file(const YAML::Node& root, SkillFil
     }
   }
   SkillFileSchema s;
-  if (const MapEntry* e = find_key(*top, "skill")) {
+  if (const config::MapEntry* e = find_key(*top, "skill")) {
     if (auto name = c.values.text(e->value, "skill")) s.name = *name;
   }
-  if (const MapEntry* e = find_key(*top, "description")) {
+  if (const config::MapEntry* e = find_key(*top, "description")) {
     if (auto text = c.values.text(e->value, "description")) s.description = *text;
   }
-  if (const MapEntry* e = find_key(*top, "settings")) s.settings = e->value;
-  if (const MapEntry* e = find_key(*top, "parameters"))
+  if (const config::MapEntry* e = find_key(*top, "settings")) s.settings = e->value;
+  if (const config::MapEntry* e = find_key(*top, "parameters"))
     s.parameters = parse_parameters(e->value, c);
-  if (const MapEntry* e = find_key(*top, "sensing")) s.sensing = parse_sensing(e->value, c);
-  if (const MapEntry* e = find_key(*top, "primitives")) {
+  if (const config::MapEntry* e = find_key(*top, "sensing")) s.sensing = parse_sensing(e->value, c);
+  if (const config::MapEntry* e = find_key(*top, "primitives")) {
     s.primitives = parse_primitives(e->value, c);
   }
-  if (const MapEntry* e = find_key(*top, "states")) s.states = parse_states(e->value, c);
-  if (const MapEntry* e = find_key(*top, "initial")) s.initial = e->value;
+  if (const config::MapEntry* e = find_key(*top, "states")) s.states = parse_states(e->value, c);
+  if (const config::MapEntry* e = find_key(*top, "initial")) s.initial = e->value;
   return s;
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

@@ -22,7 +22,7 @@
 #include "smp/skill/definition.h"
 #include "smp/skill/loader.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 // One file's reading: its name for messages, the diagnostics, and the values reader that holds
 // the skill's parameters (`$name`).
@@ -31,7 +31,7 @@ struct SkillFileContext {
       : file(file_name), diagnostics(d), values(file_name, d) {}
   std::string file;
   Diagnostics& diagnostics;
-  ValueReader values;
+  config::ValueReader values;
   // The user's instances whose type did not resolve (its error is reported): a state or binding
   // that names one is not reported again, and the parameters its body names count as used.
   std::set<std::string> untyped;
@@ -47,8 +47,9 @@ std::optional<SkillFileSchema> parse_skill_file(const YAML::Node& root, SkillFil
 // Pass 2 (reports nothing: pass 1 checked the sugar's structure).
 void desugar(SkillFileSchema& schema);
 
-// Pass 3a, the `settings:` section: config::read_skill_settings (smp/skill/skill_settings.h),
-// the field table's reader. Then the file's skill parameters, then the command line's overrides of them, into c.values.
+// Pass 3a, the `settings:` section: skill::read_skill_settings (smp/skill/skill_settings.h),
+// the field table's reader. Then the file's skill parameters, then the command line's overrides of
+// them, into c.values.
 void read_skill_parameters(const std::vector<SkillParameterSchema>& parameters,
                            const std::vector<Override>& overrides, SkillFileContext& c);
 // Pass 3b, types and parameter values: the sensing chain and every instance (hidden ones
@@ -80,4 +81,4 @@ std::vector<std::string> user_instance_names(const SkillDefinition& def);
 // The index of the user's instance called `name`, if there is one.
 std::optional<std::size_t> find_user_instance(const SkillDefinition& def, const std::string& name);
 
-}  // namespace smp::config
+}  // namespace smp::skill

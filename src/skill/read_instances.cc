@@ -7,7 +7,7 @@
 #include "passes.h"
 #include "smp/primitives/catalog.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 // The type a user's instance names, or nothing (and why) when it is not one it may declare.
@@ -134,4 +134,4 @@ void read_instances(const SkillFileSchema& schema, SkillFileContext& c, SkillDef
     read_values(*typed[i], c, def.instances[i], places);
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

@@ -6,7 +6,7 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 void bind_instance(const PrimitiveSchema& p, SkillFileContext& c, SkillDefinition& def,
@@ -67,4 +67,4 @@ void resolve_bindings(const SkillFileSchema& schema, SkillFileContext& c, SkillD
   check_bound_instances_run(def, c.diagnostics);
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

@@ -9,7 +9,7 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 class StateResolver {
@@ -169,4 +169,4 @@ void resolve_states(const SkillFileSchema& schema, SkillFileContext& c, SkillDef
   }
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

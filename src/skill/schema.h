@@ -13,7 +13,7 @@
 #include "smp/config/value_reader.h"
 #include "smp/skill/definition.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 // One parameter (or binding) of an instance: `name` is the primitive type's parameter or port,
 // `shown` the key as the file wrote it, for messages ("after" for a timeout's "duration").
@@ -82,4 +82,4 @@ struct SkillFileSchema {
   std::optional<YAML::Node> initial;  // none when missing (reported)
 };
 
-}  // namespace smp::config
+}  // namespace smp::skill

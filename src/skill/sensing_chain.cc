@@ -3,7 +3,7 @@
 #include "smp/primitives/tare.h"
 #include "smp/skill/factory.h"
 
-namespace smp {
+namespace smp::skill {
 
 SensingChain::SensingChain(const SensingDef& def) {
   const Signals unused_bus;
@@ -39,4 +39,4 @@ const Wrench& SensingChain::step(const Wrench& raw, const Signals& bus) noexcept
 
 bool SensingChain::ready() const noexcept { return tare_ == nullptr || tare_->output().sensing[Tare::kTared] == 1.0; }
 
-}  // namespace smp
+}  // namespace smp::skill

@@ -6,7 +6,7 @@
 #include "passes.h"
 #include "smp/primitives/catalog.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 const std::vector<std::string> kSensingStages{"gravity_compensation", "tare", "low_pass"};
 
@@ -43,4 +43,4 @@ std::optional<std::size_t> find_user_instance(const SkillDefinition& def, const 
   return std::nullopt;
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

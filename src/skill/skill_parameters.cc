@@ -4,13 +4,13 @@
 
 #include "passes.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 void read_skill_parameters(const std::vector<SkillParameterSchema>& parameters,
                            const std::vector<Override>& overrides, SkillFileContext& c) {
   auto& params = c.values.parameters();
   for (const SkillParameterSchema& p : parameters) {
-    params[p.name] = SkillParameter{p.value, c.values.loc(p.value), "", false};
+    params[p.name] = config::SkillParameter{p.value, c.values.loc(p.value), "", false};
   }
   for (const Override& o : overrides) {
     const std::string origin = fmt::format("--set {}={}", o.name, o.value);
@@ -37,4 +37,4 @@ void read_skill_parameters(const std::vector<SkillParameterSchema>& parameters,
   }
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

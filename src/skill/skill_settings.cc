@@ -2,7 +2,7 @@
 
 #include "smp/config/field_reader.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 const std::array<ParamSpec<SkillDefinition>, 3>& skill_settings_fields() {
   using P = SkillDefinition;
@@ -17,11 +17,11 @@ const std::array<ParamSpec<SkillDefinition>, 3>& skill_settings_fields() {
   return t;
 }
 
-void read_skill_settings(ValueReader& r, const YAML::Node& n, SkillDefinition& def) {
-  FieldReadOptions o;
+void read_skill_settings(config::ValueReader& r, const YAML::Node& n, SkillDefinition& def) {
+  config::FieldReadOptions o;
   o.prefix = "settings";
-  o.naming = FieldNaming::kQuoted;
-  read_fields(r, n, skill_settings_fields(), def, o);
+  o.naming = config::FieldNaming::kQuoted;
+  config::read_fields(r, n, skill_settings_fields(), def, o);
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

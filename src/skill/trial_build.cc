@@ -8,7 +8,7 @@
 #include "passes.h"
 #include "smp/skill/factory.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 void trial_build(const SkillDefinition& def, const ParamPlaces& places, Diagnostics& d) {
   Signals bus;
@@ -44,4 +44,4 @@ void trial_build(const SkillDefinition& def, const ParamPlaces& places, Diagnost
   if (def.sensing.low_pass) build(def.sensing.low_pass_def);
 }
 
-}  // namespace smp::config
+}  // namespace smp::skill

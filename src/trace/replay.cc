@@ -194,14 +194,15 @@ class StreamedRobot final : public RobotIo {
   RobotState state;
 };
 
-ReplayReport replay(const OpenRows& open, SkillDefinition skill, const SupervisorLimits& limits,
-                    const std::string& replay_path, std::vector<std::string> header) {
+ReplayReport replay(const OpenRows& open, skill::SkillDefinition skill,
+                    const SupervisorLimits& limits, const std::string& replay_path,
+                    std::vector<std::string> header) {
   // Pass 1: the recorded sensing, row by row, into the skill's cycle; its trace to the file.
   {
     Rows recorded = open();
     const SensingColumns sc = sensing_columns(recorded);
-    SensingChain chain(skill.sensing);
-    SkillMachine machine(std::move(skill));
+    skill::SensingChain chain(skill.sensing);
+    skill::SkillMachine machine(std::move(skill));
     StreamedRobot robot;
     ControlCycle cycle(robot, chain, machine, kDefaultMaxSettle, limits);
     TraceRecorder::Options options;
@@ -308,14 +309,14 @@ std::vector<TraceTransition> trace_transitions(const Trace& trace) {
   return std::move(transitions.out);
 }
 
-ReplayReport replay_trace(const Trace& recorded, SkillDefinition skill,
+ReplayReport replay_trace(const Trace& recorded, skill::SkillDefinition skill,
                           const SupervisorLimits& limits, const std::string& replay_path,
                           std::vector<std::string> header) {
   return replay([&] { return rows_of(recorded); }, std::move(skill), limits, replay_path,
                 std::move(header));
 }
 
-ReplayReport replay_trace_file(const std::string& recorded_path, SkillDefinition skill,
+ReplayReport replay_trace_file(const std::string& recorded_path, skill::SkillDefinition skill,
                                const SupervisorLimits& limits, const std::string& replay_path,
                                std::vector<std::string> header) {
   return replay([&] { return rows_of_file(recorded_path); }, std::move(skill), limits, replay_path,

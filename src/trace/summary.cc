@@ -25,16 +25,16 @@ Json optional_number(const std::optional<double>& v) { return v ? number(*v) : J
 
 }  // namespace
 
-RunSummary summarize(const SkillMachine& skill) {
-  const SkillDefinition& d = skill.definition();
+RunSummary summarize(const skill::SkillMachine& skill) {
+  const skill::SkillDefinition& d = skill.definition();
   RunSummary s;
   s.skill = d.name;
-  const StateDef& final_state = d.states[skill.state()];
+  const skill::StateDef& final_state = d.states[skill.state()];
   s.final_state = final_state.name;
   s.result = skill.succeeded() ? "success" : "failure";
   s.reason = final_state.final ? final_state.reason
                                : "the run's time limit ran out in state '" + final_state.name + "'";
-  for (const TransitionRecord& r : skill.transitions()) {
+  for (const skill::TransitionRecord& r : skill.transitions()) {
     s.transitions.push_back(
         {r.t, d.states[r.from].name, d.states[r.to].name,
          d.instances[r.instance].name + "." + std::string(event_name(r.event))});

@@ -136,17 +136,17 @@ class TraceCells {
 
 }  // namespace
 
-TraceRecorder::TraceRecorder(const std::string& path, const SkillMachine& skill,
+TraceRecorder::TraceRecorder(const std::string& path, const skill::SkillMachine& skill,
                              std::vector<std::pair<std::string, const double*>> extra,
                              Options options)
     : TraceRecorder(&path, skill, std::move(extra), std::move(options)) {}
 
-TraceRecorder::TraceRecorder(const SkillMachine& skill,
+TraceRecorder::TraceRecorder(const skill::SkillMachine& skill,
                              std::vector<std::pair<std::string, const double*>> extra,
                              Options options)
     : TraceRecorder(nullptr, skill, std::move(extra), std::move(options)) {}
 
-TraceRecorder::TraceRecorder(const std::string* path, const SkillMachine& skill,
+TraceRecorder::TraceRecorder(const std::string* path, const skill::SkillMachine& skill,
                              std::vector<std::pair<std::string, const double*>> extra,
                              Options options)
     : options_(std::move(options)), ring_(options_.capacity) {
@@ -158,8 +158,9 @@ TraceRecorder::TraceRecorder(const std::string* path, const SkillMachine& skill,
         TraceRecord::kMaxColumns, columns.size()));
   }
   for (const auto& [_, value] : columns) columns_.push_back(value);
-  for (const StateDef& s : skill.definition().states) state_names_.push_back(s.name);
-  for (const InstanceDef& i : skill.definition().instances) instance_names_.push_back(i.name);
+  for (const skill::StateDef& s : skill.definition().states) state_names_.push_back(s.name);
+  for (const skill::InstanceDef& i : skill.definition().instances)
+    instance_names_.push_back(i.name);
   if (path == nullptr) {
     in_memory_ = true;
     memory_.path = "<memory>";
@@ -182,7 +183,7 @@ TraceRecorder::~TraceRecorder() { stop(); }
 
 void TraceRecorder::record(const ControlCycle& cycle) noexcept {
   if (stopped_) return;
-  const SkillMachine& skill = cycle.skill();
+  const skill::SkillMachine& skill = cycle.skill();
   const Signals& bus = skill.bus();
   TraceRecord r;
   r.seq = seq_++;

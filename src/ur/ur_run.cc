@@ -7,14 +7,14 @@
 namespace smp::ur {
 namespace {
 
-SkillDefinition at_controller_period(SkillDefinition skill) {
+skill::SkillDefinition at_controller_period(skill::SkillDefinition skill) {
   skill.control_period = UrRobot::kPeriod;
   return skill;
 }
 
 }  // namespace
 
-UrRun::UrRun(SkillDefinition skill, const UrRobotConfig& robot)
+UrRun::UrRun(skill::SkillDefinition skill, const UrRobotConfig& robot)
     : robot_(robot),
       sensing_(skill.sensing),
       skill_(at_controller_period(std::move(skill))),

@@ -24,9 +24,9 @@ struct FaultedRun {
         cycle(injector, sensing, skill, 2.0, limits) {
     injector.add(j);
   }
-  SkillDefinition definition;
-  SensingChain sensing;
-  SkillMachine skill;
+  skill::SkillDefinition definition;
+  skill::SensingChain sensing;
+  skill::SkillMachine skill;
   test::ScriptedRobot robot;
   FaultInjector injector;
   ControlCycle cycle;

@@ -10,8 +10,9 @@
 namespace smp {
 namespace {
 
-SkillDefinition load_dconnector() {
-  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml");
+skill::SkillDefinition load_dconnector() {
+  skill::SkillLoad r = skill::load_skill_file(std::string(SMP_SOURCE_DIR) +
+                                              "/tests/skill_files/good/dconnector_scripted.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);
 }
@@ -19,9 +20,9 @@ SkillDefinition load_dconnector() {
 // The whole loop on the robot interface: a biased sensor is tared while the robot holds still,
 // then the skill runs to its success state, in lockstep with the (scripted) world.
 TEST(ControlCycle, TaresWhileStillThenRunsTheSkillToSuccess) {
-  SkillDefinition def = load_dconnector();
-  SensingChain sensing(def.sensing);
-  SkillMachine skill(std::move(def));
+  skill::SkillDefinition def = load_dconnector();
+  skill::SensingChain sensing(def.sensing);
+  skill::SkillMachine skill(std::move(def));
   test::ScriptedRobot robot(Wrench(Vec3(3.0, -2.0, 1.5), Vec3(0.1, 0.0, -0.1)));  // bias
   ControlCycle cycle(robot, sensing, skill);
   double moved_while_settling = 0;
@@ -39,9 +40,9 @@ TEST(ControlCycle, TaresWhileStillThenRunsTheSkillToSuccess) {
 }
 
 TEST(ControlCycle, StepAllocatesNothing) {
-  SkillDefinition def = load_dconnector();
-  SensingChain sensing(def.sensing);
-  SkillMachine skill(std::move(def));
+  skill::SkillDefinition def = load_dconnector();
+  skill::SensingChain sensing(def.sensing);
+  skill::SkillMachine skill(std::move(def));
   test::ScriptedRobot robot;
   ControlCycle cycle(robot, sensing, skill);
   test::AllocationScope scope;

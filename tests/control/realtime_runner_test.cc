@@ -320,9 +320,9 @@ struct BlockingRun {
         skill(definition),
         robot(block_at),
         cycle(robot, sensing, skill) {}
-  SkillDefinition definition;
-  SensingChain sensing;
-  SkillMachine skill;
+  skill::SkillDefinition definition;
+  skill::SensingChain sensing;
+  skill::SkillMachine skill;
   BlockingRobot robot;
   ControlCycle cycle;
 };

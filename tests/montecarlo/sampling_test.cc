@@ -69,7 +69,7 @@ TEST(Sampling, GridsVisitEveryCombinationEquallyTheLastFastest) {
 
 TEST(Sampling, OverridesSplitIntoSkillParametersAndWorldFields) {
   const SweepDefinition s = sweep_of("  entry_depth: 5 mm\n  start.position_error.x: {grid: [1 mm]}\n", 1);
-  std::vector<Override> skill, world;
+  std::vector<skill::Override> skill, world;
   overrides_of(s, sample_trial(s, 0), skill, world);
   ASSERT_EQ(skill.size(), 1u);
   ASSERT_EQ(world.size(), 1u);

@@ -67,8 +67,8 @@ TEST_F(SweepOutputs, AShardsFolderHasItsManifestBesideItsResults) {
   EXPECT_EQ(test::text_of_file(out / "results.csv"),
             results_csv(sweep_, results, first_.trial->world_path));
   EXPECT_EQ(test::text_of_file(out / "summary.json"), summary_json(sweep_, results, o.timing));
-  const TransitionCounts counts = transition_counts(results);
-  EXPECT_EQ(dot, skill_dot(first_.trial->skill, &counts));
+  const report::TransitionCounts counts = transition_counts(results);
+  EXPECT_EQ(dot, report::skill_dot(first_.trial->skill, &counts));
   EXPECT_EQ(test::text_of_file(out / "states.dot"), dot);
   const std::string manifest_text = test::text_of_file(out / "shard.json");
   const ShardManifest m = manifest_of(json::Json::parse(manifest_text), "shard.json");
@@ -99,11 +99,11 @@ TEST_F(SweepOutputs, AMergeIsWrittenWithItsRowsAndCountsAsGiven) {
   o.skill = &first_.trial->skill;
   o.results_csv = "trial,seed\n0,40\n";  // the shards' rows, whatever results_csv would write
   // Three trials took the initial state's first transition (which these results did not).
-  const SkillDefinition& skill = first_.trial->skill;
-  const StateDef& initial = skill.states[skill.initial];
+  const skill::SkillDefinition& skill = first_.trial->skill;
+  const skill::StateDef& initial = skill.states[skill.initial];
   ASSERT_FALSE(initial.transitions.empty());
-  const TransitionDef& t = initial.transitions.front();
-  TransitionCounts counts;
+  const skill::TransitionDef& t = initial.transitions.front();
+  report::TransitionCounts counts;
   counts.taken[{initial.name, skill.states[t.target].name,
                 fmt::format("{}.{}", skill.instances[t.instance].name, event_name(t.event))}] = 3;
   counts.trials = results.size();
@@ -111,9 +111,9 @@ TEST_F(SweepOutputs, AMergeIsWrittenWithItsRowsAndCountsAsGiven) {
   const fs::path out = folder_ / "merged";
   const std::string dot = write_sweep_outputs(sweep_, results, o, out.string());
   EXPECT_EQ(test::text_of_file(out / "results.csv"), "trial,seed\n0,40\n");
-  EXPECT_EQ(dot, skill_dot(first_.trial->skill, &counts));
-  const TransitionCounts none = transition_counts(results);
-  EXPECT_NE(dot, skill_dot(first_.trial->skill, &none));
+  EXPECT_EQ(dot, report::skill_dot(first_.trial->skill, &counts));
+  const report::TransitionCounts none = transition_counts(results);
+  EXPECT_NE(dot, report::skill_dot(first_.trial->skill, &none));
 }
 
 TEST_F(SweepOutputs, AShardWithoutItsSnapshotIsRefusedBeforeAnythingIsWritten) {

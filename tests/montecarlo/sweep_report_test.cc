@@ -216,7 +216,7 @@ TEST(SweepReport, PlotsOneFigurePerSweptParameter) {
     const auto files = write_success_plots(s, results, dir.string());
     ASSERT_EQ(files.size(), 2u);
     for (const auto& f : files) EXPECT_GT(std::filesystem::file_size(f), 1000u) << f;
-  } catch (const GnuplotError& e) {
+  } catch (const report::GnuplotError& e) {
     GTEST_SKIP() << e.what();
   }
   std::filesystem::remove_all(dir);

@@ -250,7 +250,7 @@ TEST(SweepSensitivity, PlotsTheTopParametersInOneFigure) {
         write_sensitivity_plot(s, sweep_sensitivity(s, threshold_results(s)), folder.string());
     EXPECT_EQ(png, (folder / "sensitivity.png").string());
     EXPECT_GT(std::filesystem::file_size(png), 1000u);
-  } catch (const GnuplotError& e) {
+  } catch (const report::GnuplotError& e) {
     GTEST_SKIP() << e.what();
   }
   // Three blocks, one per panel (gnuplot's index), the grid's names quoted.

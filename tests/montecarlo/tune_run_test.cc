@@ -110,7 +110,7 @@ TEST_F(TuneRun, FindsAFasterSkillThatKeepsItsSuccessAndWritesItAsASkillFile) {
   // best.yaml: the skill file with the best value in place of its own, and it loads.
   const std::string best_text = read(one_ / "best.yaml");
   const std::string own = read(tune_->skill);
-  const SkillLoad l = load_skill_text(best_text, (one_ / "best.yaml").string());
+  const skill::SkillLoad l = skill::load_skill_text(best_text, (one_ / "best.yaml").string());
   ASSERT_TRUE(l.skill) << l.diagnostics.text();
   const std::string& value = whole_->summary.best_values.texts.at(0);
   EXPECT_NE(best_text.find("  approach_speed: " + value + "  # down the hole's axis\n"),

@@ -38,7 +38,7 @@ TEST(Registry, TheCatalogIsTheRegistryInOrder) {
 template <class T>
 void expect_factory_builds(const Signals& bus, const Wrench& wrench, Primitive* dither) {
   SCOPED_TRACE(std::string(T::describe().type));
-  InstanceDef def;
+  skill::InstanceDef def;
   def.name = "x";
   def.info = &T::describe();
   // Dither and sweep refuse a zero amplitude, their only default that cannot be built.
@@ -47,7 +47,7 @@ void expect_factory_builds(const Signals& bus, const Wrench& wrench, Primitive* 
     if (specs[i].info.name == "linear_amplitude") def.values.emplace_back(i, Vec3(0.004, 0, 0));
   }
   Primitive* bound[] = {dither};
-  const std::unique_ptr<Primitive> p = build_primitive(def, bound, bus, wrench);
+  const std::unique_ptr<Primitive> p = skill::build_primitive(def, bound, bus, wrench);
   ASSERT_NE(dynamic_cast<T*>(p.get()), nullptr);
   EXPECT_EQ(&p->info(), &T::describe());
 }
@@ -69,10 +69,10 @@ TEST(Registry, TheFactoryBuildsEveryRegisteredTypeAsItself) {
 TEST(Registry, AConditioningStageIsBoundToTheFactorysWrench) {
   const Signals bus;
   Wrench raw(Vec3(1, 2, 3), Vec3::Zero());
-  InstanceDef def;
+  skill::InstanceDef def;
   def.name = "lp";
   def.info = &LowPass::describe();
-  const auto p = build_primitive(def, {}, bus, raw);
+  const auto p = skill::build_primitive(def, {}, bus, raw);
   p->reset(bus);
   raw = Wrench(Vec3(4, 5, 6), Vec3::Zero());
   p->step(bus);
@@ -86,11 +86,11 @@ TEST(Registry, ABindingThatIsNotADitherIsRefusedOnItsPort) {
   Primitive* bound[] = {&not_a_dither};
   for (const PrimitiveInfo* info : {&Correlation::describe(), &HoleCentering::describe()}) {
     SCOPED_TRACE(std::string(info->type));
-    InstanceDef def;
+    skill::InstanceDef def;
     def.name = "x";
     def.info = info;
     try {
-      build_primitive(def, bound, bus, wrench);
+      skill::build_primitive(def, bound, bus, wrench);
       FAIL() << "built without a dither";
     } catch (const ParamError& e) {
       EXPECT_EQ(e.param(), info->inputs[info->type == "correlation" ? 0 : 1].name);

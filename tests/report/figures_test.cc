@@ -33,14 +33,14 @@ struct TempDir {
 
 // The D-connector skill on the scripted cell, traced as smp run traces.
 fs::path scripted_trace(const fs::path& dir, bool goal_detection) {
-  std::vector<Override> overrides;
+  std::vector<skill::Override> overrides;
   if (!goal_detection) overrides.push_back({"goal_detection", "false"});
-  SkillLoad r =
-      load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml", overrides);
+  skill::SkillLoad r = skill::load_skill_file(
+      std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml", overrides);
   EXPECT_TRUE(r.skill);
   if (!r.skill) return {};
-  SensingChain sensing(r.skill->sensing);
-  SkillMachine skill(std::move(*r.skill));
+  skill::SensingChain sensing(r.skill->sensing);
+  skill::SkillMachine skill(std::move(*r.skill));
   test::ScriptedRobot robot;
   ControlCycle cycle(robot, sensing, skill);
   const fs::path path = dir / (goal_detection ? "trace.csv" : "trace_no_goal.csv");
@@ -74,12 +74,12 @@ TEST(Figures, DrawsFigures5And6AsPngFromAScriptedRun) {
   const fs::path path = scripted_trace(dir.path, true);
   const Trace trace = read_trace(path.string());
   ASSERT_GT(trace.rows(), 1000u);
-  EXPECT_EQ(correlation_column(trace, {}), "mated.value");
+  EXPECT_EQ(report::correlation_column(trace, {}), "mated.value");
   const fs::path out = dir.path / "figures";
   std::vector<std::string> files;
   try {
-    files = write_figures(trace, out.string());
-  } catch (const GnuplotError& e) {
+    files = report::write_figures(trace, out.string());
+  } catch (const report::GnuplotError& e) {
     FAIL() << e.what();
   }
   const std::vector<std::string> names = {"fig5a_velocity_commands.png", "fig5b_correlation.png",
@@ -100,11 +100,11 @@ TEST(Figures, DrawsFigures5And6AsPngFromAScriptedRun) {
 TEST(Figures, DrawsThePartsTrueMotionWhenTheTraceHasGroundTruth) {
   ASSERT_TRUE(gnuplot_installed());
   TempDir dir("truth");
-  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) +
-                                "/tests/skill_files/good/dconnector_scripted.yaml");
+  skill::SkillLoad r = skill::load_skill_file(std::string(SMP_SOURCE_DIR) +
+                                              "/tests/skill_files/good/dconnector_scripted.yaml");
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
-  SensingChain sensing(r.skill->sensing);
-  SkillMachine skill(std::move(*r.skill));
+  skill::SensingChain sensing(r.skill->sensing);
+  skill::SkillMachine skill(std::move(*r.skill));
   test::ScriptedRobot robot;
   ControlCycle cycle(robot, sensing, skill);
   const fs::path path = dir.path / "trace.csv";
@@ -119,10 +119,11 @@ TEST(Figures, DrawsThePartsTrueMotionWhenTheTraceHasGroundTruth) {
     trace.record(c);
   });
   trace.stop();
-  FigureOptions options;
+  report::FigureOptions options;
   options.keep_scripts = true;
   const fs::path out = dir.path / "figures";
-  const std::vector<std::string> files = write_figures(read_trace(path.string()), out.string(), options);
+  const std::vector<std::string> files =
+      report::write_figures(read_trace(path.string()), out.string(), options);
   EXPECT_NE(std::find(files.begin(), files.end(), (out / "truth.png").string()), files.end());
   expect_png(out / "truth.png");
   std::ifstream gp(out / "truth.gp");
@@ -138,10 +139,10 @@ TEST(Figures, KeepsTheScriptsAndDataWhenAskedAndPlotsARunWithoutGoalDetection) {
   TempDir dir("keep");
   const Trace trace = read_trace(scripted_trace(dir.path, false).string());
   EXPECT_NE(trace.states.back(), "mated");  // the motion went on after mating
-  FigureOptions options;
+  report::FigureOptions options;
   options.keep_scripts = true;
   options.dither_figures = true;
-  const auto files = write_figures(trace, dir.path.string(), options);
+  const auto files = report::write_figures(trace, dir.path.string(), options);
   ASSERT_EQ(files.size(), 5u + 1u + 5u);  // PNGs, the data, one script per figure
   for (std::size_t i = 0; i < 5; ++i) expect_png(files[i]);
   for (const auto& f : files) EXPECT_TRUE(fs::exists(f)) << f;
@@ -162,13 +163,13 @@ TEST(Figures, AFigureThatFailsLeavesNoPngAndTheOthersAreDrawn) {
                          " exit 1;; esac\n"
                          "exec gnuplot \"$@\"\n";
   fs::permissions(fake, fs::perms::owner_all);
-  FigureOptions options;
+  report::FigureOptions options;
   options.gnuplot = fake.string();
   const fs::path out = dir.path / "figures";
   try {
-    write_figures(trace, out.string(), options);
+    report::write_figures(trace, out.string(), options);
     ADD_FAILURE() << "expected FiguresIncomplete";
-  } catch (const FiguresIncomplete& e) {
+  } catch (const report::FiguresIncomplete& e) {
     EXPECT_TRUE(std::string(e.what()).starts_with("drew 4 of 5 figures; gnuplot failed to draw "
                                                   "fig6c_force.png.part (exit status 1)"))
         << e.what();
@@ -190,27 +191,28 @@ TEST(Figures, RejectsABadAxisAnAbsentCorrelationColumnAndAMissingGnuplot) {
       "0.001,b,1,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1.2\n",
       "mini.csv");
   TempDir dir("reject");
-  FigureOptions bad_axis;
+  report::FigureOptions bad_axis;
   bad_axis.axis = 'q';
-  EXPECT_THROW(write_figures(trace, dir.path.string(), bad_axis), std::runtime_error);
-  FigureOptions absent;
+  EXPECT_THROW(report::write_figures(trace, dir.path.string(), bad_axis), std::runtime_error);
+  report::FigureOptions absent;
   absent.correlation = "nope.value";
   try {
-    write_figures(trace, dir.path.string(), absent);
+    report::write_figures(trace, dir.path.string(), absent);
     ADD_FAILURE() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("nope.value"), std::string::npos) << e.what();
   }
-  FigureOptions no_gnuplot;
+  report::FigureOptions no_gnuplot;
   no_gnuplot.gnuplot = "smp-there-is-no-such-gnuplot";
   try {
-    write_figures(trace, dir.path.string(), no_gnuplot);
+    report::write_figures(trace, dir.path.string(), no_gnuplot);
     ADD_FAILURE() << "expected an error";
-  } catch (const GnuplotError& e) {
+  } catch (const report::GnuplotError& e) {
     EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(write_figures(parse_trace("t,state,fx\n0,a,1\n", "x.csv"), dir.path.string()),
-               std::runtime_error);
+  EXPECT_THROW(
+      report::write_figures(parse_trace("t,state,fx\n0,a,1\n", "x.csv"), dir.path.string()),
+      std::runtime_error);
 }
 
 TEST(TraceReader, EmptyCellsReadAsNaNAndTheStateAsText) {

@@ -61,9 +61,10 @@ Trace stored_skill_trace(const std::string& skill, const std::vector<std::string
 }
 
 TEST(GoalFigures, FindTheSkillsCorrelationsWithTheirThresholdsAndDitherAxes) {
-  SkillLoad load = load_skill_file(kSource + "/tests/skill_files/good/two_correlations.yaml");
+  skill::SkillLoad load =
+      skill::load_skill_file(kSource + "/tests/skill_files/good/two_correlations.yaml");
   ASSERT_TRUE(load.skill) << load.diagnostics.text();
-  const std::vector<SkillCorrelation> c = skill_correlations(*load.skill);
+  const std::vector<report::SkillCorrelation> c = report::skill_correlations(*load.skill);
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].instance, "mated");
   EXPECT_EQ(c[0].column, "mated.value");
@@ -82,8 +83,8 @@ TEST(GoalFigures, FindTheSkillsCorrelationsWithTheirThresholdsAndDitherAxes) {
 TEST(GoalFigures, TheDsubSkillsFiguresUseItsOwnThreshold) {
   const std::string dsub = kSource + "/skills/dsub.yaml";
   const Trace plain = stored_skill_trace(dsub, {}, {"mated.value"});
-  ASSERT_TRUE(trace_skill(plain));
-  std::vector<GoalFigure> g = goal_figures(plain, {});
+  ASSERT_TRUE(report::trace_skill(plain));
+  std::vector<report::GoalFigure> g = report::goal_figures(plain, {});
   ASSERT_EQ(g.size(), 1u);
   EXPECT_EQ(g[0].column, "mated.value");
   EXPECT_EQ(g[0].suffix, "");
@@ -92,14 +93,14 @@ TEST(GoalFigures, TheDsubSkillsFiguresUseItsOwnThreshold) {
 
   const Trace retuned = stored_skill_trace(
       dsub, {"goal_threshold=0.72", "start.position_error.x=0.001"}, {"mated.value"});
-  g = goal_figures(retuned, {});
+  g = report::goal_figures(retuned, {});
   ASSERT_EQ(g.size(), 1u);
   EXPECT_DOUBLE_EQ(g[0].threshold, 0.72) << "the recorded --set is the skill's threshold";
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   TempDir dir("dsub");
-  FigureOptions options;
+  report::FigureOptions options;
   options.keep_scripts = true;
-  write_figures(retuned, dir.path.string(), options);
+  report::write_figures(retuned, dir.path.string(), options);
   for (const char* script : {"fig5b_correlation.gp", "fig6a_correlation.gp"}) {
     const std::string s = text_of(dir.path / script);
     EXPECT_NE(s.find("0.72 with lines"), std::string::npos) << script << ":\n" << s;
@@ -115,29 +116,29 @@ TEST(GoalFigures, TheDsubSkillsFiguresUseItsOwnThreshold) {
 TEST(GoalFigures, ExplicitOptionsWinOverTheSkill) {
   const Trace trace = stored_skill_trace(kSource + "/skills/dconnector_9pin.yaml",
                                          {"goal_threshold=0.9"}, {"mated.value", "watch.value"});
-  std::vector<GoalFigure> g = goal_figures(trace, {});
+  std::vector<report::GoalFigure> g = report::goal_figures(trace, {});
   ASSERT_EQ(g.size(), 2u);
   EXPECT_EQ(g[0].column, "mated.value");
   EXPECT_EQ(g[0].suffix, "_mated");
   EXPECT_EQ(g[1].column, "watch.value");
   EXPECT_EQ(g[1].suffix, "_watch");
-  for (const GoalFigure& f : g) EXPECT_DOUBLE_EQ(f.threshold, 0.9);
+  for (const report::GoalFigure& f : g) EXPECT_DOUBLE_EQ(f.threshold, 0.9);
 
-  FigureOptions one;
+  report::FigureOptions one;
   one.correlation = "watch.value";
-  g = goal_figures(trace, one);
+  g = report::goal_figures(trace, one);
   ASSERT_EQ(g.size(), 1u);
   EXPECT_EQ(g[0].column, "watch.value");
   EXPECT_EQ(g[0].suffix, "");
   EXPECT_DOUBLE_EQ(g[0].threshold, 0.9);
-  EXPECT_EQ(correlation_column(trace, one), "watch.value");
+  EXPECT_EQ(report::correlation_column(trace, one), "watch.value");
 
-  FigureOptions forced;
+  report::FigureOptions forced;
   forced.threshold = 0.5;
   forced.axis = 'z';
-  g = goal_figures(trace, forced);
+  g = report::goal_figures(trace, forced);
   ASSERT_EQ(g.size(), 2u);
-  for (const GoalFigure& f : g) {
+  for (const report::GoalFigure& f : g) {
     EXPECT_DOUBLE_EQ(f.threshold, 0.5);
     EXPECT_EQ(f.axis, 'z');
   }
@@ -147,12 +148,12 @@ TEST(GoalFigures, ExplicitOptionsWinOverTheSkill) {
 // columns: the peg's `depth` is a distance limit (m), not a correlation.
 TEST(GoalFigures, ASkillWithoutACorrelationGetsNone) {
   const Trace trace = stored_skill_trace(kSource + "/skills/peg_in_hole.yaml", {}, {"depth.value"});
-  ASSERT_TRUE(trace_skill(trace));
-  EXPECT_TRUE(goal_figures(trace, {}).empty());
-  EXPECT_EQ(correlation_column(trace, {}), "");
+  ASSERT_TRUE(report::trace_skill(trace));
+  EXPECT_TRUE(report::goal_figures(trace, {}).empty());
+  EXPECT_EQ(report::correlation_column(trace, {}), "");
   Trace hand = trace;
   hand.header.clear();
-  EXPECT_EQ(correlation_column(hand, {}), "depth.value") << "without the skill: a guess";
+  EXPECT_EQ(report::correlation_column(hand, {}), "depth.value") << "without the skill: a guess";
 }
 
 // Without a stored skill (an older trace, one made by hand) or with one that does not load, the
@@ -161,16 +162,16 @@ TEST(GoalFigures, ATraceWithoutItsSkillFallsBackToTheColumnsName) {
   Trace hand =
       stored_skill_trace(kSource + "/skills/dsub.yaml", {}, {"corr_a.value", "mated.value"});
   hand.header.clear();
-  std::vector<GoalFigure> g = goal_figures(hand, {});
+  std::vector<report::GoalFigure> g = report::goal_figures(hand, {});
   ASSERT_EQ(g.size(), 1u);
   EXPECT_EQ(g[0].column, "mated.value");
   EXPECT_DOUBLE_EQ(g[0].threshold, 0.95);
   EXPECT_EQ(g[0].axis, 'x');
   hand.header = {"skill-file: skill: broken", "skill-file: primitives: [1"};
   std::string why;
-  EXPECT_FALSE(trace_skill(hand, &why));
+  EXPECT_FALSE(report::trace_skill(hand, &why));
   EXPECT_FALSE(why.empty());
-  g = goal_figures(hand, {});
+  g = report::goal_figures(hand, {});
   ASSERT_EQ(g.size(), 1u);
   EXPECT_EQ(g[0].column, "mated.value");
 }
@@ -182,10 +183,10 @@ TEST(GoalFigures, TwoCorrelationInstancesGetAFigureEachWithTheirThresholdAndAxis
       << "gnuplot is not installed: it is a project dependency (Debian: gnuplot-nox)";
   TempDir dir("two");
   const std::string skill_path = kSource + "/tests/skill_files/good/two_correlations.yaml";
-  SkillLoad r = load_skill_file(skill_path);
+  skill::SkillLoad r = skill::load_skill_file(skill_path);
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
-  SensingChain sensing(r.skill->sensing);
-  SkillMachine skill(std::move(*r.skill));
+  skill::SensingChain sensing(r.skill->sensing);
+  skill::SkillMachine skill(std::move(*r.skill));
   test::ScriptedRobot robot;
   ControlCycle cycle(robot, sensing, skill);
   const fs::path path = dir.path / "trace.csv";
@@ -197,10 +198,10 @@ TEST(GoalFigures, TwoCorrelationInstancesGetAFigureEachWithTheirThresholdAndAxis
     trace.stop();
   }
   const Trace trace = read_trace(path.string());
-  FigureOptions options;
+  report::FigureOptions options;
   options.keep_scripts = true;
   const fs::path out = dir.path / "figures";
-  const std::vector<std::string> files = write_figures(trace, out.string(), options);
+  const std::vector<std::string> files = report::write_figures(trace, out.string(), options);
   std::vector<std::string> pngs;
   for (const std::string& f : files)
     if (f.ends_with(".png")) pngs.push_back(fs::path(f).filename().string());

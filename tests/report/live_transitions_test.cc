@@ -31,7 +31,7 @@ TEST(LiveTransitions, PrintsEveryTransitionOnceInOrderFromAnotherThread) {
   std::FILE* out = std::tmpfile();
   ASSERT_NE(out, nullptr);
   {
-    LiveTransitions live(run.skill, out);
+    report::LiveTransitions live(run.skill, out);
     std::thread cycle_thread([&] {
       std::size_t seen = 0;
       run_lockstep(run.cycle, run.robot, 60.0, [&](const ControlCycle& c) {
@@ -45,25 +45,27 @@ TEST(LiveTransitions, PrintsEveryTransitionOnceInOrderFromAnotherThread) {
     live.finish();
   }
   ASSERT_GE(run.skill.transitions().size(), 3u);  // the scripted skill goes through its states
-  std::string expected = start_line(run.definition, run.cycle.skill_start_time());
-  for (const TransitionRecord& t : run.skill.transitions()) expected += transition_line(run.definition, t);
+  std::string expected = report::start_line(run.definition, run.cycle.skill_start_time());
+  for (const skill::TransitionRecord& t : run.skill.transitions())
+    expected += report::transition_line(run.definition, t);
   EXPECT_EQ(read_all(out), expected);
   std::fclose(out);
 }
 
 TEST(LiveTransitions, LinesGiveTheTimeTheStatesAndTheEvent) {
   test::ScriptedRun run;
-  const SkillDefinition& d = run.definition;
-  TransitionRecord t;
+  const skill::SkillDefinition& d = run.definition;
+  skill::TransitionRecord t;
   t.t = 0.585;
   t.from = static_cast<std::uint16_t>(d.initial);
   t.to = static_cast<std::uint16_t>(d.initial == 0 ? 1 : 0);
   t.instance = 0;
   t.event = Event::kContact;
-  EXPECT_EQ(transition_line(d, t), "     0.585 s  " + d.states[t.from].name + " -> " + d.states[t.to].name +
-                                       " on " + d.instances[0].name + ".contact\n");
-  EXPECT_EQ(start_line(d, 0.221), "     0.000 s  start in '" + d.states[d.initial].name +
-                                      "' (sensor tared for 0.221 s)\n");
+  EXPECT_EQ(report::transition_line(d, t), "     0.585 s  " + d.states[t.from].name + " -> " +
+                                               d.states[t.to].name + " on " + d.instances[0].name +
+                                               ".contact\n");
+  EXPECT_EQ(report::start_line(d, 0.221), "     0.000 s  start in '" + d.states[d.initial].name +
+                                              "' (sensor tared for 0.221 s)\n");
 }
 
 // publish() runs on the cycle's thread after every cycle: it allocates nothing (the printer
@@ -72,7 +74,7 @@ TEST(LiveTransitions, PublishMakesNoHeapAllocation) {
   test::ScriptedRun run;
   std::FILE* out = std::tmpfile();
   ASSERT_NE(out, nullptr);
-  LiveTransitions live(run.skill, out);
+  report::LiveTransitions live(run.skill, out);
   std::size_t allocations = 0, cycles = 0;
   run_lockstep(run.cycle, run.robot, 60.0, [&](const ControlCycle& c) {
     const test::AllocationScope scope;
@@ -91,7 +93,7 @@ TEST(LiveTransitions, PrintsNothingBeforeTheSkillStarts) {
   std::FILE* out = std::tmpfile();
   ASSERT_NE(out, nullptr);
   {
-    LiveTransitions live(run.skill, out);
+    report::LiveTransitions live(run.skill, out);
     live.finish();
     live.finish();  // a second finish is harmless
   }

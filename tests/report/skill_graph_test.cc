@@ -14,8 +14,8 @@
 namespace smp {
 namespace {
 
-SkillDefinition load(const std::string& text) {
-  SkillLoad r = load_skill_text(text, "graph.yaml");
+skill::SkillDefinition load(const std::string& text) {
+  skill::SkillLoad r = skill::load_skill_text(text, "graph.yaml");
   EXPECT_TRUE(r.skill) << r.diagnostics.text();
   return std::move(*r.skill);
 }
@@ -54,7 +54,7 @@ initial: seek
 )";
 
 TEST(SkillGraph, EveryStateAndTransitionByItsEvent) {
-  const std::string dot = skill_dot(load(kSkill));
+  const std::string dot = report::skill_dot(load(kSkill));
   EXPECT_NE(dot.find("start -> \"seek\";"), std::string::npos) << dot;
   EXPECT_NE(dot.find("\"seek\" [shape=box, style=rounded, label=\"seek\\n[edge]\"]"),
             std::string::npos)
@@ -75,12 +75,12 @@ TEST(SkillGraph, EveryStateAndTransitionByItsEvent) {
 }
 
 TEST(SkillGraph, ASweepsCountsOnEveryEdgeAndTheUntakenOnesGrey) {
-  TransitionCounts c;
+  report::TransitionCounts c;
   c.trials = 4;
   c.taken[{"seek", "insert", "edge.contact"}] = 4;
   c.taken[{"insert", "done", "mated.goal"}] = 3;
   c.taken[{"insert", "failed", "insert/timeout.timeout"}] = 1;
-  const std::string dot = skill_dot(load(kSkill), &c);
+  const std::string dot = report::skill_dot(load(kSkill), &c);
   EXPECT_NE(dot.find("label=\"minimal: transitions taken in 4 trials\""), std::string::npos);
   EXPECT_NE(dot.find("\"seek\" -> \"insert\" [label=\"edge.contact\\n4 of 4\", penwidth=5.00];"),
             std::string::npos)
@@ -98,8 +98,8 @@ TEST(SkillGraph, DotDrawsItAsSvg) {
   const auto out = std::filesystem::path(::testing::TempDir()) / "minimal_states.svg";
   std::filesystem::remove(out);
   try {
-    render_dot(skill_dot(load(kSkill)), out, "svg");
-  } catch (const GraphvizError& e) {
+    report::render_dot(report::skill_dot(load(kSkill)), out, "svg");
+  } catch (const report::GraphvizError& e) {
     GTEST_SKIP() << e.what();  // no Graphviz on this machine: scripts/setup.sh installs it
   }
   std::string svg;
@@ -107,7 +107,8 @@ TEST(SkillGraph, DotDrawsItAsSvg) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   for (const char* state : {"seek", "insert", "done", "failed"})
     EXPECT_NE(svg.find(std::string(">") + state + "</text>"), std::string::npos) << state;
-  EXPECT_THROW(render_dot("digraph {", out, "svg"), GraphvizError) << "dot's own error";
+  EXPECT_THROW(report::render_dot("digraph {", out, "svg"), report::GraphvizError)
+      << "dot's own error";
 }
 
 }  // namespace

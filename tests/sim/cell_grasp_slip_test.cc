@@ -82,7 +82,8 @@ TEST(GraspSlip, TorqueLimitLetsThePartTurn) {
 // Issue 13: a part heavier than the hold slides out of the jaws under its own weight; the run
 // ends there, a failure that says so, with the time in the summary (not a plain timeout).
 TEST(GraspSlip, APartTooHeavyForTheHoldLeavesTheGripperAndEndsTheRun) {
-  SkillLoad skill = load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
+  skill::SkillLoad skill =
+      skill::load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
   ASSERT_TRUE(skill.skill) << skill.diagnostics.text();
   WorldConfig c;
   c.start.position = Vec3(0, -0.012, 0.01);  // in free space above the table

@@ -31,13 +31,13 @@ TEST(CellHalt, StopsTheServoAndIgnoresLaterCommands) {
 }
 
 struct Inputs {
-  SkillDefinition skill;
+  skill::SkillDefinition skill;
   WorldConfig world;
 };
 
 Inputs dconnector() {
   const std::string root = SMP_SOURCE_DIR;
-  SkillLoad s = load_skill_file(root + "/skills/dconnector_9pin.yaml");
+  skill::SkillLoad s = skill::load_skill_file(root + "/skills/dconnector_9pin.yaml");
   if (!s.skill) throw std::runtime_error(s.diagnostics.text());
   WorldLoad w = load_world_file(root + "/worlds/dconnector_9pin.yaml");
   if (!w.world) throw std::runtime_error(w.diagnostics.text());

@@ -45,9 +45,10 @@ std::int64_t scaled(std::int64_t n) {
   return std::max<std::int64_t>(1, std::llround(static_cast<double>(n) * campaign_scale()));
 }
 
-const SkillDefinition& skill_definition() {
-  static const SkillDefinition def = [] {
-    SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
+const skill::SkillDefinition& skill_definition() {
+  static const skill::SkillDefinition def = [] {
+    skill::SkillLoad r =
+        skill::load_skill_file(std::string(SMP_SOURCE_DIR) + "/skills/dconnector_9pin.yaml");
     if (!r.skill) throw std::runtime_error(r.diagnostics.text());
     return std::move(*r.skill);
   }();
@@ -69,8 +70,8 @@ struct Stack {
       : sensing(skill_definition().sensing),
         skill(skill_definition()),
         cycle(robot, sensing, skill, 2.0, limits) {}
-  SensingChain sensing;
-  SkillMachine skill;
+  skill::SensingChain sensing;
+  skill::SkillMachine skill;
   ControlCycle cycle;
 };
 

@@ -4,10 +4,10 @@
 namespace smp {
 namespace {
 
-using config::TransitionKind;
+using skill::TransitionKind;
 
 TEST_F(PassTest, DesugarTurnsTimeoutAndDistanceIntoHiddenInstancesInDeclarationOrder) {
-  config::SkillFileSchema s = parse(R"(skill: s
+  skill::SkillFileSchema s = parse(R"(skill: s
 primitives:
   edge: {type: guarded_move, direction: [0, 1, 0]}
 states:
@@ -20,14 +20,14 @@ states:
 initial: seek
 )");
   ASSERT_TRUE(messages().empty()) << d_.text();
-  config::desugar(s);
+  skill::desugar(s);
   EXPECT_TRUE(messages().empty());  // desugar has nothing to say
 
   // The user's instance first, then the hidden ones in the order the state declares them.
   ASSERT_EQ(s.primitives.size(), 3u);
   EXPECT_EQ(s.primitives[0].name, "edge");
-  const config::PrimitiveSchema& distance = s.primitives[1];
-  EXPECT_EQ(distance.role, InstanceRole::kHidden);
+  const skill::PrimitiveSchema& distance = s.primitives[1];
+  EXPECT_EQ(distance.role, skill::InstanceRole::kHidden);
   EXPECT_EQ(distance.name, "seek/distance");
   EXPECT_EQ(distance.type, "distance_limit");
   EXPECT_EQ(distance.what, "state 'seek': 'distance'");
@@ -36,7 +36,7 @@ initial: seek
   EXPECT_EQ(distance.body[0].shown, "beyond");
   EXPECT_EQ(distance.body[1].name, "direction");
   EXPECT_EQ(distance.body[2].name, "frame");
-  const config::PrimitiveSchema& timeout = s.primitives[2];
+  const skill::PrimitiveSchema& timeout = s.primitives[2];
   EXPECT_EQ(timeout.name, "seek/timeout");
   EXPECT_EQ(timeout.type, "timeout");
   ASSERT_EQ(timeout.body.size(), 1u);
@@ -44,11 +44,11 @@ initial: seek
   EXPECT_EQ(timeout.body[0].shown, "after");
   EXPECT_EQ(timeout.body[0].value.Scalar(), "10 s");
 
-  const config::StateSchema& seek = s.states[0];
+  const skill::StateSchema& seek = s.states[0];
   EXPECT_EQ(seek.hidden_run, (std::vector<std::string>{"seek/distance", "seek/timeout"}));
   ASSERT_EQ(seek.run.size(), 1u);  // the file's run list stays as written
   ASSERT_EQ(seek.transitions.size(), 3u);
-  for (const config::TransitionSchema& t : seek.transitions) {
+  for (const skill::TransitionSchema& t : seek.transitions) {
     EXPECT_EQ(t.kind, TransitionKind::kEvent);
     EXPECT_TRUE(t.limit.empty());
   }
@@ -65,14 +65,14 @@ initial: seek
 }
 
 TEST_F(PassTest, DesugarLeavesAFileWithoutSugarAsItWas) {
-  config::SkillFileSchema s = parse(R"(skill: s
+  skill::SkillFileSchema s = parse(R"(skill: s
 primitives: {edge: {type: guarded_move, direction: [0, 1, 0]}}
 states:
   seek: {run: [edge], on: {edge.contact: done}}
   done: {final: success, reason: found}
 initial: seek
 )");
-  config::desugar(s);
+  skill::desugar(s);
   EXPECT_EQ(s.primitives.size(), 1u);
   EXPECT_TRUE(s.states[0].hidden_run.empty());
   ASSERT_EQ(s.states[0].transitions.size(), 1u);

@@ -17,11 +17,11 @@ TEST(Factory, EveryCatalogTypeHasABuilder) {
   Primitive* bound[] = {&dither};
   for (const PrimitiveInfo* info : primitive_catalog()) {
     SCOPED_TRACE(std::string(info->type));
-    InstanceDef def;
+    skill::InstanceDef def;
     def.name = "x";
     def.info = info;
     try {
-      auto p = build_primitive(def, bound, bus, wrench);
+      auto p = skill::build_primitive(def, bound, bus, wrench);
       ASSERT_NE(p, nullptr);
       EXPECT_EQ(&p->info(), info);
     } catch (const ParamError& e) {

@@ -12,22 +12,22 @@ namespace {
 
 std::string source_path(const std::string& relative) { return std::string(SMP_SOURCE_DIR) + "/" + relative; }
 
-const InstanceDef& instance(const SkillDefinition& s, const std::string& name) {
-  for (const InstanceDef& i : s.instances) {
+const skill::InstanceDef& instance(const skill::SkillDefinition& s, const std::string& name) {
+  for (const skill::InstanceDef& i : s.instances) {
     if (i.name == name) return i;
   }
   throw std::runtime_error("no instance " + name);
 }
 
 TEST(Loader, LoadsTheDConnectorSkill) {
-  const SkillLoad r = load_skill_file(source_path("skills/dconnector_9pin.yaml"));
+  const skill::SkillLoad r = skill::load_skill_file(source_path("skills/dconnector_9pin.yaml"));
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
   EXPECT_TRUE(r.diagnostics.all().empty()) << r.diagnostics.text();
-  const SkillDefinition& s = *r.skill;
+  const skill::SkillDefinition& s = *r.skill;
   EXPECT_EQ(s.name, "dconnector_9pin");
   EXPECT_EQ(s.states[s.initial].name, "find_edge");
   // Units converted to SI, parameter references resolved.
-  const InstanceDef& edge = instance(s, "edge");
+  const skill::InstanceDef& edge = instance(s, "edge");
   bool saw_speed = false;
   for (const auto& [index, value] : edge.values) {
     if (edge.info->params[index].name == "speed") {
@@ -41,21 +41,24 @@ TEST(Loader, LoadsTheDConnectorSkill) {
 }
 
 TEST(Loader, OverridesReplaceParametersAndAreChecked) {
-  const SkillLoad off = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detection", "false"}});
+  const skill::SkillLoad off = skill::load_skill_file(source_path("skills/dconnector_9pin.yaml"),
+                                                      {{"goal_detection", "false"}});
   ASSERT_TRUE(off.skill) << off.diagnostics.text();
   // The goal transition is gone; the 'mated' state is now unreachable (a warning, not an error).
-  for (const StateDef& st : off.skill->states) {
-    for (const TransitionDef& t : st.transitions) EXPECT_NE(t.label, "mated.goal");
+  for (const skill::StateDef& st : off.skill->states) {
+    for (const skill::TransitionDef& t : st.transitions) EXPECT_NE(t.label, "mated.goal");
   }
   EXPECT_NE(off.diagnostics.text().find("warning: state 'mated' is unreachable"), std::string::npos)
       << off.diagnostics.text();
 
-  const SkillLoad bad = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"goal_detction", "false"}});
+  const skill::SkillLoad bad = skill::load_skill_file(source_path("skills/dconnector_9pin.yaml"),
+                                                      {{"goal_detction", "false"}});
   EXPECT_FALSE(bad.skill);
   EXPECT_EQ(bad.diagnostics.all().at(0).text(),
             "--set goal_detction=false: error: unknown skill parameter 'goal_detction'; did you mean 'goal_detection'?");
 
-  const SkillLoad wrong = load_skill_file(source_path("skills/dconnector_9pin.yaml"), {{"approach_speed", "5 N"}});
+  const skill::SkillLoad wrong = skill::load_skill_file(source_path("skills/dconnector_9pin.yaml"),
+                                                        {{"approach_speed", "5 N"}});
   ASSERT_FALSE(wrong.skill);
   EXPECT_NE(wrong.diagnostics.text().find("got a force ('5 N') (from --set approach_speed=5 N)"), std::string::npos)
       << wrong.diagnostics.text();
@@ -71,7 +74,7 @@ states:
   end: {final: success, reason: done}
 initial: go
 )";
-  const SkillLoad r = load_skill_text(text, "multi.yaml");
+  const skill::SkillLoad r = skill::load_skill_text(text, "multi.yaml");
   EXPECT_FALSE(r.skill);
   ASSERT_EQ(r.diagnostics.error_count(), 3) << r.diagnostics.text();
   EXPECT_EQ(r.diagnostics.all()[0].text(),
@@ -84,14 +87,15 @@ initial: go
 }
 
 TEST(Loader, ADuplicateKeyInAPrimitiveIsReportedOnce) {
-  const SkillLoad r = load_skill_text(R"(skill: s
+  const skill::SkillLoad r = skill::load_skill_text(R"(skill: s
 primitives:
   v: {type: velocity, frame: tool, frame: task}
 states:
   go: {run: [v], timeout: {after: 1 s, to: end}}
   end: {final: success, reason: done}
 initial: go
-)", "dup.yaml");
+)",
+                                                    "dup.yaml");
   ASSERT_EQ(r.diagnostics.error_count(), 1) << r.diagnostics.text();
   EXPECT_EQ(r.diagnostics.all()[0].text(), "dup.yaml:3:36: error: primitive 'v': duplicate key 'frame' (first at line 3)");
 }
@@ -107,7 +111,7 @@ TEST(Loader, ATypeTypoIsOneErrorNotACascade) {
   for (std::size_t at = skill.find("type: dither"); at != std::string::npos;
        at = skill.find("type: dither", at))
     skill.replace(at, 12, "type: dithr");
-  const SkillLoad r = load_skill_text(skill, "dsub.yaml");
+  const skill::SkillLoad r = skill::load_skill_text(skill, "dsub.yaml");
   ASSERT_FALSE(r.skill);
   ASSERT_EQ(r.diagnostics.all().size(), 4u) << r.diagnostics.text();  // twist, wiggle, two wide
   for (const Diagnostic& d : r.diagnostics.all())
@@ -145,7 +149,7 @@ TEST(Loader, AnAliasErrorIsAtItsUseNotAtItsAnchor) {
       "states:\n"
       "  go: {run: [move, move2], on: {move2.done: end}}\n"
       "  end: {final: success, reason: ok}\n";
-  const SkillLoad r = load_skill_text(text, "alias.yaml");
+  const skill::SkillLoad r = skill::load_skill_text(text, "alias.yaml");
   ASSERT_FALSE(r.skill);
   ASSERT_GE(r.diagnostics.all().size(), 1u);
   EXPECT_EQ(r.diagnostics.all()[0].text(),

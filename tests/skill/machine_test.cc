@@ -9,8 +9,9 @@
 namespace smp {
 namespace {
 
-SkillDefinition load(const std::string& relative, const std::vector<Override>& o = {}) {
-  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/" + relative, o);
+skill::SkillDefinition load(const std::string& relative,
+                            const std::vector<skill::Override>& o = {}) {
+  skill::SkillLoad r = skill::load_skill_file(std::string(SMP_SOURCE_DIR) + "/" + relative, o);
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);
 }
@@ -24,7 +25,7 @@ struct Walk {
   double t = 0;
 };
 
-Walk run(SkillMachine& m, ScriptedCell& cell, int max_cycles) {
+Walk run(skill::SkillMachine& m, ScriptedCell& cell, int max_cycles) {
   Signals& bus = m.bus();
   m.start();
   for (int k = 0; k < max_cycles && !m.finished(); ++k) {
@@ -36,9 +37,9 @@ Walk run(SkillMachine& m, ScriptedCell& cell, int max_cycles) {
     cell.move(m.reference(), bus.dt);
   }
   Walk w;
-  const SkillDefinition& d = m.definition();
+  const skill::SkillDefinition& d = m.definition();
   w.states.push_back(d.states[d.initial].name);
-  for (const TransitionRecord& r : m.transitions()) {
+  for (const skill::TransitionRecord& r : m.transitions()) {
     w.states.push_back(d.states[r.to].name);
     w.events.push_back(d.instances[r.instance].name + "." + std::string(event_name(r.event)));
   }
@@ -48,7 +49,7 @@ Walk run(SkillMachine& m, ScriptedCell& cell, int max_cycles) {
 }
 
 TEST(SkillMachine, WalksThePapersDConnectorStatesOnScriptedSensing) {
-  SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
+  skill::SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
   ScriptedCell cell;
   const Walk w = run(m, cell, 60000);
   EXPECT_EQ(w.states, (std::vector<std::string>{"find_edge", "lift_clear", "insert", "mated"}));
@@ -59,7 +60,8 @@ TEST(SkillMachine, WalksThePapersDConnectorStatesOnScriptedSensing) {
 }
 
 TEST(SkillMachine, WithoutGoalDetectionTheMotionGoesOnUntilTheTimeout) {
-  SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml", {{"goal_detection", "false"}}));
+  skill::SkillMachine m(
+      load("tests/skill_files/good/dconnector_scripted.yaml", {{"goal_detection", "false"}}));
   ScriptedCell cell;
   const Walk w = run(m, cell, 60000);
   EXPECT_EQ(w.states, (std::vector<std::string>{"find_edge", "lift_clear", "insert", "timed_out"}));
@@ -69,7 +71,7 @@ TEST(SkillMachine, WithoutGoalDetectionTheMotionGoesOnUntilTheTimeout) {
 TEST(SkillMachine, AnInstanceInTwoConsecutiveStatesKeepsItsInnerState) {
   // The guarded move 'edge' runs in find_edge and lift_clear: it must still be maintaining
   // contact (not seeking again) after the transition, as in the paper.
-  SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
+  skill::SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
   ScriptedCell cell;
   Signals& bus = m.bus();
   m.start();
@@ -102,9 +104,9 @@ states:
   end: {final: success, reason: done}
 initial: a
 )";
-  SkillLoad r = load_skill_text(text, "switch.yaml");
+  skill::SkillLoad r = skill::load_skill_text(text, "switch.yaml");
   ASSERT_TRUE(r.skill) << r.diagnostics.text();
-  SkillMachine m(std::move(*r.skill));
+  skill::SkillMachine m(std::move(*r.skill));
   m.bus().wrench = Wrench(Vec3(0, 0, 4), Vec3::Zero());  // a steady 4 N push
   m.start();
   double previous = 0, biggest_jump = 0;
@@ -146,9 +148,9 @@ states:
   end: {final: success, reason: done}
 initial: a
 )";
-  SkillLoad r = load_skill_text(text, "chain.yaml");
+  skill::SkillLoad r = skill::load_skill_text(text, "chain.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
-  SkillMachine m(std::move(*r.skill));
+  skill::SkillMachine m(std::move(*r.skill));
   m.bus().wrench = Wrench(Vec3(0, 0, 5), Vec3::Zero());
   m.start();
   int k = 0;
@@ -164,7 +166,7 @@ TEST(SkillMachine, AtMostOneTransitionPerCycleUnlessTheFileSaysOtherwise) {
 }
 
 TEST(SkillMachine, AWholeSkillRunAllocatesNothingInTheCycle) {
-  SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
+  skill::SkillMachine m(load("tests/skill_files/good/dconnector_scripted.yaml"));
   ScriptedCell cell;
   Signals& bus = m.bus();
   m.start();

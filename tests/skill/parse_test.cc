@@ -4,7 +4,7 @@
 namespace smp {
 namespace {
 
-using config::TransitionKind;
+using skill::TransitionKind;
 
 const std::string kFile = R"(skill: s
 description: a test
@@ -27,7 +27,7 @@ initial: seek
 )";
 
 TEST_F(PassTest, ParseKeepsEverySectionAsWrittenInOrder) {
-  const config::SkillFileSchema s = parse(kFile);
+  const skill::SkillFileSchema s = parse(kFile);
   EXPECT_TRUE(messages().empty()) << d_.text();
   EXPECT_EQ(s.name, "s");
   EXPECT_EQ(s.description, "a test");
@@ -40,11 +40,11 @@ TEST_F(PassTest, ParseKeepsEverySectionAsWrittenInOrder) {
   ASSERT_EQ(s.sensing.size(), 2u);
   EXPECT_EQ(s.sensing[0].name, "sensing.low_pass");
   EXPECT_EQ(s.sensing[0].what, "sensing 'low_pass'");
-  EXPECT_EQ(s.sensing[0].role, InstanceRole::kSensing);
+  EXPECT_EQ(s.sensing[0].role, skill::InstanceRole::kSensing);
   EXPECT_EQ(s.sensing[1].type, "tare");
   ASSERT_EQ(s.primitives.size(), 1u);
-  const config::PrimitiveSchema& edge = s.primitives[0];
-  EXPECT_EQ(edge.role, InstanceRole::kPrimitive);
+  const skill::PrimitiveSchema& edge = s.primitives[0];
+  EXPECT_EQ(edge.role, skill::InstanceRole::kPrimitive);
   EXPECT_EQ(edge.type, "guarded_move");
   ASSERT_EQ(edge.body.size(), 2u);  // `type` is not a parameter
   EXPECT_EQ(edge.body[0].name, "speed");
@@ -53,7 +53,7 @@ TEST_F(PassTest, ParseKeepsEverySectionAsWrittenInOrder) {
   EXPECT_EQ(config::at("t.yaml", edge.name_node).line, 9);
 
   ASSERT_EQ(s.states.size(), 2u);
-  const config::StateSchema& seek = s.states[0];
+  const skill::StateSchema& seek = s.states[0];
   ASSERT_EQ(seek.run.size(), 1u);  // a single name is a list of one
   EXPECT_EQ(seek.run[0].Scalar(), "edge");
   // `timeout:` comes before `on:` in the file, so it is the first way out.
@@ -124,7 +124,7 @@ states:
 TEST_F(PassTest, ParseRefusesARootThatIsNotAMapping) {
   const auto root = config::parse_yaml("- a\n- b\n", "t.yaml", d_);
   ASSERT_TRUE(root);
-  EXPECT_FALSE(config::parse_skill_file(*root, c_));
+  EXPECT_FALSE(skill::parse_skill_file(*root, c_));
   EXPECT_EQ(messages(),
             (std::vector<std::string>{
                 "t.yaml:1:1: error: a skill file is a mapping with the keys 'skill', 'primitives', "

@@ -14,18 +14,18 @@ namespace smp {
 class PassTest : public ::testing::Test {
  protected:
   // Pass 1 on `text` (asserted to be valid YAML).
-  config::SkillFileSchema parse(const std::string& text) {
+  skill::SkillFileSchema parse(const std::string& text) {
     const auto root = config::parse_yaml(text, "t.yaml", d_);
     EXPECT_TRUE(root) << d_.text();
-    auto schema = root ? config::parse_skill_file(*root, c_) : std::nullopt;
-    return schema ? std::move(*schema) : config::SkillFileSchema{};
+    auto schema = root ? skill::parse_skill_file(*root, c_) : std::nullopt;
+    return schema ? std::move(*schema) : skill::SkillFileSchema{};
   }
   // Passes 1 to 3b: the instances of `text`, with its parameters read.
-  config::SkillFileSchema parse_and_read_instances(const std::string& text) {
+  skill::SkillFileSchema parse_and_read_instances(const std::string& text) {
     auto schema = parse(text);
-    config::desugar(schema);
-    config::read_skill_parameters(schema.parameters, {}, c_);
-    config::read_instances(schema, c_, def_, places_);
+    skill::desugar(schema);
+    skill::read_skill_parameters(schema.parameters, {}, c_);
+    skill::read_instances(schema, c_, def_, places_);
     return schema;
   }
   // Every message so far, "t.yaml:L:C: error: ...", in order.
@@ -36,9 +36,9 @@ class PassTest : public ::testing::Test {
   }
 
   Diagnostics d_;
-  config::SkillFileContext c_{"t.yaml", d_};
-  SkillDefinition def_;
-  config::ParamPlaces places_;
+  skill::SkillFileContext c_{"t.yaml", d_};
+  skill::SkillDefinition def_;
+  skill::ParamPlaces places_;
 };
 
 }  // namespace smp

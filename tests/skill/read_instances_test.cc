@@ -4,7 +4,7 @@
 namespace smp {
 namespace {
 
-double real_param(const InstanceDef& inst, const std::string& name) {
+double real_param(const skill::InstanceDef& inst, const std::string& name) {
   for (const auto& [index, value] : inst.values) {
     if (inst.info->params[index].name == name) return std::get<double>(value);
   }
@@ -25,20 +25,20 @@ initial: seek
 )");
   EXPECT_TRUE(messages().empty()) << d_.text();
   ASSERT_EQ(def_.instances.size(), 2u);
-  const InstanceDef& edge = def_.instances[0];
+  const skill::InstanceDef& edge = def_.instances[0];
   EXPECT_EQ(edge.info->type, "guarded_move");
-  EXPECT_EQ(edge.role, InstanceRole::kPrimitive);
+  EXPECT_EQ(edge.role, skill::InstanceRole::kPrimitive);
   EXPECT_DOUBLE_EQ(real_param(edge, "speed"), 5e-3);  // m/s, through the parameter
   EXPECT_EQ(edge.where.line, 6);
-  const InstanceDef& timeout = def_.instances[1];
+  const skill::InstanceDef& timeout = def_.instances[1];
   EXPECT_EQ(timeout.name, "seek/timeout");
-  EXPECT_EQ(timeout.role, InstanceRole::kHidden);
+  EXPECT_EQ(timeout.role, skill::InstanceRole::kHidden);
   EXPECT_DOUBLE_EQ(real_param(timeout, "duration"), 120.0);  // s
   EXPECT_EQ(timeout.where.line, 8);                          // at its `timeout:`
   // The stage goes to its place in the chain, known to be sensing by its role.
   EXPECT_TRUE(def_.sensing.low_pass);
   EXPECT_FALSE(def_.sensing.tare || def_.sensing.gravity);
-  EXPECT_EQ(def_.sensing.low_pass_def.role, InstanceRole::kSensing);
+  EXPECT_EQ(def_.sensing.low_pass_def.role, skill::InstanceRole::kSensing);
   EXPECT_DOUBLE_EQ(real_param(def_.sensing.low_pass_def, "cutoff"), 50.0);
   // Places of what the file wrote, for the trial build's messages; none for the sugar.
   EXPECT_EQ(places_.at({"edge", "speed"}).line, 6);

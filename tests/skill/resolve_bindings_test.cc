@@ -18,8 +18,8 @@ states:
   done: {final: success, reason: mated}
 initial: insert
 )");
-  config::resolve_states(schema, c_, def_);
-  config::resolve_bindings(schema, c_, def_);
+  skill::resolve_states(schema, c_, def_);
+  skill::resolve_bindings(schema, c_, def_);
   EXPECT_TRUE(messages().empty()) << d_.text();
   EXPECT_EQ(def_.instances[2].bindings, (std::vector<std::size_t>{1}));
   EXPECT_TRUE(def_.instances[0].bindings.empty());
@@ -35,9 +35,9 @@ states:
   done: {final: success, reason: mated}
 initial: insert
 )");
-  config::resolve_states(schema, c_, def_);
+  skill::resolve_states(schema, c_, def_);
   EXPECT_TRUE(messages().empty()) << d_.text();  // bindings are not the states' business
-  config::resolve_bindings(schema, c_, def_);
+  skill::resolve_bindings(schema, c_, def_);
   EXPECT_EQ(
       messages(),
       (std::vector<std::string>{

@@ -21,10 +21,10 @@ states:
   failed: {final: failure, reason: lost}
 initial: seek
 )");
-  config::resolve_states(schema, c_, def_);
+  skill::resolve_states(schema, c_, def_);
   EXPECT_TRUE(messages().empty()) << d_.text();
   ASSERT_EQ(def_.states.size(), 3u);
-  const StateDef& seek = def_.states[0];
+  const skill::StateDef& seek = def_.states[0];
   EXPECT_EQ(seek.run, (std::vector<std::size_t>{1, 0, 2}));  // edge, wiggle, then seek/timeout
   ASSERT_EQ(seek.transitions.size(), 2u);                    // `when: false` leaves the third out
   EXPECT_EQ(seek.transitions[0].instance, 2u);
@@ -58,7 +58,7 @@ states:
   done: {final: success, run: [wiggle]}
 initial: seeek
 )");
-  config::resolve_states(schema, c_, def_);
+  skill::resolve_states(schema, c_, def_);
   EXPECT_EQ(
       messages(),
       (std::vector<std::string>{

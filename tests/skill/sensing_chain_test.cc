@@ -10,19 +10,20 @@
 namespace smp {
 namespace {
 
-SensingDef sensing(const std::string& yaml) {
+skill::SensingDef sensing(const std::string& yaml) {
   const std::string text = "skill: s\nsensing:\n" + yaml +
                            "primitives:\n  v: {type: velocity}\nstates:\n  go: {run: [v], timeout: "
                            "{after: 1 s, to: end}}\n  end: {final: success, reason: done}\ninitial: go\n";
-  SkillLoad r = load_skill_text(text, "sensing.yaml");
+  skill::SkillLoad r = skill::load_skill_text(text, "sensing.yaml");
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return r.skill->sensing;
 }
 
 TEST(SensingChain, RemovesWeightThenBiasThenFilters) {
-  SensingChain chain(sensing("  gravity_compensation: {mass: 0.2 kg, center_of_mass: [0, 0, -0.05]}\n"
-                             "  tare: {window: 0.1 s}\n"
-                             "  low_pass: {cutoff: 20 Hz}\n"));
+  skill::SensingChain chain(
+      sensing("  gravity_compensation: {mass: 0.2 kg, center_of_mass: [0, 0, -0.05]}\n"
+              "  tare: {window: 0.1 s}\n"
+              "  low_pass: {cutoff: 20 Hz}\n"));
   Signals bus;
   // Tool tilted 30 degrees about x; the sensor reads the weight (0.2 kg at 5 cm below) + a bias.
   bus.task_T_tool.orientation = Quat(Eigen::AngleAxisd(std::numbers::pi / 6, Vec3::UnitX()));
@@ -44,7 +45,7 @@ TEST(SensingChain, RemovesWeightThenBiasThenFilters) {
 }
 
 TEST(SensingChain, EmptyChainPassesTheRawWrench) {
-  SensingChain chain(SensingDef{});
+  skill::SensingChain chain(skill::SensingDef{});
   Signals bus;
   EXPECT_TRUE(chain.ready());
   const Wrench raw(Vec3(1, 2, 3), Vec3(4, 5, 6));

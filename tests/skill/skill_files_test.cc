@@ -41,7 +41,7 @@ TEST(SkillFiles, EveryBadFileFailsWithItsPinnedFirstMessage) {
     const std::string prefix = "# expect: ";
     ASSERT_EQ(text.rfind(prefix, 0), 0u) << "the first line must be '# expect: MESSAGE'";
     const std::string expected = text.substr(prefix.size(), text.find('\n') - prefix.size());
-    const SkillLoad r = load_skill_text(text, path.filename().string());
+    const skill::SkillLoad r = skill::load_skill_text(text, path.filename().string());
     EXPECT_FALSE(r.skill);
     ASSERT_FALSE(r.diagnostics.all().empty());
     EXPECT_EQ(r.diagnostics.all().front().text(), expected);
@@ -54,7 +54,7 @@ TEST(SkillFiles, TheProjectsSkillsAndTheGoodFilesLoadCleanly) {
   files.insert(files.end(), good.begin(), good.end());
   ASSERT_FALSE(files.empty());
   for (const fs::path& path : files) {
-    const SkillLoad r = load_skill_file(path.string());
+    const skill::SkillLoad r = skill::load_skill_file(path.string());
     EXPECT_TRUE(r.skill) << r.diagnostics.text();
     EXPECT_TRUE(r.diagnostics.all().empty()) << r.diagnostics.text();
   }
@@ -62,7 +62,7 @@ TEST(SkillFiles, TheProjectsSkillsAndTheGoodFilesLoadCleanly) {
 
 TEST(SkillFiles, AFileOverOneMebibyteIsRefused) {
   std::string text = "skill: big\ndescription: '" + std::string((1 << 20) + 10, 'x') + "'\n";
-  const SkillLoad r = load_skill_text(text, "big.yaml");
+  const skill::SkillLoad r = skill::load_skill_text(text, "big.yaml");
   ASSERT_FALSE(r.skill);
   EXPECT_EQ(r.diagnostics.all().front().text(),
             "big.yaml: error: file is " + std::to_string(text.size()) +
@@ -70,7 +70,7 @@ TEST(SkillFiles, AFileOverOneMebibyteIsRefused) {
 }
 
 TEST(SkillFiles, AMissingFileIsAnErrorNotACrash) {
-  const SkillLoad r = load_skill_file("no/such/skill.yaml");
+  const skill::SkillLoad r = skill::load_skill_file("no/such/skill.yaml");
   ASSERT_FALSE(r.skill);
   EXPECT_EQ(r.diagnostics.all().front().text(),
             "no/such/skill.yaml: error: cannot read it (No such file or directory)");
@@ -79,9 +79,9 @@ TEST(SkillFiles, AMissingFileIsAnErrorNotACrash) {
 // A folder, a device or a file over the bound is refused before it is read, with its real size
 // and the kind of file it was meant to be.
 TEST(SkillFiles, AFolderADeviceOrATooLargeFileIsRefusedForWhatItIs) {
-  const auto first = [](const SkillLoad& r) { return r.diagnostics.all().front().text(); };
-  EXPECT_EQ(first(load_skill_file("/")), "/: error: is a directory, not a skill file");
-  EXPECT_EQ(first(load_skill_file("/dev/zero")),
+  const auto first = [](const skill::SkillLoad& r) { return r.diagnostics.all().front().text(); };
+  EXPECT_EQ(first(skill::load_skill_file("/")), "/: error: is a directory, not a skill file");
+  EXPECT_EQ(first(skill::load_skill_file("/dev/zero")),
             "/dev/zero: error: is a character device, not a skill file");
   const std::string big = ::testing::TempDir() + "smp_big_world.yaml";
   std::ofstream(big) << std::string(10'500'575, '#');

@@ -4,19 +4,19 @@
 
 #include "smp/config/yaml_text.h"
 
-namespace smp::config {
+namespace smp::skill {
 namespace {
 
 struct Settings {
-  SkillDefinition def;
+  skill::SkillDefinition def;
   Diagnostics d;
 };
 
 Settings read(const std::string& text, const std::string& parameter = "") {
   Settings s;
-  const auto root = parse_yaml(text, "skill.yaml", s.d);
+  const auto root = config::parse_yaml(text, "skill.yaml", s.d);
   EXPECT_TRUE(root);
-  ValueReader r("skill.yaml", s.d);
+  config::ValueReader r("skill.yaml", s.d);
   if (!parameter.empty())
     r.parameters()["period"] = {YAML::Load(parameter), {"skill.yaml", 9, 3}, "", false};
   read_skill_settings(r, (*root)["settings"], s.def);
@@ -32,7 +32,7 @@ TEST(SkillSettings, ReadsTheThreeSettingsWithUnits) {
   EXPECT_EQ(s.def.max_transitions_per_cycle, 4);
   EXPECT_DOUBLE_EQ(s.def.bumpless_time, 0.08);
   const Settings none = read("settings: {}\n");
-  EXPECT_DOUBLE_EQ(none.def.control_period, SkillDefinition{}.control_period);
+  EXPECT_DOUBLE_EQ(none.def.control_period, skill::SkillDefinition{}.control_period);
 }
 
 // The messages are the skill loader's own (tests/skill_files/bad/settings_out_of_range.yaml).
@@ -49,7 +49,8 @@ TEST(SkillSettings, MessagesAreTheSkillFilesAtEachNode) {
   std::vector<std::string> got;
   for (const Diagnostic& x : s.d.all()) got.push_back(x.text());
   EXPECT_EQ(got, want);
-  EXPECT_DOUBLE_EQ(s.def.control_period, SkillDefinition{}.control_period);  // left as it was
+  EXPECT_DOUBLE_EQ(s.def.control_period,
+                   skill::SkillDefinition{}.control_period);  // left as it was
 }
 
 TEST(SkillSettings, ASettingMayBeASkillParameter) {
@@ -72,4 +73,4 @@ TEST(SkillSettings, TheTableDescribesEachSetting) {
 }
 
 }  // namespace
-}  // namespace smp::config
+}  // namespace smp::skill

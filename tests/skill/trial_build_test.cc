@@ -9,8 +9,8 @@ namespace smp {
 namespace {
 
 // A low_pass whose cutoff is past its range: only the constructor's check sees it here.
-InstanceDef bad_low_pass(const std::string& name, InstanceRole role) {
-  InstanceDef inst;
+skill::InstanceDef bad_low_pass(const std::string& name, skill::InstanceRole role) {
+  skill::InstanceDef inst;
   inst.name = name;
   inst.info = find_primitive("low_pass");
   inst.where = {"t.yaml", 3, 3};
@@ -23,23 +23,24 @@ InstanceDef bad_low_pass(const std::string& name, InstanceRole role) {
 }
 
 TEST(TrialBuild, NamesASensingStageByItsRoleAtThePlaceOfItsParameter) {
-  SkillDefinition def;
+  skill::SkillDefinition def;
   def.sensing.low_pass = true;
-  def.sensing.low_pass_def = bad_low_pass("sensing.low_pass", InstanceRole::kSensing);
+  def.sensing.low_pass_def = bad_low_pass("sensing.low_pass", skill::InstanceRole::kSensing);
   Diagnostics d;
-  config::trial_build(def, {{{"sensing.low_pass", "cutoff"}, {"t.yaml", 4, 13}}}, d);
+  skill::trial_build(def, {{{"sensing.low_pass", "cutoff"}, {"t.yaml", 4, 13}}}, d);
   ASSERT_EQ(d.error_count(), 1) << d.text();
   EXPECT_EQ(d.all()[0].where.line, 4);
   EXPECT_EQ(d.all()[0].message.rfind("sensing 'low_pass': 'cutoff' ", 0), 0u) << d.text();
 }
 
 TEST(TrialBuild, NamesAnInstanceByItsRoleNotByItsName) {
-  SkillDefinition def;
-  def.instances.push_back(bad_low_pass("sensing.looks_like_a_stage", InstanceRole::kPrimitive));
+  skill::SkillDefinition def;
+  def.instances.push_back(
+      bad_low_pass("sensing.looks_like_a_stage", skill::InstanceRole::kPrimitive));
   def.sensing.low_pass = true;
-  def.sensing.low_pass_def = bad_low_pass("filter", InstanceRole::kSensing);
+  def.sensing.low_pass_def = bad_low_pass("filter", skill::InstanceRole::kSensing);
   Diagnostics d;
-  config::trial_build(def, {}, d);  // no places: at the instances themselves
+  skill::trial_build(def, {}, d);  // no places: at the instances themselves
   ASSERT_EQ(d.error_count(), 2) << d.text();
   EXPECT_EQ(d.all()[0].where.line, 3);
   EXPECT_EQ(
@@ -50,13 +51,13 @@ TEST(TrialBuild, NamesAnInstanceByItsRoleNotByItsName) {
 }
 
 TEST(TrialBuild, ADefinitionThatBuildsGivesNoMessage) {
-  SkillDefinition def;
-  InstanceDef v;
+  skill::SkillDefinition def;
+  skill::InstanceDef v;
   v.name = "v";
   v.info = find_primitive("velocity");
   def.instances.push_back(v);
   Diagnostics d;
-  config::trial_build(def, {}, d);
+  skill::trial_build(def, {}, d);
   EXPECT_TRUE(d.all().empty()) << d.text();
 }
 

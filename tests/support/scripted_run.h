@@ -11,24 +11,26 @@
 
 namespace smp::test {
 
-inline SkillDefinition load_scripted_skill(const std::vector<Override>& overrides = {}) {
-  SkillLoad r = load_skill_file(std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml",
-                                 overrides);
+inline skill::SkillDefinition load_scripted_skill(
+    const std::vector<skill::Override>& overrides = {}) {
+  skill::SkillLoad r = skill::load_skill_file(
+      std::string(SMP_SOURCE_DIR) + "/tests/skill_files/good/dconnector_scripted.yaml", overrides);
   if (!r.skill) throw std::runtime_error(r.diagnostics.text());
   return std::move(*r.skill);
 }
 
 struct ScriptedRun {
-  explicit ScriptedRun(const std::vector<Override>& overrides = {}, const Wrench& bias = Wrench())
+  explicit ScriptedRun(const std::vector<skill::Override>& overrides = {},
+                       const Wrench& bias = Wrench())
       : definition(load_scripted_skill(overrides)),
         sensing(definition.sensing),
         skill(definition),
         robot(bias),
         cycle(robot, sensing, skill) {}
 
-  SkillDefinition definition;
-  SensingChain sensing;
-  SkillMachine skill;
+  skill::SkillDefinition definition;
+  skill::SensingChain sensing;
+  skill::SkillMachine skill;
   ScriptedRobot robot;
   ControlCycle cycle;
 };

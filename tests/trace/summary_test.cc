@@ -118,10 +118,10 @@ TEST(Summary, TheGoalTimeIsWhenTheSkillEnteredSuccessByAnyEvent) {
         (success ? "done" : "failed") +
         "\n  done: {final: success, reason: waited}\n  failed: {final: failure, reason: gave up}\n"
         "initial: hold\n";
-    SkillLoad load = load_skill_text(text, "waits.yaml");
+    skill::SkillLoad load = skill::load_skill_text(text, "waits.yaml");
     ASSERT_TRUE(load.skill) << load.diagnostics.text();
-    SensingChain sensing(load.skill->sensing);
-    SkillMachine skill(*load.skill);
+    skill::SensingChain sensing(load.skill->sensing);
+    skill::SkillMachine skill(*load.skill);
     test::ScriptedRobot robot;
     ControlCycle cycle(robot, sensing, skill);
     run_lockstep(cycle, robot, 5.0);

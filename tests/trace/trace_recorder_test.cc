@@ -67,7 +67,7 @@ TEST(TraceRecorder, EveryCycleIsARowThatReadsBackBitForBit) {
       const bool settling = c.phase() == CyclePhase::kSettling;
       std::string events;
       for (; transitions < c.skill().transitions().size(); ++transitions) {
-        const TransitionRecord& t = c.skill().transitions()[transitions];
+        const skill::TransitionRecord& t = c.skill().transitions()[transitions];
         events = definition.instances[t.instance].name + "." + std::string(event_name(t.event));
       }
       seen.push_back({c.phase(), settling ? "" : definition.states[c.skill().state()].name,

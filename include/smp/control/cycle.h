@@ -32,7 +32,8 @@ class ControlCycle {
   // All three outlive the cycle. max_settle: s, how long the tare may take before the skill
   // starts anyway (its bias then stays unknown; `tared` in the trace says so). limits: the
   // supervisor's (@throw std::invalid_argument if one is bad).
-  ControlCycle(RobotIo& robot, SensingChain& sensing, SkillMachine& skill, double max_settle = kDefaultMaxSettle,
+  ControlCycle(RobotIo& robot, skill::SensingChain& sensing, skill::SkillMachine& skill,
+               double max_settle = kDefaultMaxSettle,
                const SupervisorLimits& limits = SupervisorLimits());
 
   void step() noexcept;
@@ -49,13 +50,13 @@ class ControlCycle {
     return phase_ == CyclePhase::kFinished || phase_ == CyclePhase::kFaulted;
   }
   const Supervisor& supervisor() const noexcept { return supervisor_; }
-  const SkillMachine& skill() const noexcept { return skill_; }
-  const SensingChain& sensing() const noexcept { return sensing_; }
+  const skill::SkillMachine& skill() const noexcept { return skill_; }
+  const skill::SensingChain& sensing() const noexcept { return sensing_; }
 
  private:
   RobotIo& robot_;
-  SensingChain& sensing_;
-  SkillMachine& skill_;
+  skill::SensingChain& sensing_;
+  skill::SkillMachine& skill_;
   double dt_;
   Supervisor supervisor_;
   std::int64_t max_settle_cycles_;

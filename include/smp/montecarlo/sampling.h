@@ -25,7 +25,7 @@ TrialValues sample_trial(const SweepDefinition& sweep, std::size_t index);
 // The trial's --set overrides, split as `smp run` splits them (skill/overrides.h): skill
 // parameters and world fields.
 void overrides_of(const SweepDefinition& sweep, const TrialValues& values,
-                  std::vector<Override>& skill, std::vector<Override>& world);
+                  std::vector<skill::Override>& skill, std::vector<skill::Override>& world);
 // The same as `smp run --set` values, "name=value": the skill's, then the world's.
 std::vector<std::string> override_texts(const SweepDefinition& sweep, const TrialValues& values);
 

@@ -31,7 +31,7 @@ struct ShardManifest {
   std::size_t trials_run = 0;    // the shard's trials that ran (all of them: complete)
   int jobs = 1;                  // threads
   double wall_time_s = 0.0;      // s, its sweep's wall time
-  TransitionCounts transitions;  // over its trials (states.dot's counts)
+  report::TransitionCounts transitions;  // over its trials (states.dot's counts)
   // Of the results.csv written beside it: the merge refuses rows edited since (a result or a
   // peak force changed by hand reads back as well as the original).
   std::string results_sha256;

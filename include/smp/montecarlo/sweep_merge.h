@@ -21,7 +21,7 @@ struct MergedSweep {
   std::vector<TrialResult> results;  // every trial's, trial order, read back from the rows
   std::string results_csv;           // the shards' rows in trial order: the whole run's bytes
   SweepTiming timing;                // the shards' threads summed, the longest shard's time
-  TransitionCounts transitions;      // the shards' counts added, over every trial
+  report::TransitionCounts transitions;  // the shards' counts added, over every trial
   std::string world_path;            // the world file the shards read (shard.json's "world")
   std::size_t shards = 0;            // how many were merged
 };
@@ -36,6 +36,6 @@ MergedSweep merge_shards(const std::vector<std::string>& folders, const std::str
 
 // What write_sweep_outputs writes the merge with: its rows, counts, timing and world, and
 // `skill` (trial 0's machine, for states.dot; null: no states.dot).
-SweepOutputOptions merged_outputs(const MergedSweep& merged, const SkillDefinition* skill);
+SweepOutputOptions merged_outputs(const MergedSweep& merged, const skill::SkillDefinition* skill);
 
 }  // namespace smp::montecarlo

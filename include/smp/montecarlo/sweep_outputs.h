@@ -20,8 +20,9 @@ namespace smp::montecarlo {
 struct SweepOutputOptions {
   SweepTiming timing;      // summary.json's (and shard.json's) jobs and wall time
   std::string world_path;  // the world file trial 0 read: the rerun column's, shard.json's
-  const SkillDefinition* skill = nullptr;       // trial 0's machine, for states.dot; null: none
-  std::optional<TransitionCounts> transitions;  // states.dot's counts; none: over the results
+  const skill::SkillDefinition* skill = nullptr;  // trial 0's machine, for states.dot; null: none
+  std::optional<report::TransitionCounts>
+      transitions;                              // states.dot's counts; none: over the results
   std::optional<std::string> results_csv;       // a merge's rows; none: results_csv(sweep, results)
   std::optional<TrialShard> shard;              // a shard's run: shard.json too (shard_manifest.h)
   // The texts the sweep read when it started: shard.json's digests are theirs. Needed by a shard.

@@ -49,7 +49,7 @@ SweepTally tally(const std::vector<TrialResult>& results);
 
 // How many trials took each of the skill's transitions (report/skill_graph.h): a transition a
 // trial took twice (a retry) counts once for it.
-TransitionCounts transition_counts(const std::vector<TrialResult>& results);
+report::TransitionCounts transition_counts(const std::vector<TrialResult>& results);
 
 struct SweepTiming {
   double wall_time_s = 0.0;

@@ -27,7 +27,7 @@ namespace smp::montecarlo {
 // seed the trial's).
 struct LoadedTrial {
   TrialValues values;
-  SkillDefinition skill;
+  skill::SkillDefinition skill;
   sim::WorldConfig world;
   std::string world_path;  // the world file read: the sweep's, else the skill's default world
 };

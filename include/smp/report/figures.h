@@ -24,7 +24,7 @@
 #include "smp/report/gnuplot.h"
 #include "smp/trace/trace_reader.h"
 
-namespace smp {
+namespace smp::report {
 
 // Each of correlation, threshold and axis, when given, wins over what the trace's skill says.
 struct FigureOptions {
@@ -83,4 +83,4 @@ class FiguresIncomplete : public GnuplotError {
 std::vector<std::string> write_figures(const Trace& trace, const std::string& out_dir,
                                        const FigureOptions& options = {});
 
-}  // namespace smp
+}  // namespace smp::report

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace smp {
+namespace smp::report {
 
 // gnuplot missing, without a PNG terminal, or failing on a figure (not a fault of the data).
 class GnuplotError : public std::runtime_error {
@@ -41,4 +41,4 @@ void draw(const std::string& program, const std::filesystem::path& work,
           const std::filesystem::path& script, const std::filesystem::path& png);
 
 }  // namespace gnuplot
-}  // namespace smp
+}  // namespace smp::report

@@ -15,16 +15,16 @@
 #include "smp/control/cycle.h"
 #include "smp/skill/machine.h"
 
-namespace smp {
+namespace smp::report {
 
 // The lines, each with its newline: the skill's start after the tare (s), and a transition.
-std::string start_line(const SkillDefinition& skill, double tare_time);
-std::string transition_line(const SkillDefinition& skill, const TransitionRecord& t);
+std::string start_line(const skill::SkillDefinition& skill, double tare_time);
+std::string transition_line(const skill::SkillDefinition& skill, const skill::TransitionRecord& t);
 
 class LiveTransitions {
  public:
   // Starts the printer thread, which writes to `out`. Setup: @throw std::system_error.
-  explicit LiveTransitions(const SkillMachine& skill, std::FILE* out = stdout);
+  explicit LiveTransitions(const skill::SkillMachine& skill, std::FILE* out = stdout);
   ~LiveTransitions();  // finish()es
   LiveTransitions(const LiveTransitions&) = delete;
   LiveTransitions& operator=(const LiveTransitions&) = delete;
@@ -37,9 +37,9 @@ class LiveTransitions {
  private:
   void print_new();
 
-  const SkillMachine& skill_;
+  const skill::SkillMachine& skill_;
   std::FILE* out_;
-  const TransitionRecord* records_;  // the machine's, reserved at its construction
+  const skill::TransitionRecord* records_;  // the machine's, reserved at its construction
   std::atomic<bool> started_{false};
   double tare_ = 0.0;                    // s, the tare: written once, before started_
   std::atomic<std::size_t> count_{0};    // transitions written so far
@@ -49,4 +49,4 @@ class LiveTransitions {
   std::thread printer_;
 };
 
-}  // namespace smp
+}  // namespace smp::report

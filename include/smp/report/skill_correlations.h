@@ -11,7 +11,7 @@
 #include "smp/skill/definition.h"
 #include "smp/trace/trace_reader.h"
 
-namespace smp {
+namespace smp::report {
 
 struct SkillCorrelation {
   std::string instance;      // "mated"
@@ -24,11 +24,11 @@ struct SkillCorrelation {
 };
 
 // Every instance of type `correlation` in `skill`, in the skill's instance order.
-std::vector<SkillCorrelation> skill_correlations(const SkillDefinition& skill);
+std::vector<SkillCorrelation> skill_correlations(const skill::SkillDefinition& skill);
 
 // The skill a trace was recorded with: nothing when the header holds no skill file (a trace of
 // an older smp, or one made by hand) or when the stored skill, with the stored overrides, does
 // not load (then *why, if given, holds the first error).
-std::optional<SkillDefinition> trace_skill(const Trace& trace, std::string* why = nullptr);
+std::optional<skill::SkillDefinition> trace_skill(const Trace& trace, std::string* why = nullptr);
 
-}  // namespace smp
+}  // namespace smp::report

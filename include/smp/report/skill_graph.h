@@ -15,7 +15,7 @@
 
 #include "smp/skill/definition.h"
 
-namespace smp {
+namespace smp::report {
 
 // Graphviz's `dot` missing or failing (not a fault of the skill).
 class GraphvizError : public std::runtime_error {
@@ -31,11 +31,12 @@ struct TransitionCounts {
 };
 
 // The machine as DOT text (counts: nullptr for the plain graph).
-std::string skill_dot(const SkillDefinition& skill, const TransitionCounts* counts = nullptr);
+std::string skill_dot(const skill::SkillDefinition& skill,
+                      const TransitionCounts* counts = nullptr);
 
 // The DOT text drawn by `dot` into `out` as `format` ("svg" or "png"), written whole or not at
 // all. @throw GraphvizError with dot's own message.
 void render_dot(const std::string& dot_text, const std::filesystem::path& out,
                 std::string_view format);
 
-}  // namespace smp
+}  // namespace smp::report

@@ -19,7 +19,7 @@ class CellRun {
   // @throw std::invalid_argument when the skill's control period is not the world's, or what
   // Cell and SkillMachine throw for a bad world or skill. `models` (may be null): the cell's
   // model from that cache (a sweep's trials share one).
-  CellRun(SkillDefinition skill, const WorldConfig& world, ModelCache* models = nullptr);
+  CellRun(skill::SkillDefinition skill, const WorldConfig& world, ModelCache* models = nullptr);
   CellRun(const CellRun&) = delete;
   CellRun& operator=(const CellRun&) = delete;
 
@@ -49,13 +49,13 @@ class CellRun {
                           const std::function<void(const RealtimeRunner&)>& ready = {});
 
   Cell& cell() noexcept { return cell_; }
-  const SkillMachine& skill() const noexcept { return skill_; }
+  const skill::SkillMachine& skill() const noexcept { return skill_; }
   const ControlCycle& cycle() const noexcept { return cycle_; }
 
  private:
   Cell cell_;
-  SensingChain sensing_;
-  SkillMachine skill_;
+  skill::SensingChain sensing_;
+  skill::SkillMachine skill_;
   ControlCycle cycle_;
 };
 

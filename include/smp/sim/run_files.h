@@ -16,7 +16,7 @@ namespace smp::sim {
 std::string default_world_path(const std::string& skill_path, const std::string& skill_name);
 
 struct RunFiles {
-  SkillLoad skill;                // its diagnostics, and the skill when it loaded
+  skill::SkillLoad skill;          // its diagnostics, and the skill when it loaded
   std::string world_path;          // the world file read (empty when the skill did not load)
   std::optional<WorldLoad> world;  // read only when the skill loaded
   bool ok() const noexcept { return skill.skill && world && world->world; }
@@ -25,6 +25,7 @@ struct RunFiles {
 // world_path empty: the skill's default world. Both texts from the snapshot when one is given
 // (a sweep's: files/file_snapshot.h).
 RunFiles load_run_files(const std::string& skill_path, const std::string& world_path,
-                        const SplitOverrides& overrides, files::FileSnapshot* snapshot = nullptr);
+                        const skill::SplitOverrides& overrides,
+                        files::FileSnapshot* snapshot = nullptr);
 
 }  // namespace smp::sim

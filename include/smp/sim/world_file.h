@@ -24,9 +24,10 @@ struct WorldLoad {
 std::vector<ParamInfo> world_header_fields();
 
 WorldLoad load_world_text(const std::string& text, const std::string& file,
-                          const std::vector<Override>& overrides = {});
+                          const std::vector<skill::Override>& overrides = {});
 // From the snapshot's text when one is given (files/file_snapshot.h).
-WorldLoad load_world_file(const std::string& path, const std::vector<Override>& overrides = {},
+WorldLoad load_world_file(const std::string& path,
+                          const std::vector<skill::Override>& overrides = {},
                           files::FileSnapshot* snapshot = nullptr);
 
 }  // namespace smp::sim

@@ -9,7 +9,7 @@
 #include "smp/primitives/primitive.h"
 #include "smp/diagnostics/diagnostics.h"
 
-namespace smp {
+namespace smp::skill {
 
 // What an instance is in the file: one of its `primitives:`, a stage of its `sensing:` chain,
 // or the hidden instance behind a state's `timeout:` or `distance:`.
@@ -67,4 +67,4 @@ struct SkillDefinition {
   std::size_t initial = 0;
 };
 
-}  // namespace smp
+}  // namespace smp::skill

@@ -7,10 +7,10 @@
 
 #include "smp/skill/definition.h"
 
-namespace smp {
+namespace smp::skill {
 
 // @throw ParamError when the parameters or bindings are invalid (the constructor's checks).
 std::unique_ptr<Primitive> build_primitive(const InstanceDef& def, std::span<Primitive* const> bound,
                                            const Signals& bus, const Wrench& wrench_in);
 
-}  // namespace smp
+}  // namespace smp::skill

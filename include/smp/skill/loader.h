@@ -11,7 +11,7 @@
 #include "smp/files/file_snapshot.h"
 #include "smp/skill/definition.h"
 
-namespace smp {
+namespace smp::skill {
 
 // A command-line override of a skill parameter: --set name=value (value in YAML syntax).
 struct Override {
@@ -34,4 +34,4 @@ SkillLoad load_skill_text(std::string_view text, const std::string& file,
 SkillLoad load_skill_file(const std::string& path, const std::vector<Override>& overrides = {},
                           files::FileSnapshot* snapshot = nullptr);
 
-}  // namespace smp
+}  // namespace smp::skill

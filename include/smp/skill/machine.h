@@ -19,7 +19,7 @@
 
 #include "smp/skill/definition.h"
 
-namespace smp {
+namespace smp::skill {
 
 struct TransitionRecord {
   double t = 0.0;                // s, bus time of the cycle it fired in
@@ -101,4 +101,4 @@ class SkillMachine {
   std::size_t dropped_ = 0;
 };
 
-}  // namespace smp
+}  // namespace smp::skill

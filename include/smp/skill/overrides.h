@@ -9,7 +9,7 @@
 
 #include "smp/skill/loader.h"
 
-namespace smp {
+namespace smp::skill {
 
 // The overrides of one run, routed to the file each applies to, each list in the given order.
 struct SplitOverrides {
@@ -24,4 +24,4 @@ SplitOverrides split_overrides(const std::vector<Override>& overrides);
 std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& texts,
                                                      std::string* bad = nullptr);
 
-}  // namespace smp
+}  // namespace smp::skill

@@ -9,7 +9,7 @@
 
 #include "smp/skill/definition.h"
 
-namespace smp {
+namespace smp::skill {
 
 class SensingChain {
  public:
@@ -31,4 +31,4 @@ class SensingChain {
   const Wrench* out_ = &raw_;
 };
 
-}  // namespace smp
+}  // namespace smp::skill

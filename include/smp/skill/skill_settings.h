@@ -9,13 +9,13 @@
 #include "smp/config/params.h"
 #include "smp/skill/definition.h"
 
-namespace smp::config {
+namespace smp::skill {
 
 // control_period (s, (0, 0.1]), max_transitions_per_cycle ([1, 16]), bumpless_time (s, [0, 10]).
 const std::array<ParamSpec<SkillDefinition>, 3>& skill_settings_fields();
 
 // Reads the `settings:` mapping n into def; every problem a diagnostic at its node, named as
 // "settings: 'control_period'". Values may be `$name` skill parameters.
-void read_skill_settings(ValueReader& r, const YAML::Node& n, SkillDefinition& def);
+void read_skill_settings(config::ValueReader& r, const YAML::Node& n, SkillDefinition& def);
 
-}  // namespace smp::config
+}  // namespace smp::skill

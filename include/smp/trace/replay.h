@@ -65,13 +65,13 @@ struct ReplayReport {
 // itself; writes the replay's trace to replay_path (its header: `header`), reads it back and
 // compares it with the recording. @throw what recorded_sensing, SkillMachine, the supervisor
 // and TraceRecorder throw for a bad trace, skill, limits or path.
-ReplayReport replay_trace(const Trace& recorded, SkillDefinition skill,
+ReplayReport replay_trace(const Trace& recorded, skill::SkillDefinition skill,
                           const SupervisorLimits& limits, const std::string& replay_path,
                           std::vector<std::string> header = {});
 // The same on the trace at recorded_path, streamed (trace_stream.h): twice, once to replay it and
 // once beside the replay's trace to compare them; in memory bounded by a few rows and the
 // recorder's ring, whatever the trace's length (a robot's run of hours).
-ReplayReport replay_trace_file(const std::string& recorded_path, SkillDefinition skill,
+ReplayReport replay_trace_file(const std::string& recorded_path, skill::SkillDefinition skill,
                                const SupervisorLimits& limits, const std::string& replay_path,
                                std::vector<std::string> header = {});
 

@@ -69,7 +69,7 @@ std::string_view outcome_long_name(GoalOutcome o);  // "true_positive", "false_p
 std::string fault_reason(const FaultRecord& f, double t);
 
 // Fills the skill's part of a summary from a finished (or stopped) machine.
-RunSummary summarize(const SkillMachine& skill);
+RunSummary summarize(const skill::SkillMachine& skill);
 // The same, and when the supervisor stopped the cycle: result "failure", the fault's reason and
 // its record.
 RunSummary summarize(const ControlCycle& cycle);

@@ -52,12 +52,12 @@ class TraceRecorder {
   // (name, pointer read at every record, on the cycle's thread). @throw std::runtime_error if
   // the file cannot be opened; std::invalid_argument if the sensing outputs and extra columns
   // are more than TraceRecord::kMaxColumns, or options.capacity is 0.
-  TraceRecorder(const std::string& path, const SkillMachine& skill,
+  TraceRecorder(const std::string& path, const skill::SkillMachine& skill,
                 std::vector<std::pair<std::string, const double*>> extra = {},
                 Options options = Options());
   // The same without a file: the rows are kept in memory (take_trace()), options.header as the
   // trace's header; the flush options do not apply.
-  explicit TraceRecorder(const SkillMachine& skill,
+  explicit TraceRecorder(const skill::SkillMachine& skill,
                          std::vector<std::pair<std::string, const double*>> extra = {},
                          Options options = Options());
   ~TraceRecorder();  // stop()
@@ -86,7 +86,7 @@ class TraceRecorder {
 
  private:
   void drain();  // the writer thread
-  TraceRecorder(const std::string* path, const SkillMachine& skill,
+  TraceRecorder(const std::string* path, const skill::SkillMachine& skill,
                 std::vector<std::pair<std::string, const double*>> extra, Options options);
   void format(const TraceRecord& r, std::string& out);
   void keep(const TraceRecord& r);                   // the writer thread, without a file

@@ -23,7 +23,7 @@ class UrRun {
   // The skill's control period becomes the controller's (UrRobot::kPeriod); the supervisor's
   // limits are the robot file's. @throw UrConnectError (nothing moved), or what SkillMachine
   // throws for a bad skill.
-  UrRun(SkillDefinition skill, const UrRobotConfig& robot);
+  UrRun(skill::SkillDefinition skill, const UrRobotConfig& robot);
   UrRun(const UrRun&) = delete;
   UrRun& operator=(const UrRun&) = delete;
 
@@ -43,13 +43,13 @@ class UrRun {
   const PackageClock* package_clock() const noexcept {
     return clock_ ? &*clock_ : nullptr;
   }
-  const SkillMachine& skill() const noexcept { return skill_; }
+  const skill::SkillMachine& skill() const noexcept { return skill_; }
   const ControlCycle& cycle() const noexcept { return cycle_; }
 
  private:
   UrRobot robot_;
-  SensingChain sensing_;
-  SkillMachine skill_;
+  skill::SensingChain sensing_;
+  skill::SkillMachine skill_;
   ControlCycle cycle_;
   std::optional<PackageClock> clock_;
 };

@@ -26,7 +26,7 @@ int main() {
               std::string(dither.info().type).c_str(), vx, amplitude);
 
   const smp::Trace trace = smp::parse_trace("t,state,mated.value\n0,a,1\n", "consumer.csv");
-  const std::string column = smp::correlation_column(trace, {});
+  const std::string column = smp::report::correlation_column(trace, {});
   std::printf("smp_consumer: correlation column '%s'\n", column.c_str());
 
   const smp::sim::Cell cell{smp::sim::WorldConfig{}};  // the default DE-9 cell, 10 mm above

@@ -163,7 +163,8 @@ py::dict tune(const py::object& file, const py::object& jobs_arg, const py::obje
   result["evaluations"] = columns;
   result["best"] = best;
   result["held_out"] = held_out_dict(r.summary.held_out);
-  result["feasible"] = r.feasible;
+  result["feasible"] = r.feasible && r.held_out_feasible;  // as `smp tune` judges it
+  result["training_feasible"] = r.feasible;
   result["out"] = out;
   return result;
 }

@@ -93,6 +93,7 @@ int tune(const TuneArgs& a) {
         a.resume.empty() ? "" : fmt::format(" (resuming {})", a.resume));
     std::fflush(stdout);
   }
+  for (const std::string& w : montecarlo::trial_count_warnings(t)) print_warning("tune", w);
 
   montecarlo::TuneRunOptions options;
   options.jobs = jobs;
@@ -112,8 +113,14 @@ int tune(const TuneArgs& a) {
         p.evaluations > p.from_cache ? p.wall_s / double(p.evaluations - p.from_cache) : NAN;
     const double by_evaluations =
         per_evaluation * double(std::max<long>(0, t.budget.evaluations - long(p.evaluations)));
-    const double left = std::min(by_evaluations, t.budget.wall_time - p.wall_s);
-    fmt::print("generation {}: {}/{} evaluations{}, best {}; {} used, {} left by the budget\n",
+    // The wall budget's time left, and what the evaluations left would take at this pace.
+    const std::string left =
+        std::isfinite(t.budget.wall_time)
+            ? fmt::format("{} of the {} wall budget left (the evaluations left: about {})",
+                          duration_text(std::max(0.0, t.budget.wall_time - p.wall_s)),
+                          duration_text(t.budget.wall_time), duration_text(by_evaluations))
+            : fmt::format("the evaluations left: about {}", duration_text(by_evaluations));
+    fmt::print("generation {}: {}/{} evaluations{}, best {}; {} used, {}\n",
                p.generation, p.evaluations, t.budget.evaluations,
                p.from_cache ? fmt::format(" ({} from --resume)", p.from_cache) : "",
                !p.best            ? "none"
@@ -121,7 +128,7 @@ int tune(const TuneArgs& a) {
                                                 montecarlo::time_statistic_name(t.objective.time),
                                                 p.best->objective, score_text(*p.best, t))
                                   : fmt::format("infeasible ({})", score_text(*p.best, t)),
-               duration_text(p.wall_s), duration_text(left));
+               duration_text(p.wall_s), left);
     std::fflush(stdout);
   };
   std::optional<StopSignals> signals(std::in_place);
@@ -160,7 +167,7 @@ int tune(const TuneArgs& a) {
     fmt::print("  held-out: {} ({:.1f} %, 95 % interval {:.1f}-{:.1f} %)\n", score_text(h.score, t),
                100.0 * h.score.success_rate(), 100.0 * h.wilson.low, 100.0 * h.wilson.high);
   }
-  fmt::print("  best.yaml, tune.csv, summary.json in {}\n", out);
+  fmt::print("  best.yaml, tune.csv, {}summary.json in {}\n", r.summary.held_out ? "held_out.csv, " : "", out);
   std::fflush(stdout);
   if (r.stopped) {
     fmt::print("tune {}: the held-out check was stopped; to run it again: {}\n", t.name,
@@ -171,6 +178,18 @@ int tune(const TuneArgs& a) {
     print_error("tune", fmt::format("infeasible: no candidate met the constraint (success >= "
                                     "{:g} with at most {} false goals) on the training trials; "
                                     "the best found is reported",
+                                    t.constraint.success, t.constraint.false_goals));
+    return kExitFailure;
+  }
+  if (r.summary.held_out && !r.held_out_feasible) {
+    const montecarlo::HeldOutCheck& h = *r.summary.held_out;
+    print_error("tune", fmt::format("the held-out check failed: {}/{} succeeded ({:.1f} %, 95 % "
+                                    "interval {:.1f}-{:.1f} %) with {} false goals, against the "
+                                    "constraint (success >= {:g} with at most {} false goals); "
+                                    "best.yaml is the best found, not a skill that meets it",
+                                    h.score.successes, h.score.trials,
+                                    100.0 * h.score.success_rate(), 100.0 * h.wilson.low,
+                                    100.0 * h.wilson.high, h.score.false_goals,
                                     t.constraint.success, t.constraint.false_goals));
     return kExitFailure;
   }

@@ -10,6 +10,7 @@
 #include "smp/config/units.h"
 #include "smp/config/yaml_text.h"
 #include "smp/montecarlo/sampling.h"
+#include "smp/montecarlo/statistics.h"
 #include "tune_skill_check.h"
 
 namespace smp::montecarlo {
@@ -431,6 +432,32 @@ TuneLoad load_tune_file(const std::string& path) {
   TuneLoad r;
   const auto text = config::read_config_file(path, r.diagnostics, "a tune file");
   return text ? load_tune_text(*text, path) : r;
+}
+
+std::optional<std::size_t> trials_to_show(double success) {
+  if (!(success < 1.0)) return std::nullopt;
+  for (std::size_t n = 1; n <= kMaxTrials; ++n)
+    if (wilson_interval(n, n).low >= success) return n;
+  return std::nullopt;
+}
+
+std::vector<std::string> trial_count_warnings(const TuneDefinition& tune) {
+  std::vector<std::string> out;
+  const double c = tune.constraint.success;
+  const std::optional<std::size_t> needed = trials_to_show(c);
+  const auto check = [&](const char* what, std::size_t n) {
+    const double shown = wilson_interval(n, n).low;
+    if (shown >= c) return;
+    out.push_back(fmt::format(
+        "{} {} trials cannot show success >= {:g}: even {}/{} succeeding shows only >= {:.3g} "
+        "(the low end of its 95 % Wilson interval); {}",
+        what, n, c, n, n, shown,
+        needed ? fmt::format("{} would show it", *needed)
+               : std::string("no number of trials shows a success of 1 (ask for 0.99)")));
+  };
+  check("training: the", tune.training.total_trials());
+  check("held_out: the", tune.held_out().total_trials());
+  return out;
 }
 
 }  // namespace smp::montecarlo

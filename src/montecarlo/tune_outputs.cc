@@ -279,10 +279,10 @@ std::string write_convergence_plot(const TuneDefinition& tune,
   std::string script = fmt::format("set terminal {} size 900,540 {}\n", terminal.name,
                                    terminal.name == "pngcairo" ? "font 'Sans,11'" : "");
   script += "set termoption noenhanced\nset output 'convergence.png'\n";
-  script += fmt::format(
-      "set title {}\n",
-      report::gnuplot::quoted(fmt::format("{}: best so far against evaluation ({} training trials each)",
-                                  tune.name, tune.training.total_trials())));
+  script += fmt::format("set title {}\n",
+                        report::gnuplot::quoted(fmt::format(
+                            "{}: best so far against evaluation ({} training trials each)",
+                            tune.name, tune.training.total_trials())));
   script += "set xlabel 'evaluation'\nset ylabel 's'\nset grid\nset key top right\n";
   script += fmt::format(
       "plot 'convergence.dat' using 1:2 with steps lw 4 lc rgb '#1f77b4' title 'best fitness "

@@ -8,6 +8,7 @@
 #include "smp/config/yaml_text.h"
 #include "smp/files/read_file.h"
 #include "smp/files/write_file.h"
+#include "smp/montecarlo/sweep_report.h"
 #include "smp/montecarlo/trial_runner.h"
 #include "smp/skill/loader.h"
 
@@ -226,6 +227,10 @@ TuneOutcome run_tune(const TuneDefinition& tune, const TuneRunOptions& o) {
     h.score = score(tune, *held_results, tune.training.max_time);
     h.wilson = wilson_interval(h.score.successes, h.score.trials);
     s.held_out = h;
+    outcome.held_out_feasible = h.score.feasible;
+    const std::string rows_path = (out / "held_out.csv").string();
+    files::write_file_atomically(rows_path, results_csv(held, *held_results));
+    outcome.written.push_back(rows_path);
   } else {
     outcome.stopped = true;  // Ctrl-C during the held-out trials: the search itself is done
   }

@@ -58,8 +58,8 @@ void check_search_against_skill(TuneDefinition& t, Diagnostics& d) {
       continue;
     }
     for (const auto& [side, value] : {std::pair{"low", s.low}, std::pair{"high", s.high}}) {
-      const skill::SkillLoad load =
-          skill::load_skill_text(*text, t.skill, {skill::Override{s.name, fmt::format("{:.17g}", value)}});
+      const skill::SkillLoad load = skill::load_skill_text(
+          *text, t.skill, {skill::Override{s.name, fmt::format("{:.17g}", value)}});
       if (load.skill) continue;
       std::string first;
       for (const Diagnostic& m : load.diagnostics.all())

@@ -245,5 +245,39 @@ TEST(TuneFile, RefusesMangledFilesWithAMessageNeverAnException) {
   }
 }
 
+// n trials that all succeed show n / (n + 1.96^2) at the low end of their 95 % Wilson interval.
+TEST(TuneFile, TheTrialsThatCanShowASuccessRateAreTheWilsonBoundsClosedForm) {
+  const double z2 = 1.959963984540054 * 1.959963984540054;
+  for (const double c : {0.5, 0.9, 0.95, 0.99, 0.999}) {
+    const std::optional<std::size_t> n = trials_to_show(c);
+    ASSERT_TRUE(n) << c;
+    EXPECT_EQ(*n, static_cast<std::size_t>(std::ceil(c * z2 / (1.0 - c) - 1e-9))) << c;
+  }
+  EXPECT_EQ(trials_to_show(0.99), 381u);
+  EXPECT_EQ(trials_to_show(0.95), 73u);
+  EXPECT_FALSE(trials_to_show(1.0));  // no number of trials shows it
+}
+
+TEST(TuneFile, WarnsOfTrialsTooFewForTheConstraintAndSaysHowManyWould) {
+  const TuneLoad l = load_tune_text(
+      with_line(13, "held_out: {trials: 400, seed: 5000}") + "",
+      kFile);
+  ASSERT_TRUE(l.tune) << l.diagnostics.text();
+  TuneDefinition t = *l.tune;
+  t.constraint.success = 0.99;
+  t.training.trials = 6;
+  const std::vector<std::string> w = trial_count_warnings(t);
+  ASSERT_EQ(w.size(), 1u);  // 400 held-out trials can show 99 %; 6 training trials cannot
+  EXPECT_NE(w[0].find("training: the 6 trials cannot show success >= 0.99"), std::string::npos)
+      << w[0];
+  EXPECT_NE(w[0].find("381 would show it"), std::string::npos) << w[0];
+  t.training.trials = 381;
+  EXPECT_TRUE(trial_count_warnings(t).empty());
+  t.constraint.success = 1.0;
+  ASSERT_EQ(trial_count_warnings(t).size(), 2u);
+  EXPECT_NE(trial_count_warnings(t)[1].find("no number of trials shows a success of 1"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace smp::montecarlo

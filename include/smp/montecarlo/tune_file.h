@@ -90,6 +90,16 @@ struct TuneDefinition {
   SweepDefinition held_out() const;
 };
 
+// The fewest trials that can show `success` at all: n trials that all succeed have a 95 % Wilson
+// interval whose low end is n / (n + 1.96^2), which reaches `success` only from this n on (381
+// for 0.99, 73 for 0.95); nothing for a success of 1 or more, which no number of trials shows.
+std::optional<std::size_t> trials_to_show(double success);
+
+// Warnings for a tune whose trials are too few for its constraint to mean anything: the
+// training trials per evaluation, the held-out trials (each: how many there are, what all of
+// them succeeding would show, how many would show the constraint).
+std::vector<std::string> trial_count_warnings(const TuneDefinition& tune);
+
 struct TuneLoad {
   std::optional<TuneDefinition> tune;  // set when there was no error
   Diagnostics diagnostics;

@@ -2,10 +2,10 @@
 // A whole tune (docs/tuning.md): the CMA-ES search over the tune file's parameters, each
 // candidate run on the training trials through run_trials (jobs threads; the same result for any
 // jobs), tune.csv rewritten after each evaluation and checkpoint.json after each generation,
-// then best.yaml, the best candidate's run on the held-out trials, summary.json and
-// convergence.png. Resumed from a stopped run's folder, the same search is made again from its
-// start with that run's evaluations answered from its tune.csv, so it ends where an
-// uninterrupted run would have. Setup and reporting code.
+// then best.yaml, the best candidate's run on the held-out trials (its rows in held_out.csv, as
+// a sweep's results.csv), summary.json and convergence.png. Resumed from a stopped run's
+// folder, the same search is made again from its start with that run's evaluations answered
+// from its tune.csv, so it ends where an uninterrupted run would have. Setup and reporting code.
 #include <csignal>
 #include <functional>
 #include <optional>
@@ -41,6 +41,10 @@ struct TuneOutcome {
   TuneSummary summary;
   bool stopped = false;               // Ctrl-C: no best.yaml nor held-out check
   bool feasible = false;              // the best candidate met the constraint on training
+  // ... and on the held-out trials too (HeldOutCheck::score.feasible): a tune is feasible only
+  // when both hold, so that a search that met the constraint by luck on its training trials
+  // does not pass.
+  bool held_out_feasible = false;
   std::optional<Diagnostic> refused;  // a trial did not load: the tune stopped
   std::string error;                  // the resume folder was refused, or an output failed
   std::vector<std::string> written;   // the files written

@@ -198,6 +198,28 @@ TEST(Fields, CheckFieldsNamesTheFirstBadField) {
             "ex.imp[4] (power) = 0.5 is out of range [1, 1e+09]");
 }
 
+// A constructor's check (validate_fields) is the reader's: the same first bad field and the same
+// words, infinity refused even where the range is open to it (params.h's own checker once took
+// it), and the wrench and the 5 numbers checked too (that checker skipped them).
+TEST(Fields, AConstructorRefusesWhatTheReaderRefusesInItsWords) {
+  Example e;
+  const auto& table = example_fields();
+  const std::span<const ParamSpec<Example>> specs(table.data(), table.size());
+  EXPECT_NO_THROW(validate_fields("ex", specs, e));
+  e.noise[0] = std::numeric_limits<double>::infinity();  // range [0, inf): inf is "in" it
+  try {
+    validate_fields("ex", specs, e);
+    FAIL() << "an infinite noise was taken";
+  } catch (const ParamError& x) {
+    EXPECT_EQ(x.param(), "noise");
+    EXPECT_EQ(x.detail(), ".force[0] = inf is not a finite number");
+    EXPECT_EQ(check_fields("ex", table, e)->message, "ex.noise.force[0] = inf is not a finite number");
+  }
+  e.noise[0] = 0;
+  e.imp[4] = 0.5;
+  EXPECT_THROW(validate_fields("ex", specs, e), ParamError);
+}
+
 TEST(Fields, ValuesAreShownWithTheirUnits) {
   const auto& t = example_fields();
   EXPECT_EQ(value_text(t[2].info, t[2].info.default_value),

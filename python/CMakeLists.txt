@@ -6,6 +6,9 @@ set_target_properties(smp_python PROPERTIES OUTPUT_NAME smp
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(smp_python PRIVATE smp::smp smp::sim smp::montecarlo)
 target_compile_options(smp_python PRIVATE -Wall -Wextra)
+# The interpreter it is built for, said at import when another one lacks numpy (module.cc).
+target_compile_definitions(smp_python PRIVATE SMP_PYTHON_EXECUTABLE="${Python_EXECUTABLE}"
+                           SMP_PYTHON_VERSION="${Python_VERSION}")
 
 # <prefix>/lib/python3.N/site-packages: where the Python of the build finds it for
 # `cmake --install build --prefix "$HOME/.local"` (its user site) or a virtual environment's

@@ -60,6 +60,15 @@ for p in "${packages[@]}"; do
 done
 
 here=$(dirname "${BASH_SOURCE[0]}")
+# Debian's python3 gets numpy from python3-numpy; another python3 first on PATH (pyenv, conda)
+# does not, and the build then makes the module smp for Debian's (python/find_python.cmake).
+path_python=$(command -v python3 || true)
+if [[ -n $path_python && $(readlink -f "$path_python") != $(readlink -f /usr/bin/python3) ]] &&
+  ! "$path_python" -c "import numpy" >/dev/null 2>&1; then
+  echo "setup.sh: note: the python3 first on PATH ($path_python) cannot import numpy: the module" \
+    "smp is built for /usr/bin/python3; run its Python code with that one, or install numpy" \
+    "for $path_python"
+fi
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup.sh: all ${#packages[@]} packages are installed"
   [[ $check_only -eq 1 ]] || "$here/setup_ur_client_library.sh"

@@ -90,7 +90,7 @@ std::string dimension(const Vec2& a, const Vec2& b, bool vertical, const char* w
       vertical ? "rotate by 90 center" : "center", vertical ? "-0.8,0" : "0,-0.8");
 }
 
-void write_text(const fs::path& path, const std::string& text) {
+void write_drawing_file(const fs::path& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
   if (!f) throw std::runtime_error("cannot write " + path.string());
@@ -181,15 +181,15 @@ void draw_part(const geometry::PartGeometry& g, const Pose& start, const std::st
   const fs::path work = fs::temp_directory_path() / fmt::format("smp-draw-{}", ::getpid());
   fs::create_directories(work);
   try {
-    write_text(work / "fixture_top.dat", polygons_mm(fixture.top));
-    write_text(work / "fixture_side.dat", polygons_mm(fixture.side));
-    write_text(work / "start_top.dat", polygons_mm(at_start.top));
-    write_text(work / "start_side.dat", polygons_mm(at_start.side));
-    write_text(work / "seated_top.dat", polygons_mm(in.top));
-    write_text(work / "seated_side.dat", polygons_mm(in.side));
+    write_drawing_file(work / "fixture_top.dat", polygons_mm(fixture.top));
+    write_drawing_file(work / "fixture_side.dat", polygons_mm(fixture.side));
+    write_drawing_file(work / "start_top.dat", polygons_mm(at_start.top));
+    write_drawing_file(work / "start_side.dat", polygons_mm(at_start.side));
+    write_drawing_file(work / "seated_top.dat", polygons_mm(in.top));
+    write_drawing_file(work / "seated_side.dat", polygons_mm(in.side));
     const gnuplot::Terminal t = gnuplot::find_terminal(gnuplot);
     const fs::path target = fs::absolute(png);
-    write_text(work / "draw.gp",
+    write_drawing_file(work / "draw.gp",
                script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
     gnuplot::draw(gnuplot, work, work / "draw.gp", target);
   } catch (...) {

@@ -15,9 +15,9 @@
 namespace smp::geometry {
 namespace {
 
-constexpr double kEps = 1e-12;  // m, rounding of the box arithmetic
+constexpr double kPegEps = 1e-12;  // m, rounding of the box arithmetic
 
-Vec2 xy(const Vec3& p) { return Vec2(p.x(), p.y()); }
+Vec2 peg_xy(const Vec3& p) { return Vec2(p.x(), p.y()); }
 
 const Shape* find(const std::vector<Shape>& shapes, const std::string& name) {
   for (const Shape& s : shapes)
@@ -72,8 +72,8 @@ Solid solid(const Shape& s) {
           above = std::max(above, n.dot(p - v[i]));
           below = std::max(below, -n.dot(p - v[i]));
         }
-        if (above > kEps && below > kEps) continue;  // corners on both sides: not a facet
-        if (above > kEps) n = -n;
+        if (above > kPegEps && below > kPegEps) continue;  // corners on both sides: not a facet
+        if (above > kPegEps) n = -n;
         bool known = false;
         for (const Vec3& m : out.normals) known = known || m.dot(n) > 1.0 - 1e-9;
         if (known) continue;
@@ -90,13 +90,13 @@ std::vector<Solid> solids(const std::vector<Shape>& shapes) {  // all but the cy
 }
 
 // Is p (owner frame) inside the solid, up to tol (m)?
-bool contains(const Solid& s, const Vec3& p, double tol = kEps) {
+bool contains(const Solid& s, const Vec3& p, double tol = kPegEps) {
   if ((p - s.centre).norm() > s.radius + tol) return false;
   for (std::size_t i = 0; i < s.normals.size(); ++i)
     if (s.normals[i].dot(p) > s.offsets[i] + tol) return false;
   return true;
 }
-bool in_any(const std::vector<Solid>& solids, const Vec3& p, double tol = kEps) {
+bool in_any(const std::vector<Solid>& solids, const Vec3& p, double tol = kPegEps) {
   for (const Solid& s : solids)
     if (contains(s, p, tol)) return true;
   return false;
@@ -191,7 +191,7 @@ TEST_P(RoundHole, WallsAreTangentToTheHoleCircleWithinATenthOfTheClearance) {
     const Solid* sector = find(fixture, "sector_" + std::to_string(i));
     ASSERT_NE(sector, nullptr) << i;
     const Vec2 radial(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n));
-    EXPECT_NEAR(wall_apothem(*sector, radial), R, kEps) << i;
+    EXPECT_NEAR(wall_apothem(*sector, radial), R, kPegEps) << i;
     normals.push_back(radial);
   }
   // The polygon's vertices: where neighbouring faces' planes meet, horizontally.
@@ -228,10 +228,10 @@ TEST_P(RoundHole, SectorsLeaveNoGapAndStayOutOfTheHole) {
       double reach = -1.0;  // max over faces of n_i . p: inside the polygon while < R
       for (int i = 0; i < n; ++i) reach = std::max(reach, std::cos(a - 2 * M_PI * i / n) * rho);
       const bool in = in_any(fixture, p);
-      if (reach < R - kEps) {
+      if (reach < R - kPegEps) {
         ++in_hole;
         ASSERT_FALSE(in) << "a sector in the hole at " << a << " rad, " << rho << " m";
-      } else if (reach > R + kEps) {
+      } else if (reach > R + kPegEps) {
         ++in_band;
         ASSERT_TRUE(in) << "a gap in the wall at " << a << " rad, " << rho << " m";
       }
@@ -264,22 +264,22 @@ TEST(RoundPegGeometry, HoleChamferIsEachSectorsCone) {
     const int cone =
         facet(sector, -std::cos(30.0 * kDegree) * out + std::sin(30.0 * kDegree) * Vec3::UnitZ());
     ASSERT_GE(cone, 0) << i;
-    EXPECT_NEAR(sector.normals[cone].dot(R * out - hc * Vec3::UnitZ()), sector.offsets[cone], kEps);
-    EXPECT_NEAR(sector.normals[cone].dot((R + w) * out), sector.offsets[cone], kEps);
+    EXPECT_NEAR(sector.normals[cone].dot(R * out - hc * Vec3::UnitZ()), sector.offsets[cone], kPegEps);
+    EXPECT_NEAR(sector.normals[cone].dot((R + w) * out), sector.offsets[cone], kPegEps);
     // The wall below it at R, the mating face on top, the outside at R + w + t, the floor.
-    EXPECT_NEAR(wall_apothem(sector, radial), R, kEps) << i;
+    EXPECT_NEAR(wall_apothem(sector, radial), R, kPegEps) << i;
     const int top = facet(sector, Vec3::UnitZ()), outside = facet(sector, out);
     const int bottom = facet(sector, -Vec3::UnitZ());
     ASSERT_GE(top, 0);
     ASSERT_GE(outside, 0);
     ASSERT_GE(bottom, 0);
-    EXPECT_NEAR(sector.offsets[top], 0.0, kEps);
-    EXPECT_NEAR(sector.offsets[outside], R + w + t, kEps);
-    EXPECT_NEAR(-sector.offsets[bottom], -cfg.depth, kEps);
+    EXPECT_NEAR(sector.offsets[top], 0.0, kPegEps);
+    EXPECT_NEAR(sector.offsets[outside], R + w + t, kPegEps);
+    EXPECT_NEAR(-sector.offsets[bottom], -cfg.depth, kPegEps);
     // the two radial sides (the neighbours' seams) and nothing else
     EXPECT_EQ(sector.normals.size(), 7u) << i;
   }
-  EXPECT_LE(highest(g.fixture), kEps) << "nothing above the mating face";
+  EXPECT_LE(highest(g.fixture), kPegEps) << "nothing above the mating face";
   // No gap between the cone and the block's outside: a radial section through a face's middle
   // and through a vertex, from the cone out to the outer face, every 5 um.
   int checked = 0;
@@ -302,9 +302,9 @@ TEST(RoundPegGeometry, BlindHoleStandsOnItsBase) {
   const Shape* base = find(g.fixture, "base");
   ASSERT_NE(base, nullptr);
   EXPECT_EQ(count_prefix(g.fixture, "leg_"), 0);
-  EXPECT_NEAR(base->position.z() + base->half_size.z(), -10e-3, kEps) << "the floor at depth";
+  EXPECT_NEAR(base->position.z() + base->half_size.z(), -10e-3, kPegEps) << "the floor at depth";
   EXPECT_DOUBLE_EQ(g.mating_face_height, 10e-3 + part.base_thickness);
-  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kEps) << "on the table";
+  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kPegEps) << "on the table";
   // The floor covers the hole and the walls.
   EXPECT_GT(base->half_size.x(), 5.025e-3 + 0.5e-3 + part.wall_thickness);
 }
@@ -317,7 +317,7 @@ TEST(RoundPegGeometry, ThroughHoleStandsOnLegsClearOfThePeg) {
   EXPECT_EQ(find(g.fixture, "base"), nullptr);
   ASSERT_EQ(count_prefix(g.fixture, "leg_"), 4);
   EXPECT_DOUBLE_EQ(g.depth, cfg.depth) << "seated: flush with the plate's bottom face";
-  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kEps) << "on the table";
+  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kPegEps) << "on the table";
   // Pushed past seated until the grip meets the mating face, the tip is still above the table.
   const double deepest =
       lowest(g.plug) + (find(g.plug, "grip")->position.z() - find(g.plug, "grip")->half_size.z());
@@ -325,7 +325,7 @@ TEST(RoundPegGeometry, ThroughHoleStandsOnLegsClearOfThePeg) {
   // The legs stand out of the hole's column (a tenth of the clearance past the circle).
   for (int i = 0; i < 4; ++i) {
     const Shape& leg = *find(g.fixture, "leg_" + std::to_string(i));
-    EXPECT_GT(xy(leg.position).norm() - std::sqrt(2.0) * leg.half_size.x(),
+    EXPECT_GT(peg_xy(leg.position).norm() - std::sqrt(2.0) * leg.half_size.x(),
               5.025e-3 + 0.1 * cfg.clearance);
   }
 }
@@ -336,10 +336,10 @@ TEST(RoundPegGeometry, PlugIsAPegUnderItsGrip) {
   const Shape& peg = *find(g.plug, "peg");
   EXPECT_EQ(peg.kind, Shape::Kind::kCylinder);
   EXPECT_DOUBLE_EQ(peg.half_size.x(), 5e-3);
-  EXPECT_NEAR(lowest(g.plug), 0.0, kEps) << "the tip at the plug frame's origin";
+  EXPECT_NEAR(lowest(g.plug), 0.0, kPegEps) << "the tip at the plug frame's origin";
   const Shape& grip = *find(g.plug, "grip");
   const double grip_bottom = grip.position.z() - grip.half_size.z();
-  EXPECT_NEAR(grip.position.z() + grip.half_size.z(), 20e-3, kEps) << "length, tip to top";
+  EXPECT_NEAR(grip.position.z() + grip.half_size.z(), 20e-3, kPegEps) << "length, tip to top";
   EXPECT_GT(grip_bottom - g.depth, 0.5e-3) << "seated, the grip clears the mating face";
   EXPECT_GT(grip.half_size.x(), 5.025e-3 + 0.5e-3) << "wider than the hole and its chamfer";
   EXPECT_DOUBLE_EQ(g.grasp_point.z(), 0.5 * (g.depth + 20e-3));
@@ -357,15 +357,15 @@ TEST(RoundPegGeometry, TipChamferIsAnInscribedFrustum) {
   const int m = round_peg_tip_vertex_count(5e-3, cfg.clearance);
   ASSERT_EQ(tip.vertices.size(), 2u * m);
   for (int k = 0; k < m; ++k) {
-    EXPECT_NEAR(xy(tip.vertices[k]).norm(), 5e-3 - 0.4e-3, kEps);
-    EXPECT_NEAR(tip.vertices[k].z(), 0.0, kEps);
-    EXPECT_NEAR(xy(tip.vertices[m + k]).norm(), 5e-3, kEps);
-    EXPECT_NEAR(tip.vertices[m + k].z(), 0.4e-3, kEps);
+    EXPECT_NEAR(peg_xy(tip.vertices[k]).norm(), 5e-3 - 0.4e-3, kPegEps);
+    EXPECT_NEAR(tip.vertices[k].z(), 0.0, kPegEps);
+    EXPECT_NEAR(peg_xy(tip.vertices[m + k]).norm(), 5e-3, kPegEps);
+    EXPECT_NEAR(tip.vertices[m + k].z(), 0.4e-3, kPegEps);
   }
   // The polygon's sides dip inside the circle by at most a tenth of the clearance.
   EXPECT_LE(5e-3 * (1.0 - std::cos(M_PI / m)), 0.1 * cfg.clearance);
   const Shape& peg = *find(g.plug, "peg");
-  EXPECT_NEAR(peg.position.z() - peg.half_size.z(), 0.4e-3, kEps) << "the cylinder above it";
+  EXPECT_NEAR(peg.position.z() - peg.half_size.z(), 0.4e-3, kPegEps) << "the cylinder above it";
 }
 
 TEST(RoundPegFreePlay, MatchesTheBuiltPolygon) {
@@ -382,7 +382,7 @@ TEST(RoundPegFreePlay, MatchesTheBuiltPolygon) {
         const Vec3& m = sector.normals[i];
         const double a = -sector.offsets[i];                          // the facet at -m . p = a
         if (std::abs(m.z()) < 1e-12 && a > 4e-3 && a < 5.025e-3 + c)  // facing the axis
-          walls.emplace_back(-xy(m), a);
+          walls.emplace_back(-peg_xy(m), a);
       }
     }
     ASSERT_EQ(walls.size(), static_cast<std::size_t>(n));
@@ -426,18 +426,18 @@ TEST(RectPegGeometry, WallsChamferAndOutline) {
   for (const auto& [side, offset, radial] : sides) {
     const std::string k = side;
     const Solid& sector = *find(fixture, "sector_" + k);
-    EXPECT_NEAR(wall_apothem(sector, radial), offset, kEps) << k;
+    EXPECT_NEAR(wall_apothem(sector, radial), offset, kPegEps) << k;
     const Vec3 out(radial.x(), radial.y(), 0.0);
     const int cone = facet(sector, Vec3(-out + Vec3::UnitZ()).normalized());  // 45 deg
     ASSERT_GE(cone, 0) << k;
     EXPECT_NEAR(sector.normals[cone].dot(offset * out - hc * Vec3::UnitZ()), sector.offsets[cone],
-                kEps)
+                kPegEps)
         << k;
-    EXPECT_NEAR(sector.normals[cone].dot((offset + w) * out), sector.offsets[cone], kEps) << k;
-    EXPECT_NEAR(sector.offsets[facet(sector, out)], offset + w + t, kEps) << k;
+    EXPECT_NEAR(sector.normals[cone].dot((offset + w) * out), sector.offsets[cone], kPegEps) << k;
+    EXPECT_NEAR(sector.offsets[facet(sector, out)], offset + w + t, kPegEps) << k;
   }
   EXPECT_EQ(g.fixture.size(), 5u) << "4 sectors, the base";
-  EXPECT_LE(highest(g.fixture), kEps);
+  EXPECT_LE(highest(g.fixture), kPegEps);
   // The walls overlap at the corners, the hole is open, the band closed, at every height.
   for (double z : {-0.1e-3, -0.4e-3, -0.6e-3, -5e-3, -9.9e-3}) {
     for (const Vec2& s : {Vec2(1, 1), Vec2(-1, 1), Vec2(-1, -1), Vec2(1, -1)}) {
@@ -457,7 +457,7 @@ TEST(RectPegGeometry, WallsChamferAndOutline) {
   EXPECT_EQ(peg.kind, Shape::Kind::kBox);
   EXPECT_DOUBLE_EQ(peg.half_size.x(), 6e-3);
   EXPECT_DOUBLE_EQ(peg.half_size.y(), 4e-3);
-  EXPECT_NEAR(lowest(g.plug), 0.0, kEps);
+  EXPECT_NEAR(lowest(g.plug), 0.0, kPegEps);
 }
 
 TEST(RectPegGeometry, TipChamferFrustumAndThroughHole) {
@@ -468,18 +468,18 @@ TEST(RectPegGeometry, TipChamferFrustumAndThroughHole) {
   const Shape& tip = *find(g.plug, "tip");
   ASSERT_EQ(tip.vertices.size(), 8u);
   for (int k = 0; k < 4; ++k) {
-    EXPECT_NEAR(std::abs(tip.vertices[k].x()), 6e-3 - 0.3e-3, kEps);
-    EXPECT_NEAR(std::abs(tip.vertices[k].y()), 4e-3 - 0.3e-3, kEps);
-    EXPECT_NEAR(std::abs(tip.vertices[4 + k].x()), 6e-3, kEps);
-    EXPECT_NEAR(tip.vertices[4 + k].z(), 0.3e-3, kEps);
+    EXPECT_NEAR(std::abs(tip.vertices[k].x()), 6e-3 - 0.3e-3, kPegEps);
+    EXPECT_NEAR(std::abs(tip.vertices[k].y()), 4e-3 - 0.3e-3, kPegEps);
+    EXPECT_NEAR(std::abs(tip.vertices[4 + k].x()), 6e-3, kPegEps);
+    EXPECT_NEAR(tip.vertices[4 + k].z(), 0.3e-3, kPegEps);
   }
   EXPECT_EQ(find(g.fixture, "base"), nullptr);
   EXPECT_EQ(count_prefix(g.fixture, "leg_"), 4);
-  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kEps);
+  EXPECT_NEAR(lowest(g.fixture), -g.mating_face_height, kPegEps);
   for (int i = 0; i < 4; ++i) {  // legs out of the hole's column
     const Shape& leg = *find(g.fixture, "leg_" + std::to_string(i));
-    EXPECT_GE(std::abs(leg.position.x()) - leg.half_size.x(), 6.025e-3 - kEps);
-    EXPECT_GE(std::abs(leg.position.y()) - leg.half_size.y(), 4.025e-3 - kEps);
+    EXPECT_GE(std::abs(leg.position.x()) - leg.half_size.x(), 6.025e-3 - kPegEps);
+    EXPECT_GE(std::abs(leg.position.y()) - leg.half_size.y(), 4.025e-3 - kPegEps);
   }
 }
 

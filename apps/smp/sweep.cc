@@ -272,6 +272,10 @@ int sweep(const SweepArgs& a) {
   for (const std::string& line :
        montecarlo::sensitivity_lines(montecarlo::sweep_sensitivity(s, done)))
     fmt::print("{}\n", line);
+  if (false_goals > 0)  // and what the false goals depend on
+    for (const std::string& line :
+         montecarlo::sensitivity_lines(montecarlo::false_goal_sensitivity(s, done)))
+      fmt::print("{}\n", line);
   std::fflush(stdout);
   const bool traced =
       a.traces == "none" || interrupted || write_traces(s, world_path, done, a, out);

@@ -57,6 +57,10 @@ int sweep_merge(const SweepMergeArgs& a) {
     for (const std::string& line :
          montecarlo::sensitivity_lines(montecarlo::sweep_sensitivity(s, merged.results)))
       fmt::print("{}\n", line);
+    if (t.count(GoalOutcome::kFalsePositive) > 0)  // and what the false goals depend on
+      for (const std::string& line :
+           montecarlo::sensitivity_lines(montecarlo::false_goal_sensitivity(s, merged.results)))
+        fmt::print("{}\n", line);
   }
   return t.errors ? kExitFailure : kExitSuccess;
 }

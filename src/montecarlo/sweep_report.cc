@@ -239,6 +239,10 @@ std::string summary_json(const SweepDefinition& sweep, const std::vector<TrialRe
   const SweepSensitivity sensitivity = sweep_sensitivity(sweep, results);
   j["sensitivity_measure"] = sensitivity_measure(sensitivity);
   j["sensitivity"] = sensitivity_json(sensitivity);
+  // What the false goals depend on (null without one).
+  j["false_goal_sensitivity"] = t.count(GoalOutcome::kFalsePositive) > 0
+                                    ? sensitivity_json(false_goal_sensitivity(sweep, results))
+                                    : json::Json();
   return json::text(j);
 }
 

@@ -190,6 +190,25 @@ SweepSensitivity sweep_sensitivity(const SweepDefinition& sweep,
   return out;
 }
 
+SweepSensitivity false_goal_sensitivity(const SweepDefinition& sweep,
+                                        const std::vector<TrialResult>& results,
+                                        std::size_t permutations) {
+  // Each trial as a success exactly when it declared a false goal: the same values, so the same
+  // bins (they are of the values, not of the outcome).
+  std::vector<TrialResult> marked;
+  marked.reserve(results.size());
+  for (const TrialResult& r : results) {
+    TrialResult m;
+    m.values = r.values;
+    m.summary.result = goal_outcome(r) == GoalOutcome::kFalsePositive ? "success" : "failure";
+    marked.push_back(std::move(m));
+  }
+  SweepSensitivity out = sweep_sensitivity(sweep, marked, permutations);
+  out.outcome = "a false goal";
+  out.key = "false_goal_sensitivity";
+  return out;
+}
+
 std::string sensitivity_measure(const SweepSensitivity& s) {
   return fmt::format(
       "mutual information I(success; bin) in bits between a trial's success and the bin of the "
@@ -227,9 +246,15 @@ std::vector<std::string> sensitivity_lines(const SweepSensitivity& s, std::size_
   std::vector<std::string> lines;
   if (!s.outcome_varied() || s.ranking.empty() || top == 0) return lines;
   lines.push_back(fmt::format(
-      "sensitivity: mutual information of success with each parameter's bins, of H = {:.3f} "
-      "bits; p by {} shuffles (summary.json's sensitivity):",
-      s.outcome_entropy_bits, s.permutations));
+      "{}: mutual information of {} with each parameter's bins, of H = {:.3f} bits; p by {} "
+      "shuffles (summary.json's {}):",
+      s.outcome == "success" ? "sensitivity" : "false goals", s.outcome, s.outcome_entropy_bits,
+      s.permutations, s.key));
+  // The bins of the lowest and the highest rate: of success, the worst and the best; of false
+  // goals, the fewest and the most.
+  const bool of_success = s.outcome == "success";
+  const std::string lowest = of_success ? "worst " : "fewest ",
+                    highest = of_success ? "best " : "most ";
   const std::size_t shown = std::min(top, s.ranking.size());
   std::size_t width = 0;
   for (std::size_t r = 0; r < shown; ++r) width = std::max(width, s.ranking[r].name.size());
@@ -252,12 +277,14 @@ std::vector<std::string> sensitivity_lines(const SweepSensitivity& s, std::size_
           return b != bins.front() && b != bins.back() && rate(b) != rate(bins.front()) &&
                  rate(b) != rate(bins.back());
         };
-        if (inside(worst))
-          rates += ", worst " + bin_rate(p, *worst);
-        else if (inside(best))
-          rates += ", best " + bin_rate(p, *best);
+        if (of_success ? inside(worst) : inside(best))  // (what went wrong, in between)
+          rates +=
+              ", " + (of_success ? lowest + bin_rate(p, *worst) : highest + bin_rate(p, *best));
+        else if (of_success ? inside(best) : inside(worst))
+          rates +=
+              ", " + (of_success ? highest + bin_rate(p, *best) : lowest + bin_rate(p, *worst));
       } else {
-        rates = "; best " + bin_rate(p, *best) + ", worst " + bin_rate(p, *worst);
+        rates = "; " + highest + bin_rate(p, *best) + ", " + lowest + bin_rate(p, *worst);
       }
     }
     lines.push_back(fmt::format("  {}. {:<{}}  {:.3f} bits ({:.0f} % of H), {}{}", r + 1, p.name,

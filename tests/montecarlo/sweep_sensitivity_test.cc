@@ -271,5 +271,38 @@ TEST(SweepSensitivity, PlotsTheTopParametersInOneFigure) {
             "");
 }
 
+// False goals where b > 0.8 (a goal declared, the part not seated), successes where a < 0.3:
+// the success table ranks a first, the false goals' table b; without a false goal summary.json's
+// false_goal_sensitivity is null.
+TEST(SweepSensitivity, FalseGoalsGetTheirOwnRankingOfWhatTheyDependOn) {
+  const SweepDefinition s = threshold_sweep();
+  std::vector<TrialResult> results = threshold_results(s);
+  for (TrialResult& r : results) r.summary.seated = r.summary.result == "success";  // no false goal
+  const std::string without = summary_json(s, results, {1.0, 1});
+  EXPECT_NE(without.find("\"false_goal_sensitivity\": null"), std::string::npos);
+  std::size_t false_goals = 0;
+  for (TrialResult& r : results) {
+    const bool ok = r.summary.result == "success";
+    if (!ok && r.values.numbers[1] > 0.8) {  // a goal declared, not seated
+      r.summary.result = "success";
+      ++false_goals;
+    }
+  }
+  ASSERT_GT(false_goals, 20u);
+  const SweepSensitivity fg = false_goal_sensitivity(s, results);
+  EXPECT_EQ(fg.successes, false_goals);
+  ASSERT_FALSE(fg.ranking.empty());
+  EXPECT_EQ(fg.ranking.front().name, "b");
+  EXPECT_EQ(fg.ranking.front().evidence, SensitivityEvidence::kDependence);
+  EXPECT_LT(fg.ranking.front().permutation_p, 0.01);
+  EXPECT_EQ(ranked_parameter(fg, "c").evidence, SensitivityEvidence::kNoEvidence);
+  const std::vector<std::string> lines = sensitivity_lines(fg);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0].rfind("false goals: mutual information of a false goal", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("(summary.json's false_goal_sensitivity)"), std::string::npos);
+  const std::string with = summary_json(s, results, {1.0, 1});
+  EXPECT_NE(with.find("\"false_goal_sensitivity\": ["), std::string::npos);
+}
+
 }  // namespace
 }  // namespace smp::montecarlo

@@ -53,7 +53,9 @@ struct ParameterSensitivity {
 };
 
 struct SweepSensitivity {
-  std::size_t trials = 0, successes = 0;
+  std::string outcome = "success";        // what is counted: "success", or "a false goal"
+  std::string key = "sensitivity";        // summary.json's key of its ranking
+  std::size_t trials = 0, successes = 0;  // successes: trials with that outcome
   double outcome_entropy_bits = 0.0;  // H(S), bits
   std::size_t permutations = kSensitivityPermutations;
   // Every parameter that is not fixed, by mutual information, largest first (ties: file order).
@@ -79,6 +81,14 @@ PermutationTest permutation_test(const std::vector<SuccessBin>& bins, std::size_
 SweepSensitivity sweep_sensitivity(const SweepDefinition& sweep,
                                    const std::vector<TrialResult>& results,
                                    std::size_t permutations = kSensitivityPermutations);
+
+// The same table for false goals (a goal declared with the part not seated, by ground truth):
+// the outcome counted is a false goal, over every trial; summary.json's
+// "false_goal_sensitivity", which says what a sweep's false goals depend on (a success table
+// counts a false goal as a success, and cannot).
+SweepSensitivity false_goal_sensitivity(const SweepDefinition& sweep,
+                                        const std::vector<TrialResult>& results,
+                                        std::size_t permutations = kSensitivityPermutations);
 
 // What summary.json's "sensitivity_measure" says: the measure, its test and their references.
 std::string sensitivity_measure(const SweepSensitivity& s);

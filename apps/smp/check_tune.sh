@@ -52,8 +52,12 @@ cmp "$out/whole/best.yaml" "$out/stopped/best.yaml" || fail "resumed best.yaml d
 
 # Infeasible: nothing seats within 0.1 s (12 mm at 100 mm/s takes 0.135 s).
 dir=$(cd "$(dirname "$tune")" && pwd)
-sed -e "s|^skill: .*|skill: $dir/fast_peg.yaml|" -e "s|^world: .*|world: $dir/fast_peg_world.yaml|" \
-  -e 's|max_time: 3 s|max_time: 0.1 s|' "$tune" >"$out/infeasible.yaml"
+# variant SED-ARGS...: the tune with its skill and world by absolute path and SED-ARGS applied.
+variant() {
+  sed -e "s|^skill: .*|skill: $dir/fast_peg.yaml|" -e "s|^world: .*|world: $dir/fast_peg_world.yaml|" \
+    "$@" "$tune"
+}
+variant -e 's|max_time: 3 s|max_time: 0.1 s|' >"$out/infeasible.yaml"
 rc=0
 "$smp" tune "$out/infeasible.yaml" -j 2 --out "$out/infeasible" --no-figures >"$out/infeasible.txt" 2>&1 || rc=$?
 cat "$out/infeasible.txt"
@@ -64,10 +68,9 @@ grep -q 'error: infeasible: no candidate met the constraint' "$out/infeasible.tx
 # Feasible on its training trials by luck, not on the held-out ones: a start error of up to 1 mm,
 # which the skill (no search) seats only within about 0.14 mm of the axis; the training seeds
 # 102-103 are two that do (0.14, 0.04 mm at the skill's own 20 mm/s), the held-out ones need not.
-sed -e "s|^skill: .*|skill: $dir/fast_peg.yaml|" -e "s|^world: .*|world: $dir/fast_peg_world.yaml|" \
-  -e 's|^  seed: 100|  seed: 102|' -e 's|uniform: \[-0.02 mm, 0.02 mm\]|uniform: [-1 mm, 1 mm]|' \
+variant -e 's|^  seed: 100|  seed: 102|' -e 's|uniform: \[-0.02 mm, 0.02 mm\]|uniform: [-1 mm, 1 mm]|' \
   -e 's|held_out: {trials: 4, seed: 5000}|held_out: {trials: 8, seed: 5000}|' \
-  -e 's|budget: {evaluations: 11}|budget: {evaluations: 6}|' "$tune" >"$out/lucky.yaml"
+  -e 's|budget: {evaluations: 11}|budget: {evaluations: 6}|' >"$out/lucky.yaml"
 grep -q 'uniform: \[-1 mm, 1 mm\]' "$out/lucky.yaml" || fail "lucky.yaml: the start error was not widened"
 rc=0
 "$smp" tune "$out/lucky.yaml" -j 2 --out "$out/lucky" --no-figures >"$out/lucky.txt" 2>&1 || rc=$?

@@ -250,11 +250,11 @@ std::vector<std::string> sensitivity_lines(const SweepSensitivity& s, std::size_
       "shuffles (summary.json's {}):",
       s.outcome == "success" ? "sensitivity" : "false goals", s.outcome, s.outcome_entropy_bits,
       s.permutations, s.key));
-  // The bins of the lowest and the highest rate: of success, the worst and the best; of false
-  // goals, the fewest and the most.
+  // The words of the bins where it went wrong and right: of success, the worst (lowest rate) and
+  // the best; of false goals, the most (highest rate) and the fewest.
   const bool of_success = s.outcome == "success";
-  const std::string lowest = of_success ? "worst " : "fewest ",
-                    highest = of_success ? "best " : "most ";
+  const std::string wrong_word = of_success ? "worst " : "most ";
+  const std::string right_word = of_success ? "best " : "fewest ";
   const std::size_t shown = std::min(top, s.ranking.size());
   std::size_t width = 0;
   for (std::size_t r = 0; r < shown; ++r) width = std::max(width, s.ranking[r].name.size());
@@ -267,24 +267,24 @@ std::vector<std::string> sensitivity_lines(const SweepSensitivity& s, std::size_
     if (!bins.empty()) {
       const auto rate = [](const SuccessBin* b) { return share_of(b->successes, b->trials); };
       const auto by_rate = [&](auto* a, auto* b) { return rate(a) < rate(b); };
-      const SuccessBin* worst = *std::min_element(bins.begin(), bins.end(), by_rate);
-      const SuccessBin* best = *std::max_element(bins.begin(), bins.end(), by_rate);
+      const SuccessBin* lowest = *std::min_element(bins.begin(), bins.end(), by_rate);
+      const SuccessBin* highest = *std::max_element(bins.begin(), bins.end(), by_rate);
+      const SuccessBin* wrong = of_success ? lowest : highest;
+      const SuccessBin* right = of_success ? highest : lowest;
       if (p.numeric) {
-        // Its ends, and the worst bin between them, else the best (a window that works).
+        // Its ends, and where it went wrong between them, else where it went right (a window).
         rates = "; " + bin_rate(p, *bins.front());
         if (bins.size() > 1) rates += ", " + bin_rate(p, *bins.back());
         const auto inside = [&](const SuccessBin* b) {
           return b != bins.front() && b != bins.back() && rate(b) != rate(bins.front()) &&
                  rate(b) != rate(bins.back());
         };
-        if (of_success ? inside(worst) : inside(best))  // (what went wrong, in between)
-          rates +=
-              ", " + (of_success ? lowest + bin_rate(p, *worst) : highest + bin_rate(p, *best));
-        else if (of_success ? inside(best) : inside(worst))
-          rates +=
-              ", " + (of_success ? highest + bin_rate(p, *best) : lowest + bin_rate(p, *worst));
+        if (inside(wrong))
+          rates += ", " + wrong_word + bin_rate(p, *wrong);
+        else if (inside(right))
+          rates += ", " + right_word + bin_rate(p, *right);
       } else {
-        rates = "; " + highest + bin_rate(p, *best) + ", " + lowest + bin_rate(p, *worst);
+        rates = "; " + right_word + bin_rate(p, *right) + ", " + wrong_word + bin_rate(p, *wrong);
       }
     }
     lines.push_back(fmt::format("  {}. {:<{}}  {:.3f} bits ({:.0f} % of H), {}{}", r + 1, p.name,

@@ -436,9 +436,14 @@ TuneLoad load_tune_file(const std::string& path) {
 
 std::optional<std::size_t> trials_to_show(double success) {
   if (!(success < 1.0)) return std::nullopt;
-  for (std::size_t n = 1; n <= kMaxTrials; ++n)
-    if (wilson_interval(n, n).low >= success) return n;
-  return std::nullopt;
+  // n / (n + z^2) >= c from n = c z^2 / (1 - c) on; the rounding settled by the interval itself.
+  const double z = 1.959963984540054;  // (wilson_interval's)
+  const double guess = std::ceil(std::max(0.0, success) * z * z / (1.0 - success));
+  if (guess > static_cast<double>(kMaxTrials)) return std::nullopt;
+  std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(guess));
+  while (n > 1 && wilson_interval(n - 1, n - 1).low >= success) --n;
+  while (wilson_interval(n, n).low < success) ++n;
+  return n;
 }
 
 std::vector<std::string> trial_count_warnings(const TuneDefinition& tune) {

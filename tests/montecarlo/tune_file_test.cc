@@ -256,6 +256,8 @@ TEST(TuneFile, TheTrialsThatCanShowASuccessRateAreTheWilsonBoundsClosedForm) {
   EXPECT_EQ(trials_to_show(0.99), 381u);
   EXPECT_EQ(trials_to_show(0.95), 73u);
   EXPECT_FALSE(trials_to_show(1.0));  // no number of trials shows it
+  EXPECT_FALSE(trials_to_show(0.9999999));  // 38 million: past kMaxTrials
+  EXPECT_EQ(trials_to_show(0.0), 1u);
 }
 
 TEST(TuneFile, WarnsOfTrialsTooFewForTheConstraintAndSaysHowManyWould) {

@@ -35,6 +35,8 @@ Cell::Cell(const WorldConfig& config, ModelCache* models)
       tool_T_flange_(layout_.flange_T_tool.inverse()),
       timestep_(config.physics.timestep),
       servo_(config.servo, layout_.task_T_tool_start),
+      delay_(config.servo.dead_time, config.physics.timestep),
+      delayed_(config.servo.dead_time > 0.0),
       arm_(has_arm(config.robot) ? std::make_unique<ArmServo>(config_, layout_) : nullptr),
       sensor_(config.sensor, config.seed),
       pin_(pin_force_limit(config, layout_.geometry), config.dsub.pin_friction_stiffness) {
@@ -117,7 +119,13 @@ void Cell::read(RobotState& state) noexcept {
   state.twist = Twist(Vec3(v_flange + w.cross(layout_.flange_T_tool.position)), w);
 }
 
-void Cell::write(const Twist& v_ref_tool) noexcept { servo_.set_reference(v_ref_tool); }
+void Cell::write(const Twist& v_ref_tool) noexcept {
+  if (delayed_) {
+    delay_.push(time(), v_ref_tool);
+  } else {
+    servo_.set_reference(v_ref_tool);
+  }
+}
 
 void Cell::advance(double dt) noexcept {
   const long n = std::max(1L, std::lround(dt / timestep_));
@@ -139,6 +147,7 @@ void Cell::mujoco(F&& f) noexcept {
 
 void Cell::step_physics() noexcept {
   profile_.steps += profiling_;
+  if (delayed_) servo_.set_reference(delay_.due(time()));
   if (halted()) servo_.set_reference(Twist::Zero());  // halted: whatever was written
   servo_.step(timestep_);
   if (arm_) {

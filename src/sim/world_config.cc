@@ -221,9 +221,9 @@ constexpr std::array<ArrayElement, 5> kSolimp{{
     {"power", Q::kDimensionless, at_least(1)},
 }};
 
-const std::array<ParamSpec<ServoConfig>, 9>& servo_fields() {
+const std::array<ParamSpec<ServoConfig>, 10>& servo_fields() {
   using P = ServoConfig;
-  static const std::array<ParamSpec<P>, 9> t{
+  static const std::array<ParamSpec<P>, 10> t{
       real("flange_mass", &P::flange_mass, Q::kMass, kPositive,
            "the free flange body the servo drives"),
       real("weld_timeconst", &P::weld_timeconst, Q::kTime, kPositive,
@@ -241,6 +241,8 @@ const std::array<ParamSpec<ServoConfig>, 9>& servo_fields() {
            "of the commanded velocity"),
       real("max_angular_acceleration", &P::max_angular_acceleration, Q::kAngularAcceleration,
            kPositive, "of the commanded angular velocity"),
+      real("dead_time", &P::dead_time, Q::kTime, Range::closed(0, 0.1),
+           "the controller's latency from a written reference to the servo acting on it"),
   };
   return t;
 }

@@ -1,5 +1,5 @@
 // read(), write() and advance() allocate nothing after construction, in contact, with every
-// sensor error on, for every robot.
+// sensor error and the controller's latency on, for every robot.
 #include <gtest/gtest.h>
 
 #include "cell_support.h"
@@ -17,6 +17,7 @@ TEST_P(CellAllocation, ControlCycleAllocatesNothing) {
   c.start.position = Vec3(0.0003, 0.0001, 0.001);  // slightly off the axis: wall contacts
   c.sensor = SensorConfig::lord_15_50_class();
   c.sensor.drift_rate << 1e-3, 0, 0, 0, 0, 1e-5;
+  c.servo.dead_time = 0.004;  // s: the written references in flight through the delay's ring
   Cell cell(c);
   RobotState s;
   std::size_t allocations = 0;

@@ -3,7 +3,8 @@
 // MuJoCo 2.2.2, behind the robot interface a hardware driver implements too.
 //
 // The robot (world: robot) is a cartesian velocity servo or an arm (PUMA 560, UR5e). write() sets
-// the reference twist, limited in velocity and acceleration (ServoSetPoint). Cartesian servo:
+// the reference twist, limited in velocity and acceleration (ServoSetPoint), which reaches the
+// servo servo.dead_time later (CommandDelay: the controller's latency). Cartesian servo:
 // advance() integrates it into the set pose of a mocap target welded to the flange and steps
 // the physics. Arm: advance() turns the commanded twist into joint references by resolved rate
 // and servos the joints at every physics step (ArmServo, arm_servo.h). read() reports what the
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "smp/robot/robot_io.h"
+#include "smp/sim/command_delay.h"
 #include "smp/sim/mjcf.h"
 #include "smp/sim/pin_friction.h"
 #include "smp/sim/sensor_model.h"
@@ -149,6 +151,8 @@ class Cell final : public SimulatedRobot, public Haltable {
   mutable bool kinematics_fresh_ = true;
   mutable std::vector<double> qpos_kept_;  // refresh_kinematics() puts qpos back from here
   ServoSetPoint servo_;
+  CommandDelay delay_;  // servo.dead_time: the written references on their way to the servo
+  bool delayed_;        // dead_time > 0 (else a write reaches the servo's next step directly)
   std::unique_ptr<ArmServo> arm_;  // robot: puma560 or ur5e only
   SensorModel sensor_;
   PinFriction pin_;

@@ -132,6 +132,9 @@ struct ServoConfig {
   double max_angular_velocity = 2.0;       // rad/s, norm of the commanded angular velocity
   double max_linear_acceleration = 10.0;   // m/s^2, of the commanded velocity
   double max_angular_acceleration = 50.0;  // rad/s^2
+  // The controller's latency: a reference written at t is acted on from t + dead_time (0: from
+  // the next physics step). Both robots: the servo's set point and the arm's resolved rate.
+  double dead_time = 0.0;  // s
 };
 
 // Which robot moves the tool (the world file's top-level `robot:`).

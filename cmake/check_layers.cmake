@@ -15,11 +15,12 @@ foreach(module ${core_modules})
   set(allowed_${module} ${below})
   list(APPEND below ${module})
 endforeach()
-# Above the core, three libraries: the figures, the simulated cell, and the Monte Carlo trials
-# that run in the cell and draw figures.
+# Above the core: the figures, the simulated cell, the Monte Carlo trials that run in the cell
+# and draw figures, and the identification that fits the cell to a robot's run.
 set(allowed_report ${core_modules})
 set(allowed_sim ${core_modules})
 set(allowed_montecarlo ${core_modules} report sim)
+set(allowed_identify ${core_modules} sim)
 set(allowed_render ${core_modules} sim)
 # The UR driver stands on the core alone; UR's controller emulator, on the cell (it is the
 # controller's side of the wire: it never includes the driver, nor UR's client library).
@@ -27,7 +28,7 @@ set(allowed_ur ${core_modules})
 set(allowed_ursim ${core_modules} sim)
 # A sweep over UR's protocols stands on the trials, the driver and the emulator.
 set(allowed_ursweep ${core_modules} report sim montecarlo ur ursim)
-set(modules ${core_modules} report sim montecarlo render ur ursim ursweep)
+set(modules ${core_modules} report sim montecarlo identify render ur ursim ursweep)
 
 # Headers outside the smp tree that only some modules may include (regex on the include line).
 set(foreign_mujoco "#include <mujoco")

@@ -7,6 +7,8 @@
 #   smp::ur          ur/: the UR e-series driver on UR's client library (where it is found)
 #   smp::ursim       ursim/: the UR controller emulator on the cell (with smp::ur)
 #   smp::ursweep     ursweep/: a sweep's trials over UR's protocols, on emulated controllers
+#   smp::identify    identify/: the cell's servo and sensor fitted to a robot's identification run
+#                    (`smp identify`), by replaying its commands through the cell
 #   smp::montecarlo  montecarlo/: trials drawn from a sweep file and run in the cell, their
 #                    statistics and reports, a sweep's shards and their merge (OpenSSL's
 #                    libcrypto for the digests, private), and the tuner of skill parameters
@@ -15,7 +17,7 @@
 set(SMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 file(GLOB_RECURSE SMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo|render|ur|ursim|ursweep)/")
+list(FILTER SMP_SOURCES EXCLUDE REGEX "/src/(sim|report|montecarlo|identify|render|ur|ursim|ursweep)/")
 add_library(smp ${SMP_SOURCES})
 add_library(smp::smp ALIAS smp)
 target_include_directories(smp PUBLIC
@@ -46,6 +48,7 @@ smp_library(report report PUBLIC smp::smp PRIVATE fmt::fmt)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
+smp_library(identify identify PUBLIC smp::sim smp::smp PRIVATE fmt::fmt Threads::Threads)
 # smp::render: a run's video from its trace, by MuJoCo's renderer in a headless EGL context
 # (Mesa), encoded by ffmpeg (a child process).
 find_package(mujoco 2.2.2 REQUIRED CONFIG)

@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB_RECURSE SMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 # The simulated cell's, the Monte Carlo trials' and the videos' tests are smp_sim_tests
 # (sim/CMakeLists.txt).
-list(FILTER SMP_TEST_SOURCES EXCLUDE REGEX "/tests/(sim|montecarlo|render|ur|ursim)/")
+list(FILTER SMP_TEST_SOURCES EXCLUDE REGEX "/tests/(sim|montecarlo|identify|render|ur|ursim)/")
 add_executable(smp_tests ${SMP_TEST_SOURCES} support/alloc_counter.cc support/fault_injector.cc)
 add_test(NAME layers_respected
          COMMAND ${CMAKE_COMMAND} -DSMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}

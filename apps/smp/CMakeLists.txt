@@ -1,11 +1,11 @@
 # The command-line tool, build/bin/smp.
 # smp_run_dconnector_9pin: the main job (seed 1) must seat the DE-9 and say so.
 find_package(CLI11 REQUIRED)
-add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc plot.cc progress.cc render.cc replay.cc run.cc
+add_executable(smp_cli main.cc cli_support.cc describe.cc draw.cc graph.cc identify.cc plot.cc progress.cc render.cc replay.cc run.cc
                        sweep.cc sweep_compare.cc sweep_merge.cc sweep_rerun.cc tune.cc validate.cc)
 find_package(Threads REQUIRED)
 set_target_properties(smp_cli PROPERTIES OUTPUT_NAME smp)
-target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo smp::render CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(smp_cli PRIVATE smp::smp smp::report smp::sim smp::montecarlo smp::identify smp::render CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(smp_cli PRIVATE -Wall -Wextra)
 if(TARGET smp::ur AND TARGET smp::ursim)  # `smp run --robot` on a UR arm, `smp ursim`
   target_sources(smp_cli PRIVATE run_robot.cc ursim.cc)

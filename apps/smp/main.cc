@@ -9,6 +9,7 @@
 #include "cli_support.h"
 #include "describe.h"
 #include "draw.h"
+#include "identify.h"
 #include "graph.h"
 #include "plot.h"
 #include "render.h"
@@ -79,6 +80,9 @@ int main(int argc, char** argv) {
   smp::cli::PlotArgs plot_args;
   CLI::App* plot = smp::cli::add_plot(app, plot_args);
 
+  smp::cli::IdentifyArgs identify_args;
+  CLI::App* identify = smp::cli::add_identify(app, identify_args);
+
   smp::cli::DrawArgs draw_args;
   CLI::App* draw = smp::cli::add_draw(app, draw_args);
 
@@ -128,6 +132,8 @@ int main(int argc, char** argv) {
   if (sweep->parsed()) return guarded("sweep", [&] { return smp::cli::sweep(sweep_args); });
   if (tune->parsed()) return guarded("tune", [&] { return smp::cli::tune(tune_args); });
   if (validate->parsed()) return smp::cli::validate(files, sets);
+  if (identify->parsed())
+    return guarded("identify", [&] { return smp::cli::identify(identify_args); });
   if (draw->parsed()) return guarded("draw", [&] { return smp::cli::draw(draw_args); });
   if (graph->parsed()) return guarded("graph", [&] { return smp::cli::graph(graph_args); });
   return 2;

@@ -61,7 +61,7 @@ int render_video(const char* command, const Trace& trace, const std::string& pat
     print_error(command, e.what());
     return kExitBadInput;
   }
-  sim::WorldLoad world = render::world_of_trace(trace);
+  sim::WorldLoad world = sim::world_of_trace(trace);
   if (print_diagnostics(world.diagnostics)) return kExitBadInput;
   const std::vector<std::string> skills = header_values(trace.header, "skill");
   const std::string caption = fmt::format(

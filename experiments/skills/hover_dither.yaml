@@ -2,6 +2,8 @@
 # free air above the receptacle, 2 mm/s peak along x, 1 Hz, touching nothing, until its time is up
 # (a success: the run's point is its timing, not a task).
 skill: hover_dither
+settings:
+  insertion: false  # a motion, not a task: no goal to judge
 parameters:
   hover_time: 180 s
 primitives:

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "smp/skill/overrides.h"
 #include "smp/trace/trace_header.h"
 
 namespace smp::render {
@@ -62,25 +61,6 @@ void check_video_columns(const Trace& trace) {
       replay ? " (a replay's trace has no ground truth: render the trace it replayed)"
              : " (a trace of `smp run` in the simulated cell has them, unless it was recorded "
                "before the trace had truth.qw ... truth.qz: run it again)"));
-}
-
-sim::WorldLoad world_of_trace(const Trace& trace) {
-  const std::vector<std::string> lines = header_values(trace.header, "world-file");
-  if (lines.empty()) {
-    sim::WorldLoad none;
-    none.diagnostics.error({trace.path, 0, 0},
-                           "the trace stores no world file (`# world-file:` lines): it is not "
-                           "a trace of `smp run`");
-    return none;
-  }
-  std::string text;
-  for (const std::string& l : lines) text += l + "\n";
-  const std::vector<std::string> worlds = header_values(trace.header, "world");
-  const std::string name = worlds.empty() ? trace.path + " (world-file)" : worlds.front();
-  std::vector<skill::Override> world_sets;
-  if (auto parsed = skill::parse_overrides(header_values(trace.header, "set")))
-    world_sets = skill::split_overrides(*parsed).world;
-  return sim::load_world_text(text, name, world_sets);
 }
 
 VideoReport render_trace_video(const Trace& trace, const sim::WorldConfig& world,

@@ -13,6 +13,8 @@
 #include "smp/sim/arm_model.h"
 #include "smp/sim/arm_servo.h"
 #include "smp/sim/world_plausibility.h"
+#include "smp/skill/overrides.h"
+#include "smp/trace/trace_header.h"
 
 namespace smp::sim {
 namespace {
@@ -281,6 +283,25 @@ WorldLoad load_world_file(const std::string& path, const std::vector<skill::Over
   WorldLoad r;
   const auto text = config::read_config_file(path, r.diagnostics, "a world file", snapshot);
   return text ? load_world_text(*text, path, overrides) : r;
+}
+
+WorldLoad world_of_trace(const Trace& trace) {
+  const std::vector<std::string> lines = header_values(trace.header, "world-file");
+  if (lines.empty()) {
+    WorldLoad none;
+    none.diagnostics.error({trace.path, 0, 0},
+                           "the trace stores no world file (`# world-file:` lines): it is not "
+                           "a trace of `smp run`");
+    return none;
+  }
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  const std::vector<std::string> worlds = header_values(trace.header, "world");
+  const std::string name = worlds.empty() ? trace.path + " (world-file)" : worlds.front();
+  std::vector<skill::Override> world_sets;
+  if (auto parsed = skill::parse_overrides(header_values(trace.header, "set")))
+    world_sets = skill::split_overrides(*parsed).world;
+  return load_world_text(text, name, world_sets);
 }
 
 }  // namespace smp::sim

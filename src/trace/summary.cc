@@ -29,6 +29,7 @@ RunSummary summarize(const skill::SkillMachine& skill) {
   const skill::SkillDefinition& d = skill.definition();
   RunSummary s;
   s.skill = d.name;
+  s.insertion = d.insertion;
   const skill::StateDef& final_state = d.states[skill.state()];
   s.final_state = final_state.name;
   s.result = skill.succeeded() ? "success" : "failure";
@@ -77,7 +78,7 @@ RunSummary summarize(const ControlCycle& cycle) {
 }
 
 std::optional<GoalOutcome> goal_outcome(const RunSummary& s) {
-  if (!s.seated) return std::nullopt;
+  if (!s.seated || !s.insertion) return std::nullopt;
   if (s.result == "success")
     return *s.seated ? GoalOutcome::kTruePositive : GoalOutcome::kFalsePositive;
   return *s.seated ? GoalOutcome::kFalseNegative : GoalOutcome::kTrueNegative;

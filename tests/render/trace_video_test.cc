@@ -64,7 +64,7 @@ fs::path* TraceVideo::dir_ = nullptr;
 Trace* TraceVideo::trace_ = nullptr;
 
 TEST_F(TraceVideo, HasAFrameForEveryStepOfTheRunAndEveryFrameIsAPictureOfTheCellMoving) {
-  const sim::WorldLoad world = world_of_trace(*trace_);
+  const sim::WorldLoad world = sim::world_of_trace(*trace_);
   ASSERT_TRUE(world.world) << (world.diagnostics.all().empty()
                                    ? ""
                                    : world.diagnostics.all().front().text());
@@ -116,7 +116,7 @@ TEST_F(TraceVideo, ATraceWithoutThePosesIsRefusedSayingWhatIsMissing) {
         << m;
     EXPECT_NE(m.find("truth.qz"), std::string::npos) << m;
   }
-  const sim::WorldLoad world = world_of_trace(t);
+  const sim::WorldLoad world = sim::world_of_trace(t);
   EXPECT_FALSE(world.world);
   ASSERT_FALSE(world.diagnostics.all().empty());
   EXPECT_NE(world.diagnostics.all().front().text().find("stores no world file"), std::string::npos);
@@ -153,7 +153,7 @@ TEST_F(TraceVideo, TheWorldOfATraceIsTheRecordedWorldWithItsSets) {
   Trace t = *trace_;
   t.header.push_back("set: start.position_error.x=1.5 mm");
   t.header.push_back("set: goal_threshold=0.9");  // a skill parameter: not the world's
-  const sim::WorldLoad world = world_of_trace(t);
+  const sim::WorldLoad world = sim::world_of_trace(t);
   ASSERT_TRUE(world.world);
   EXPECT_DOUBLE_EQ(world.world->start.position_error.x(), 1.5e-3);
 }

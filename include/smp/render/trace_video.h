@@ -52,12 +52,6 @@ inline constexpr std::int64_t kMaxVideoFrames = 108'000;
 // how many frames the video would have against the cap.
 void check_video_times(const Trace& trace, int fps);
 
-// The world the trace was recorded in: its header's stored world file (`world-file:` lines)
-// with the run's world --set overrides, as `smp replay` reads it. A relative MJCF path in it is
-// from the recorded world file's folder. Diagnostics when it does not load (or when the trace
-// stores no world file).
-sim::WorldLoad world_of_trace(const Trace& trace);
-
 using VideoProgress = std::function<void(std::int64_t frame, std::int64_t frames)>;
 
 // Writes the video (whole or not at all). `caption` is drawn on every frame.

@@ -11,6 +11,7 @@
 #include "smp/sim/world_config.h"
 #include "smp/diagnostics/diagnostics.h"
 #include "smp/skill/loader.h"
+#include "smp/trace/trace_reader.h"
 
 namespace smp::sim {
 
@@ -29,5 +30,11 @@ WorldLoad load_world_text(const std::string& text, const std::string& file,
 WorldLoad load_world_file(const std::string& path,
                           const std::vector<skill::Override>& overrides = {},
                           files::FileSnapshot* snapshot = nullptr);
+
+// The world a trace was recorded in: its header's stored world file (`world-file:` lines) with
+// the run's world --set overrides, as `smp replay` reads it. A relative MJCF path in it is from
+// the recorded world file's folder. Diagnostics when it does not load (or when the trace stores
+// no world file: a run on a robot).
+WorldLoad world_of_trace(const Trace& trace);
 
 }  // namespace smp::sim

@@ -61,6 +61,9 @@ struct SkillDefinition {
   double control_period = 1e-3;        // s
   int max_transitions_per_cycle = 1;   // transitions taken in one cycle at most
   double bumpless_time = 0.05;         // s, time constant of the accommodation switch blend
+  // The skill inserts a part: its success claims the part seated, which ground truth judges
+  // (false: a skill that only moves the tool, as skills/identify_servo.yaml, has no goal).
+  bool insertion = true;
   SensingDef sensing;
   std::vector<InstanceDef> instances;
   std::vector<StateDef> states;

@@ -11,8 +11,9 @@
 
 namespace smp::skill {
 
-// control_period (s, (0, 0.1]), max_transitions_per_cycle ([1, 16]), bumpless_time (s, [0, 10]).
-const std::array<ParamSpec<SkillDefinition>, 3>& skill_settings_fields();
+// control_period (s, (0, 0.1]), max_transitions_per_cycle ([1, 16]), bumpless_time (s, [0, 10]),
+// insertion (true or false).
+const std::array<ParamSpec<SkillDefinition>, 4>& skill_settings_fields();
 
 // Reads the `settings:` mapping n into def; every problem a diagnostic at its node, named as
 // "settings: 'control_period'". Values may be `$name` skill parameters.

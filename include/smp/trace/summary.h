@@ -22,6 +22,7 @@ struct RunSummary {
   // When the skill declared success (entered a final success state), by whatever event: a
   // correlation's goal, a distance limit, a timeout.
   std::optional<double> goal_time_s;
+  bool insertion = true;  // the skill's settings.insertion: its success claims the part seated
   std::optional<bool> seated;                 // ground truth, when the world knows it
   std::optional<double> insertion_depth_m;    // ground truth
   std::optional<double> part_left_gripper_s;  // ground truth: when the part slid out of the jaws
@@ -60,7 +61,8 @@ struct RunSummary {
 // success state); true: the simulator says the part is seated at the end of the run (which a
 // goal ends). A false positive is a goal declared with the part not seated: a FALSE GOAL.
 enum class GoalOutcome { kTruePositive, kFalsePositive, kTrueNegative, kFalseNegative };
-// Empty when the run has no ground truth (a robot, not the simulated cell).
+// Empty when the run has no ground truth (a robot, not the simulated cell), or its skill inserts
+// nothing (settings.insertion false).
 std::optional<GoalOutcome> goal_outcome(const RunSummary& s);
 std::string_view outcome_name(GoalOutcome o);       // "tp", "fp", "tn", "fn"
 std::string_view outcome_long_name(GoalOutcome o);  // "true_positive", "false_positive", ...

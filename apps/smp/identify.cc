@@ -1,0 +1,117 @@
+#include "identify.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_support.h"
+#include "smp/identify/identified_sections.h"
+#include "smp/identify/sensor_fit.h"
+#include "smp/identify/servo_fit.h"
+#include "smp/sim/world_file.h"
+#include "smp/skill/overrides.h"
+
+namespace smp::cli {
+namespace fs = std::filesystem;
+
+CLI::App* add_identify(CLI::App& app, IdentifyArgs& a) {
+  CLI::App* c = app.add_subcommand(
+      "identify", "fit the cell's servo and sensor to a robot's identification run "
+                  "(skills/identify_servo.yaml)");
+  c->add_option("trace", a.trace, "trace.csv of the identification run")->required();
+  c->add_option("--world", a.world,
+                "the world to fit (default: the one the trace was recorded in)");
+  c->add_option("--set", a.sets, "override a world field: section.field=value");
+  c->add_option("--out", a.out, "folder of identified.yaml (default: the trace's)");
+  c->add_option("-j,--jobs", a.jobs, "replays at once")->check(CLI::Range(1, 64));
+  c->add_flag("-q,--quiet", a.quiet, "no progress line");
+  return c;
+}
+
+namespace {
+
+void print_servo(const identify::ServoFit& f) {
+  const identify::ServoParameter& p = f.parameter;
+  const auto v = [&](double si) { return si / p.unit_scale; };
+  fmt::print("  axis  segments  {:>24}  {:>22}  cell accounts for (own fit, pooled)\n", p.field,
+             "servo.dead_time");
+  for (int i = 0; i < 6; ++i) {
+    const identify::AxisFit& a = f.axes[i];
+    if (a.segments < 2) {
+      fmt::print("  {:<4}  {:>8}  not excited\n", identify::kAxisNames[i], a.segments);
+      continue;
+    }
+    fmt::print("  {:<4}  {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms  {:6.2f} %, "
+               "{:6.2f} %\n",
+               identify::kAxisNames[i], a.segments, v(a.value), v(a.value_se), p.unit,
+               a.dead_time * 1e3, a.dead_time_se * 1e3, 100.0 * a.vaf, 100.0 * a.vaf_pooled);
+  }
+  fmt::print("  all   {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms\n",
+             f.segments.size(), v(f.value), v(f.value_se), p.unit, f.dead_time * 1e3,
+             f.dead_time_se * 1e3);
+}
+
+void print_sensor(const identify::SensorFit& s) {
+  fmt::print("  sensor: {} samples at rest over {:.3f} s, {:.4g} Hz\n", s.samples, s.duration,
+             s.sample_rate);
+  constexpr const char* kChannels[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  for (int c = 0; c < 6; ++c) {
+    const char* unit = c < 3 ? "N" : "N m";
+    fmt::print("  {}  noise_std {:9.4g} +- {:<8.2g} {:<3}  bias {:9.4g} +- {:<8.2g} {}\n",
+               kChannels[c], s.noise_std[c], s.noise_se[c], unit, s.bias[c], s.bias_se[c], unit);
+  }
+}
+
+}  // namespace
+
+int identify(const IdentifyArgs& a) {
+  const auto sets = parse_sets("identify", a.sets);
+  if (!sets) return kExitBadInput;
+  const Trace trace = read_trace(a.trace, TraceRows::kAll);
+  warn_if_last_row_cut("identify", trace);
+  const identify::IdentificationTrace id = identify::identification_trace(trace);
+  const std::vector<skill::Override> world_sets = skill::split_overrides(*sets).world;
+  if (a.world.empty() && !world_sets.empty()) {
+    print_error("identify", "--set needs --world: the trace's own world is fitted as recorded");
+    return kExitBadInput;
+  }
+  const sim::WorldLoad w = a.world.empty() ? sim::world_of_trace(trace)
+                                           : sim::load_world_file(a.world, world_sets);
+  if (print_diagnostics(w.diagnostics)) return kExitBadInput;
+  const std::string world_name = a.world.empty() ? "the trace's world" : a.world;
+  fmt::print("{}: {} rows at {:.3f} ms, {} state visits; fitting {}\n", a.trace, id.rows(),
+             id.period * 1e3, id.visits.size(), world_name);
+
+  identify::FitOptions options;
+  options.threads = a.jobs;
+  if (!a.quiet)
+    options.progress = [](int done, int total) {
+      std::fprintf(stderr, "\r  replays %d/%d", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  const identify::ServoFit servo = identify::fit_servo(*w.world, id, options);
+  print_servo(servo);
+  std::string why;
+  const std::optional<identify::SensorFit> sensor = identify::fit_sensor(id, servo.replay, &why);
+  if (sensor) {
+    print_sensor(*sensor);
+  } else {
+    print_warning("identify", "sensor not fitted: " + why);
+  }
+  for (const std::string& warning : servo.warnings) print_warning("identify", warning);
+
+  const fs::path out = a.out.empty() ? fs::path(a.trace).parent_path() : fs::path(a.out);
+  if (!out.empty()) fs::create_directories(out);
+  const std::string path = (out / "identified.yaml").string();
+  write_file(path, identify::identified_sections(
+                       servo, sensor,
+                       fmt::format("smp identify {}: {} fitted to this run", a.trace, world_name)));
+  std::string set_line;
+  for (const std::string& o : identify::identified_overrides(servo))
+    set_line += fmt::format(" --set '{}'", o);
+  fmt::print("written: {}\nthe servo as overrides:{}\n", path, set_line);
+  return kExitSuccess;
+}
+
+}  // namespace smp::cli

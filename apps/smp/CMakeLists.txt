@@ -206,6 +206,15 @@ if(SMP_BUILD_TESTS)
                    ${DE9} ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted ${CMAKE_COMMAND})
 endif()
 
+# smp identify fits the cell to a robot's identification run (docs/identify.md): here a cell
+# whose servo is known stands for the robot.
+if(SMP_BUILD_TESTS)
+  add_test(NAME smp_identify_cell
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_identify.sh $<TARGET_FILE:smp_cli>
+                   ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/identify_cell cell)
+  set_tests_properties(smp_identify_cell PROPERTIES TIMEOUT 120)
+endif()
+
 # Skills on the emulated UR5e over UR's protocols (docs/hardware-ur.md): `smp ursim` on a
 # loopback address of its own, `smp run --robot` against it. The driver's own ports (50001-50004)
 # are the same for every run: they hold the emulator tests' lock.
@@ -234,6 +243,13 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # firm contact: the run ends with the fault protective_stop, the part not seated.
   ursim_check(smp_ursim_protective_stop dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
               127.0.0.23 protective_stop --protective-stop-force 20 -- --set connector_width=8.76mm)
+  # The identification run over the protocols, the cell fitted to it (docs/identify.md).
+  add_test(NAME smp_identify_ursim
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_identify.sh $<TARGET_FILE:smp_cli>
+                   ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/identify_ursim
+                   ursim 127.0.0.41)
+  set_tests_properties(smp_identify_ursim PROPERTIES TIMEOUT 120 RESOURCE_LOCK ur_controller_ports
+                                                     RUN_SERIAL TRUE)
   # The cell's own F/T sensor instead of the controller's: an ATI Net F/T over RDT (UDP).
   set(UR5E_ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5e_ursim_netft.yaml)
   ursim_check(smp_ursim_netft_dconnector_9pin_fast dconnector_9pin_ur5e.yaml

@@ -107,10 +107,12 @@ int identify(const IdentifyArgs& a) {
   write_file(path, identify::identified_sections(
                        servo, sensor,
                        fmt::format("smp identify {}: {} fitted to this run", a.trace, world_name)));
+  const std::string json_path = (out / "identify.json").string();
+  write_file(json_path, json::text(identify::identified_json(servo, sensor)));
   std::string set_line;
   for (const std::string& o : identify::identified_overrides(servo))
     set_line += fmt::format(" --set '{}'", o);
-  fmt::print("written: {}\nthe servo as overrides:{}\n", path, set_line);
+  fmt::print("written: {}, {}\nthe servo as overrides:{}\n", path, json_path, set_line);
   return kExitSuccess;
 }
 

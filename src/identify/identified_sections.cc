@@ -63,6 +63,46 @@ std::string identified_sections(const ServoFit& servo, const std::optional<Senso
   return y;
 }
 
+json::Json identified_json(const ServoFit& servo, const std::optional<SensorFit>& sensor) {
+  using json::Json, json::number;
+  const auto six = [](const Vec6& v) {
+    Json a = Json::array();
+    for (int i = 0; i < 6; ++i) a.push_back(number(v[i]));
+    return a;
+  };
+  Json axes = Json::array();
+  for (int i = 0; i < 6; ++i) {
+    const AxisFit& a = servo.axes[i];
+    const bool fitted = a.segments >= 2;
+    axes.push_back({{"axis", kAxisNames[i]},
+                    {"segments", a.segments},
+                    {"value", fitted ? number(a.value) : Json()},
+                    {"value_se", fitted ? number(a.value_se) : Json()},
+                    {"dead_time_s", fitted ? number(a.dead_time) : Json()},
+                    {"dead_time_se_s", fitted ? number(a.dead_time_se) : Json()},
+                    {"vaf", fitted ? number(a.vaf) : Json()},
+                    {"vaf_pooled", fitted ? number(a.vaf_pooled) : Json()}});
+  }
+  Json j;
+  j["servo"] = {{"field", servo.parameter.field},
+                {"value", number(servo.value)},
+                {"value_se", number(servo.value_se)},
+                {"dead_time_s", number(servo.dead_time)},
+                {"dead_time_se_s", number(servo.dead_time_se)},
+                {"segments", servo.segments.size()},
+                {"axes", axes}};
+  j["sensor"] = sensor ? Json({{"samples", sensor->samples},
+                               {"duration_s", number(sensor->duration)},
+                               {"sample_rate_hz", number(sensor->sample_rate)},
+                               {"noise_std", six(sensor->noise_std)},
+                               {"noise_se", six(sensor->noise_se)},
+                               {"bias", six(sensor->bias)},
+                               {"bias_se", six(sensor->bias_se)}})
+                       : Json();
+  j["warnings"] = servo.warnings;
+  return j;
+}
+
 std::vector<std::string> identified_overrides(const ServoFit& servo) {
   return {fmt::format("{}={}", servo.parameter.field, servo_value(servo.parameter, servo.value)),
           fmt::format("servo.dead_time={:.4g} ms", servo.dead_time * 1e3)};

@@ -51,6 +51,7 @@ fi
 "$smp" identify "$out/run/trace.csv" --world "$world" --out "$out" -q > "$out/identify.out" 2>&1 ||
   { cat "$out/identify.out"; echo "smp identify failed"; exit 1; }
 cat "$out/identify.out"
+[ -s "$out/identify.png" ] || { echo "no identify.png"; exit 1; }
 j=$out/identify.json
 value=$(json_field "$j" servo value)
 dead=$(json_field "$j" servo dead_time_s)

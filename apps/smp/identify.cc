@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -9,6 +10,7 @@
 #include "smp/identify/identified_sections.h"
 #include "smp/identify/sensor_fit.h"
 #include "smp/identify/servo_fit.h"
+#include "smp/report/response_figure.h"
 #include "smp/sim/world_file.h"
 #include "smp/skill/overrides.h"
 
@@ -26,6 +28,7 @@ CLI::App* add_identify(CLI::App& app, IdentifyArgs& a) {
   c->add_option("--out", a.out, "folder of identified.yaml (default: the trace's)");
   c->add_option("-j,--jobs", a.jobs, "replays at once")->check(CLI::Range(1, 64));
   c->add_flag("-q,--quiet", a.quiet, "no progress line");
+  c->add_flag("!--no-figures", a.figures, "no identify.png");
   return c;
 }
 
@@ -50,6 +53,36 @@ void print_servo(const identify::ServoFit& f) {
   fmt::print("  all   {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms\n",
              f.segments.size(), v(f.value), v(f.value_se), p.unit, f.dead_time * 1e3,
              f.dead_time_se * 1e3);
+}
+
+// Each excited axis over its excitation (from 20 ms before its command first moves to 100 ms
+// after it last does): commanded, measured, and the fitted cell's replay shifted by the latency;
+// mm/s and mrad/s.
+std::vector<report::ResponsePanel> response_panels(const identify::IdentificationTrace& id,
+                                                   const identify::ServoFit& fit) {
+  std::vector<report::ResponsePanel> panels;
+  const auto rows = static_cast<std::ptrdiff_t>(id.rows());
+  const auto lead = static_cast<std::ptrdiff_t>(std::lround(0.02 / id.period));
+  const auto tail = static_cast<std::ptrdiff_t>(std::lround(0.1 / id.period));
+  for (int axis = 0; axis < 6; ++axis) {
+    if (fit.axes[axis].segments < 2) continue;
+    std::ptrdiff_t first = -1, last = -1;
+    for (std::ptrdiff_t k = 0; k < rows; ++k)
+      if (id.written[k].vector[axis] != 0.0) last = k, first = first < 0 ? k : first;
+    if (first < 0) continue;
+    report::ResponsePanel p;
+    p.title = fmt::format("{} ({})", identify::kAxisNames[axis], axis < 3 ? "mm/s" : "mrad/s");
+    for (std::ptrdiff_t k = std::max<std::ptrdiff_t>(0, first - lead);
+         k < std::min(rows, last + tail); ++k) {
+      const std::ptrdiff_t shifted = std::max<std::ptrdiff_t>(0, k - fit.shift);
+      p.t.push_back(id.t[k] - id.t[0]);
+      p.commanded.push_back(1e3 * id.written[k].vector[axis]);
+      p.measured.push_back(1e3 * id.measured[k].vector[axis]);
+      p.model.push_back(1e3 * fit.replay.twist[shifted].vector[axis]);
+    }
+    panels.push_back(std::move(p));
+  }
+  return panels;
 }
 
 void print_sensor(const identify::SensorFit& s) {
@@ -109,6 +142,22 @@ int identify(const IdentifyArgs& a) {
                        fmt::format("smp identify {}: {} fitted to this run", a.trace, world_name)));
   const std::string json_path = (out / "identify.json").string();
   write_file(json_path, json::text(identify::identified_json(servo, sensor)));
+  if (a.figures) {
+    const identify::ServoParameter& par = servo.parameter;
+    const std::string fitted = fmt::format("{} = {:.4g} {}, servo.dead_time = {:.4g} ms",
+                                           par.field, servo.value / par.unit_scale, par.unit,
+                                           servo.dead_time * 1e3);
+    const std::string png = (out / "identify.png").string();
+    try {
+      report::draw_responses(response_panels(id, servo),
+                             fmt::format("{}: the robot and the cell fitted to it ({})", a.trace,
+                                         fitted),
+                             "the fitted cell", png);
+      fmt::print("figure: {}\n", png);
+    } catch (const std::runtime_error& e) {
+      print_warning("identify", fmt::format("no figure: {}", e.what()));
+    }
+  }
   std::string set_line;
   for (const std::string& o : identify::identified_overrides(servo))
     set_line += fmt::format(" --set '{}'", o);

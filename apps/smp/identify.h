@@ -5,8 +5,9 @@
 // recorded in) over a grid of its servo's field, and prints per axis the field and the latency
 // that make the cell's measured twist the robot's, with their uncertainties and how much of the
 // motion the cell then accounts for; and the sensor's sample rate, noise and bias from the still
-// rows. Writes DIR/identified.yaml (the world's fields to paste) and DIR/identify.json (every
-// number), and prints the servo's as --set options. Exit 0; 2 for a bad trace, world or option; 3 when the file cannot be written.
+// rows. Writes DIR/identified.yaml (the world's fields to paste), DIR/identify.json (every
+// number) and DIR/identify.png (each axis: commanded, the robot's, the fitted cell's), and
+// prints the servo's as --set options. Exit 0; 2 for a bad trace, world or option; 3 when the file cannot be written.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct IdentifyArgs {
   std::string out;  // empty: the trace's folder
   int jobs = 2;
   bool quiet = false;
+  bool figures = true;  // identify.png
 };
 
 CLI::App* add_identify(CLI::App& app, IdentifyArgs& args);

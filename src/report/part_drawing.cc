@@ -4,12 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <vector>
 
 #include "smp/geometry/shape_outline.h"
+#include "smp/files/write_file.h"
 #include "smp/report/gnuplot.h"
 
 namespace smp::report {
@@ -88,12 +88,6 @@ std::string dimension(const Vec2& a, const Vec2& b, bool vertical, const char* w
       "set label '{}{:.2f} mm' at {},{} {} offset {} tc rgb '#404040' front\n",
       a.x(), a.y(), b.x(), b.y(), what, (b - a).norm(), mid.x(), mid.y(),
       vertical ? "rotate by 90 center" : "center", vertical ? "-0.8,0" : "0,-0.8");
-}
-
-void write_drawing_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
 // The gnuplot script: two panels, top view and section, sharing the legend's meaning.
@@ -181,15 +175,15 @@ void draw_part(const geometry::PartGeometry& g, const Pose& start, const std::st
   const fs::path work = fs::temp_directory_path() / fmt::format("smp-draw-{}", ::getpid());
   fs::create_directories(work);
   try {
-    write_drawing_file(work / "fixture_top.dat", polygons_mm(fixture.top));
-    write_drawing_file(work / "fixture_side.dat", polygons_mm(fixture.side));
-    write_drawing_file(work / "start_top.dat", polygons_mm(at_start.top));
-    write_drawing_file(work / "start_side.dat", polygons_mm(at_start.side));
-    write_drawing_file(work / "seated_top.dat", polygons_mm(in.top));
-    write_drawing_file(work / "seated_side.dat", polygons_mm(in.side));
+    files::write_file_atomically((work / "fixture_top.dat").string(), polygons_mm(fixture.top));
+    files::write_file_atomically((work / "fixture_side.dat").string(), polygons_mm(fixture.side));
+    files::write_file_atomically((work / "start_top.dat").string(), polygons_mm(at_start.top));
+    files::write_file_atomically((work / "start_side.dat").string(), polygons_mm(at_start.side));
+    files::write_file_atomically((work / "seated_top.dat").string(), polygons_mm(in.top));
+    files::write_file_atomically((work / "seated_side.dat").string(), polygons_mm(in.side));
     const gnuplot::Terminal t = gnuplot::find_terminal(gnuplot);
     const fs::path target = fs::absolute(png);
-    write_drawing_file(work / "draw.gp",
+    files::write_file_atomically((work / "draw.gp").string(),
                script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
     gnuplot::draw(gnuplot, work, work / "draw.gp", target);
   } catch (...) {

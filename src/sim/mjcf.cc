@@ -127,8 +127,11 @@ CellLayout make_layout(const WorldConfig& c) {
   validate(c);
   CellLayout l;
   l.geometry = make_part_geometry(c);
-  l.task_T_receptacle = Pose(Vec3(c.receptacle.x, c.receptacle.y, l.geometry.mating_face_height),
-                             Quat(Eigen::AngleAxisd(c.receptacle.yaw, Vec3::UnitZ())));
+  const ReceptacleConfig& r = c.receptacle;
+  l.task_T_receptacle = Pose(Vec3(r.x, r.y, l.geometry.mating_face_height),
+                             Quat(Eigen::AngleAxisd(r.tilt_y, Vec3::UnitY())) *
+                                 Quat(Eigen::AngleAxisd(r.tilt_x, Vec3::UnitX())) *
+                                 Quat(Eigen::AngleAxisd(r.yaw, Vec3::UnitZ())));
   l.flange_T_sensor = Pose(Vec3(0, 0, -c.servo.flange_to_sensor), Quat::Identity());
   l.sensor_T_grasp = Pose(Vec3(0, 0, -c.grasp.sensor_to_grasp), Quat::Identity());
   l.grasp_T_tool = Pose(-l.geometry.grasp_point, Quat::Identity());

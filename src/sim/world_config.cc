@@ -141,13 +141,17 @@ const std::array<ParamSpec<geometry::MjcfPartConfig>, 9>& mjcf_fields() {
   return t;
 }
 
-const std::array<ParamSpec<ReceptacleConfig>, 3>& receptacle_fields() {
+const std::array<ParamSpec<ReceptacleConfig>, 5>& receptacle_fields() {
   using P = ReceptacleConfig;
-  static const std::array<ParamSpec<P>, 3> t{
+  static const std::array<ParamSpec<P>, 5> t{
       real("x", &P::x, Q::kLength, kAny, "centre of the mating face, task frame"),
       real("y", &P::y, Q::kLength, kAny, "centre of the mating face, task frame"),
       real("yaw", &P::yaw, Q::kAngle, kAny,
            "about task z; 0: the hole's x axis (a D-sub's long axis) along task x"),
+      real("tilt_x", &P::tilt_x, Q::kAngle, Range::closed(-0.1, 0.1),
+           "after the yaw, about task x, about the mating face's centre: a fixture out of true"),
+      real("tilt_y", &P::tilt_y, Q::kAngle, Range::closed(-0.1, 0.1),
+           "then about task y"),
   };
   return t;
 }

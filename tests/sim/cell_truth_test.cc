@@ -76,3 +76,29 @@ TEST(CellTruth, IsTheCellsTruthCallsAtOnceAndAllocatesNothing) {
 
 }  // namespace
 }  // namespace smp::sim
+
+namespace smp::sim {
+namespace {
+
+// A fixture out of true (receptacle.tilt_x, tilt_y): the cavity's axis is the task z turned about
+// task x, then task y, so an upright plug above it is tilted from it by the angle between those
+// axes, acos(cos tilt_x cos tilt_y).
+TEST(FixtureTilt, TiltsTheCavitysAxisAboutTheMatingFacesCentre) {
+  WorldConfig c;
+  c.grasp.kind = GraspKind::kRigid;      // the plug exactly upright in the jaws
+  c.start.position = Vec3(0, 0, 0.005);  // m, above the mating face's centre
+  c.receptacle.tilt_x = 0.4 * kDegree;
+  c.receptacle.tilt_y = -0.3 * kDegree;
+  Cell cell(c);
+  const Vec3 axis = cell.layout().task_T_receptacle.orientation * Vec3::UnitZ();
+  EXPECT_NEAR(axis.x(), std::sin(c.receptacle.tilt_y) * std::cos(c.receptacle.tilt_x), 1e-15);
+  EXPECT_NEAR(axis.y(), -std::sin(c.receptacle.tilt_x), 1e-15);
+  EXPECT_NEAR(cell.tilt(), std::acos(std::cos(c.receptacle.tilt_x) * std::cos(c.receptacle.tilt_y)),
+              1e-9);
+  // The mating face's centre stays where it was.
+  EXPECT_EQ(cell.layout().task_T_receptacle.position.x(), 0.0);
+  EXPECT_EQ(cell.layout().task_T_receptacle.position.y(), 0.0);
+}
+
+}  // namespace
+}  // namespace smp::sim

@@ -33,6 +33,10 @@ struct ReceptacleConfig {
   double x = 0.0;    // m, task frame, centre of the mating face
   double y = 0.0;    // m, task frame
   double yaw = 0.0;  // rad, about task z; 0: the connector's long axis along task x
+  // A fixture mounted out of true: after the yaw, tilted about task x, then about task y, about
+  // the centre of its mating face (the cavity's axis leaves task z; the robot is not told).
+  double tilt_x = 0.0;  // rad
+  double tilt_y = 0.0;  // rad
 };
 
 // Where the plug starts: the commanded start pose of the tool, then the pose error the robot does

@@ -18,9 +18,10 @@ namespace smp::cli {
 namespace fs = std::filesystem;
 
 CLI::App* add_identify(CLI::App& app, IdentifyArgs& a) {
-  CLI::App* c = app.add_subcommand(
-      "identify", "fit the cell's servo and sensor to a robot's identification run "
-                  "(skills/identify_servo.yaml)");
+  CLI::App* c =
+      app.add_subcommand("identify",
+                         "fit the cell's servo and sensor to a robot's identification run "
+                         "(skills/identify_servo.yaml)");
   c->add_option("trace", a.trace, "trace.csv of the identification run")->required();
   c->add_option("--world", a.world,
                 "the world to fit (default: the one the trace was recorded in)");
@@ -45,10 +46,11 @@ void print_servo(const identify::ServoFit& f) {
       fmt::print("  {:<4}  {:>8}  not excited\n", identify::kAxisNames[i], a.segments);
       continue;
     }
-    fmt::print("  {:<4}  {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms  {:6.2f} %, "
-               "{:6.2f} %\n",
-               identify::kAxisNames[i], a.segments, v(a.value), v(a.value_se), p.unit,
-               a.dead_time * 1e3, a.dead_time_se * 1e3, 100.0 * a.vaf, 100.0 * a.vaf_pooled);
+    fmt::print(
+        "  {:<4}  {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms  {:6.2f} %, "
+        "{:6.2f} %\n",
+        identify::kAxisNames[i], a.segments, v(a.value), v(a.value_se), p.unit, a.dead_time * 1e3,
+        a.dead_time_se * 1e3, 100.0 * a.vaf, 100.0 * a.vaf_pooled);
   }
   fmt::print("  all   {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms\n",
              f.segments.size(), v(f.value), v(f.value_se), p.unit, f.dead_time * 1e3,
@@ -109,8 +111,8 @@ int identify(const IdentifyArgs& a) {
     print_error("identify", "--set needs --world: the trace's own world is fitted as recorded");
     return kExitBadInput;
   }
-  const sim::WorldLoad w = a.world.empty() ? sim::world_of_trace(trace)
-                                           : sim::load_world_file(a.world, world_sets);
+  const sim::WorldLoad w =
+      a.world.empty() ? sim::world_of_trace(trace) : sim::load_world_file(a.world, world_sets);
   if (print_diagnostics(w.diagnostics)) return kExitBadInput;
   const std::string world_name = a.world.empty() ? "the trace's world" : a.world;
   fmt::print("{}: {} rows at {:.3f} ms, {} state visits; fitting {}\n", a.trace, id.rows(),
@@ -144,15 +146,15 @@ int identify(const IdentifyArgs& a) {
   write_file(json_path, json::text(identify::identified_json(servo, sensor)));
   if (a.figures) {
     const identify::ServoParameter& par = servo.parameter;
-    const std::string fitted = fmt::format("{} = {:.4g} {}, servo.dead_time = {:.4g} ms",
-                                           par.field, servo.value / par.unit_scale, par.unit,
-                                           servo.dead_time * 1e3);
+    const std::string fitted =
+        fmt::format("{} = {:.4g} {}, servo.dead_time = {:.4g} ms", par.field,
+                    servo.value / par.unit_scale, par.unit, servo.dead_time * 1e3);
     const std::string png = (out / "identify.png").string();
     try {
-      report::draw_responses(response_panels(id, servo),
-                             fmt::format("{}: the robot and the cell fitted to it ({})", a.trace,
-                                         fitted),
-                             "the fitted cell", png);
+      report::draw_responses(
+          response_panels(id, servo),
+          fmt::format("{}: the robot and the cell fitted to it ({})", a.trace, fitted),
+          "the fitted cell", png);
       fmt::print("figure: {}\n", png);
     } catch (const std::runtime_error& e) {
       print_warning("identify", fmt::format("no figure: {}", e.what()));

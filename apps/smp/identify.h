@@ -7,7 +7,8 @@
 // motion the cell then accounts for; and the sensor's sample rate, noise and bias from the still
 // rows. Writes DIR/identified.yaml (the world's fields to paste), DIR/identify.json (every
 // number) and DIR/identify.png (each axis: commanded, the robot's, the fitted cell's), and
-// prints the servo's as --set options. Exit 0; 2 for a bad trace, world or option; 3 when the file cannot be written.
+// prints the servo's as --set options. Exit 0; 2 for a bad trace, world or option; 3 when the file
+// cannot be written.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

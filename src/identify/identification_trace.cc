@@ -58,9 +58,9 @@ IdentificationTrace identification_trace(const Trace& trace) {
           trace.path, line));
     id.seq[k] = static_cast<std::uint64_t>(seq[k]);
     if (k > 0 && !(id.t[k] >= id.t[k - 1]))
-      throw std::runtime_error(fmt::format(
-          "{}:{}: robot.t goes back ({} s after {} s): rows must be successive reads",
-          trace.path, line, id.t[k], id.t[k - 1]));
+      throw std::runtime_error(
+          fmt::format("{}:{}: robot.t goes back ({} s after {} s): rows must be successive reads",
+                      trace.path, line, id.t[k], id.t[k - 1]));
   }
   std::vector<double> dt;  // a cycle on a repeated controller state is no interval
   for (std::size_t k = 0; k + 1 < n; ++k)

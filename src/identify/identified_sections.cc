@@ -19,9 +19,10 @@ std::string field_name(const ServoParameter& p) {
 
 // {force: [a N, b N, c N], torque: [d N m, e N m, f N m]}
 std::string wrench_text(const Vec6& v) {
-  return fmt::format("{{force: [{:.4g} N, {:.4g} N, {:.4g} N], torque: [{:.4g} N m, {:.4g} N m, "
-                     "{:.4g} N m]}}",
-                     v[0], v[1], v[2], v[3], v[4], v[5]);
+  return fmt::format(
+      "{{force: [{:.4g} N, {:.4g} N, {:.4g} N], torque: [{:.4g} N m, {:.4g} N m, "
+      "{:.4g} N m]}}",
+      v[0], v[1], v[2], v[3], v[4], v[5]);
 }
 
 std::string wrench_comment(const Vec6& se) {

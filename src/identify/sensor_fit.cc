@@ -25,9 +25,10 @@ std::optional<SensorFit> fit_sensor(const IdentificationTrace& trace, const Cell
   const std::size_t n = rows.size();
   if (n < 10) {
     if (why)
-      *why = fmt::format("{} new sensor samples in state '{}' after its first {} s: at least 10 "
-                         "are needed",
-                         n, still_state, settle_time);
+      *why = fmt::format(
+          "{} new sensor samples in state '{}' after its first {} s: at least 10 "
+          "are needed",
+          n, still_state, settle_time);
     return std::nullopt;
   }
   SensorFit f;
@@ -46,10 +47,12 @@ std::optional<SensorFit> fit_sensor(const IdentificationTrace& trace, const Cell
   for (std::size_t r : rows) stt += (trace.stamp[r] - t_mean) * (trace.stamp[r] - t_mean);
   for (int c = 0; c < 6; ++c) {
     double mean = 0.0, true_mean = 0.0;
-    for (std::size_t r : rows) mean += trace.wrench[r].vector[c], true_mean += truth.true_wrench[r].vector[c];
+    for (std::size_t r : rows)
+      mean += trace.wrench[r].vector[c], true_mean += truth.true_wrench[r].vector[c];
     mean /= static_cast<double>(n), true_mean /= static_cast<double>(n);
     double sty = 0.0;
-    for (std::size_t r : rows) sty += (trace.stamp[r] - t_mean) * (trace.wrench[r].vector[c] - mean);
+    for (std::size_t r : rows)
+      sty += (trace.stamp[r] - t_mean) * (trace.wrench[r].vector[c] - mean);
     const double slope = stt > 0.0 ? sty / stt : 0.0;
     double ss = 0.0;
     for (std::size_t r : rows) {

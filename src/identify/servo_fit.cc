@@ -116,8 +116,7 @@ std::vector<double> log_grid(double lo, double hi, int points) {
   return g;
 }
 
-
-constexpr int kFinePoints = 11;                    // each fine grid's points
+constexpr int kFinePoints = 11;               // each fine grid's points
 constexpr double kFineSpans[] = {1.3, 1.04};  // they span the last median / and * these
 
 // The squared errors of every segment at every shift, for each value of a grid.
@@ -251,8 +250,8 @@ ServoFit fit_servo(const sim::WorldConfig& world, const IdentificationTrace& tra
   sim::WorldConfig base = world;
   base.servo.dead_time = 0.0;  // fitted as a shift
   const std::size_t shifts = rows_of(options.max_dead_time) + 1;
-  const int total = static_cast<int>(par.grid.size()) +
-                    kFinePoints * static_cast<int>(std::size(kFineSpans));
+  const int total =
+      static_cast<int>(par.grid.size()) + kFinePoints * static_cast<int>(std::size(kFineSpans));
   int done = 0;
   std::vector<Scan> scans;
   scans.push_back(scan(base, par, par.grid, trace, segments, shifts, options, done, total));
@@ -267,8 +266,8 @@ ServoFit fit_servo(const sim::WorldConfig& world, const IdentificationTrace& tra
     const double middle = values[values.size() / 2];
     const double lo = std::max(par.grid.front(), middle / span);
     const double hi = std::min(par.grid.back(), middle * span);
-    scans.push_back(scan(base, par, log_grid(lo, hi, kFinePoints), trace, segments, shifts,
-                         options, done, total));
+    scans.push_back(scan(base, par, log_grid(lo, hi, kFinePoints), trace, segments, shifts, options,
+                         done, total));
     for (std::size_t s = 0; s < segments.size(); ++s) {
       const Best finer = best_of(scans.back(), s, shifts, period);
       if (!finer.at_edge) best[s] = finer;  // else far from the others: the coarser scan's
@@ -319,13 +318,15 @@ ServoFit fit_servo(const sim::WorldConfig& world, const IdentificationTrace& tra
     }
     return signal > 0.0 ? 1.0 - error / signal : 0.0;
   };
-  const auto shown = [&](double si) { return fmt::format("{:.3g} {}", si / par.unit_scale, par.unit); };
+  const auto shown = [&](double si) {
+    return fmt::format("{:.3g} {}", si / par.unit_scale, par.unit);
+  };
   for (int axis = 0; axis < 6; ++axis) {
     AxisFit& a = fit.axes[axis];
     if (a.segments < 2) {
-      fit.warnings.push_back(fmt::format(
-          "axis {} was not excited ({} segment{}): left out of the fit", kAxisNames[axis],
-          a.segments, a.segments == 1 ? "" : "s"));
+      fit.warnings.push_back(
+          fmt::format("axis {} was not excited ({} segment{}): left out of the fit",
+                      kAxisNames[axis], a.segments, a.segments == 1 ? "" : "s"));
       continue;
     }
     a.vaf = vaf(axis, a.value, a.dead_time);

@@ -24,6 +24,7 @@ void ContactMonitor::reset(const Vec3& start_task) noexcept {
   phase_ = ContactPhase::kSeeking;
   start_ = start_task;
   contact_position_ = start_task;
+  rest_ = start_task;
   above_ = false;
   above_since_ = 0.0;
   travel_ = 0.0;
@@ -37,7 +38,8 @@ void ContactMonitor::sense(double opposing,
 }
 
 void ContactMonitor::update(double t, double opposing, const Vec3& position, const Vec3& d_task,
-                            EventSet& events) noexcept {
+                            const Vec3& v_ref_task, double dt, EventSet& events) noexcept {
+  rest_ += v_ref_task * dt;
   if (phase_ == ContactPhase::kFault) return;
   if (opposing > p_.max_force) {
     phase_ = ContactPhase::kFault;
@@ -68,7 +70,7 @@ void ContactMonitor::update(double t, double opposing, const Vec3& position, con
       return;
     }
     case ContactPhase::kMaintaining:
-      travel_ = (position - contact_position_).dot(d_task);
+      travel_ = ((p_.lost_at_rest ? rest_ : position) - contact_position_).dot(d_task);
       if (travel_ > p_.lost_distance) {
         phase_ = ContactPhase::kLost;
         events.insert(Event::kContactLost);

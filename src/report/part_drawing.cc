@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "smp/geometry/shape_outline.h"
 #include "smp/files/write_file.h"
+#include "smp/geometry/shape_outline.h"
 #include "smp/report/gnuplot.h"
 
 namespace smp::report {
@@ -183,8 +183,9 @@ void draw_part(const geometry::PartGeometry& g, const Pose& start, const std::st
     files::write_file_atomically((work / "seated_side.dat").string(), polygons_mm(in.side));
     const gnuplot::Terminal t = gnuplot::find_terminal(gnuplot);
     const fs::path target = fs::absolute(png);
-    files::write_file_atomically((work / "draw.gp").string(),
-               script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
+    files::write_file_atomically(
+        (work / "draw.gp").string(),
+        script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
     gnuplot::draw(gnuplot, work, work / "draw.gp", target);
   } catch (...) {
     fs::remove_all(work);

@@ -138,7 +138,8 @@ TEST(Identify, GivesBackAnArmsJointBandwidthAndLatency) {
 
 TEST(Identify, SaysWhatATraceLacks) {
   Trace t = parse_trace(
-      "seq,t,state,phase,events,supervisor,out_vx\n0,0,still,running,,ok,0\n1,0.001,still,running,,ok,0\n",
+      "seq,t,state,phase,events,supervisor,out_vx\n0,0,still,running,,ok,0\n1,0.001,still,running,,"
+      "ok,0\n",
       "short.csv", TraceRows::kAll);
   try {
     identification_trace(t);

@@ -166,7 +166,70 @@ TEST(GuardedMove, DescribesItsPortsAndEvents) {
   EXPECT_EQ(info.primitive_class(), PrimitiveClass::kReactivePlanning);
   EXPECT_TRUE(info.events.contains(Event::kContactLost));
   EXPECT_FALSE(info.events.contains(Event::kGoal));
-  EXPECT_EQ(info.params.size(), 9u);
+  EXPECT_EQ(info.params.size(), 10u);  // its 3 and the 7 contact parameters
+}
+
+}  // namespace
+}  // namespace smp
+
+namespace smp {
+namespace {
+
+// A servo that lags its commands: a first-order lag of time constant tau (s) on the velocity,
+// the tool's position its integral. What the guarded move asked for is the reference; the tool
+// gets there tau later, so once the commands stop it comes to rest where the reference's
+// integral is (a lag of unit gain loses no travel).
+struct LaggingServo {
+  double tau;
+  Vec3 velocity = Vec3::Zero();  // m/s, task frame
+  void advance(Signals& s, const Twist& v_ref) {
+    velocity += (Vec3(v_ref.linear()) - velocity) * (1.0 - std::exp(-s.dt / tau));
+    s.task_T_tool.position += velocity * s.dt;
+    s.twist = Twist(velocity, Vec3::Zero());
+    s.v_cmd_prev = s.v_ref_prev = v_ref;
+    s.t = static_cast<double>(++s.cycle) * s.dt;
+  }
+};
+
+// Along +y at 40 mm/s, a wall at y = 0 pushing back until the tool is 2 mm past it (an edge the
+// tool slides over), contact_lost at 8.9 mm after contact; then the robot is stopped. Returns
+// where the tool comes to rest, m from the contact point.
+double rest_after_contact_lost(bool at_rest, double tau) {
+  GuardedMove::Params p;
+  p.direction = Vec3::UnitY();
+  p.speed = 0.04;
+  p.stick_speed = 0.04;
+  p.force_threshold = 2.0;
+  p.debounce = 0.0;
+  p.lost_distance = 0.0089;
+  p.max_force = 1000.0;
+  p.lost_at_rest = at_rest;
+  GuardedMove g(p);
+  Signals s;
+  s.task_T_tool.position = Vec3(0, -0.005, 0);
+  g.reset(s);
+  LaggingServo servo{tau};
+  double contact_y = NAN;
+  for (int k = 0; k < 2000 && g.phase() != ContactPhase::kLost; ++k) {
+    const double y = s.task_T_tool.position.y();
+    s.wrench = Wrench(Vec3(0, y > 0.0 && y < 0.002 ? -5.0 : 0.0, 0), Vec3::Zero());
+    g.step(s);
+    if (g.output().events.contains(Event::kContact)) contact_y = y;
+    servo.advance(s, g.output().twist);
+  }
+  EXPECT_EQ(g.phase(), ContactPhase::kLost);
+  for (int k = 0; k < 3000; ++k) servo.advance(s, Twist::Zero());  // stopped: the lag dies out
+  return s.task_T_tool.position.y() - contact_y;
+}
+
+TEST(GuardedMove, LostAtRestEndsTheMoveWhereTheToolComesToRestWhateverTheServosLag) {
+  for (const double tau : {0.002, 0.01, 0.04}) {  // s
+    // Counted where the tool is, the lag carries it v tau further (40 mm/s x 40 ms: 1.6 mm).
+    const double measured = rest_after_contact_lost(false, tau);
+    EXPECT_NEAR(measured, 0.0089 + 0.04 * tau, 0.04 * 1e-3 + 1e-5) << tau;
+    // Counted where it will come to rest: lost_distance, to a period's travel (0.04 mm).
+    EXPECT_NEAR(rest_after_contact_lost(true, tau), 0.0089, 0.04 * 1e-3 + 1e-6) << tau;
+  }
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ TEST(ResponseFigure, DrawsEveryPanelAndRefusesSeriesOfOtherLengths) {
   const fs::path png =
       fs::temp_directory_path() / fmt::format("smp_response_test_{}.png", ::getpid());
   fs::remove(png);
-  draw_responses({step_panel("x (mm/s)"), step_panel("y (mm/s)"), step_panel("z (mm/s)")},
-                 "a step", "a cell 2 ms later", png);
+  draw_responses({step_panel("x (mm/s)"), step_panel("y (mm/s)"), step_panel("z (mm/s)")}, "a step",
+                 "a cell 2 ms later", png);
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 10000u);  // bytes: three panels of lines, not an empty canvas
   fs::remove(png);

@@ -45,11 +45,11 @@ struct FitOptions {
 };
 
 struct SegmentFit {
-  std::string state;        // the visit's state
-  int axis = 0;             // 0-5: x y z rx ry rz
-  double value = 0.0;       // SI, the field
-  double dead_time = 0.0;   // s
-  bool at_edge = false;     // the best value is the grid's first or last
+  std::string state;       // the visit's state
+  int axis = 0;            // 0-5: x y z rx ry rz
+  double value = 0.0;      // SI, the field
+  double dead_time = 0.0;  // s
+  bool at_edge = false;    // the best value is the grid's first or last
 };
 
 struct AxisFit {
@@ -64,7 +64,7 @@ struct AxisFit {
 struct ServoFit {
   ServoParameter parameter;
   std::vector<SegmentFit> segments;
-  std::array<AxisFit, 6> axes;  // segments 0: the axis was not excited
+  std::array<AxisFit, 6> axes;                 // segments 0: the axis was not excited
   double value = 0.0, value_se = 0.0;          // SI, pooled over every segment
   double dead_time = 0.0, dead_time_se = 0.0;  // s
   // What a user must know before using the values: an axis not excited; an axis whose value is

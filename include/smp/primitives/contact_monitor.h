@@ -2,6 +2,10 @@
 // The paper's multi-state guarded move, as a reusable piece (used by GuardedMove and Sweep):
 //   seeking --(opposing force >= threshold for `debounce` s)--> maintaining   raises contact
 //   maintaining --(moved > lost_distance along the direction since contact)--> lost   contact_lost
+// With lost_at_rest, "moved" is where the tool will come to rest rather than where it is: its
+// position at activation plus the integral of the reference velocity since (what a servo that
+// follows its commands reaches once they stop; a slower servo lags further behind its commands,
+// and would carry the tool past lost_distance by its lag).
 //   any --(opposing force > max_force)--> fault   over_force
 //   seeking --(travelled > max_distance along the direction)--> fault   no_contact
 // The opposing force is -(F . d): the part pushing against what it moves into reads positive.
@@ -24,6 +28,7 @@ struct ContactParams {
   double lost_distance = 0.01;   // m, travel along the direction after contact = contact lost
   double max_force = 50.0;       // N, opposing force above this is a fault
   double max_distance = 0.05;    // m, travel along the direction without contact is a fault
+  bool lost_at_rest = false;     // lost_distance counts to where the tool will come to rest
 };
 
 // The sensing outputs every contact-seeking type has, in slot order.
@@ -48,7 +53,11 @@ std::vector<ParamSpec<P>> with_contact_params(std::vector<ParamSpec<P>> own) {
        real<P>("max_force", &P::max_force, Quantity::kForce, Range::open_closed(0, 2000),
                "opposing force that is a fault"),
        real<P>("max_distance", &P::max_distance, Quantity::kLength, Range::open_closed(0, 2),
-               "travel along the direction without contact that is a fault")});
+               "travel along the direction without contact that is a fault"),
+       boolean<P>("lost_at_rest", &P::lost_at_rest,
+                  "lost_distance counts to where the tool will come to rest (its start plus the "
+                  "reference velocity's integral), not to where it is: the servo's lag does not "
+                  "carry it further")});
   return own;
 }
 
@@ -79,9 +88,13 @@ class ContactMonitor {
   // start_task: tool position at activation (m, task frame).
   void reset(const Vec3& start_task) noexcept;
   // opposing: -(F . d) in N; position: tool position (m, task frame); d_task: unit direction
-  // in the task frame. Inserts the events raised into `events`.
+  // in the task frame; v_ref_task: the reference velocity the robot was given over the last
+  // period dt (m/s, task frame; Signals::v_ref_prev), for lost_at_rest. Inserts the events
+  // raised into `events`.
   void update(double t, double opposing, const Vec3& position, const Vec3& d_task,
-              EventSet& events) noexcept;
+              const Vec3& v_ref_task, double dt, EventSet& events) noexcept;
+  // m, task frame: where the tool will come to rest, its start plus the reference's integral.
+  const Vec3& rest_position() const noexcept { return rest_; }
 
   ContactPhase phase() const noexcept { return phase_; }
   // m, travel along the direction since activation (seeking) or since contact (maintaining).
@@ -95,6 +108,7 @@ class ContactMonitor {
   ContactPhase phase_ = ContactPhase::kSeeking;
   Vec3 start_ = Vec3::Zero();             // m, task frame, activation position
   Vec3 contact_position_ = Vec3::Zero();  // m, task frame, where contact was declared
+  Vec3 rest_ = Vec3::Zero();              // m, task frame, rest_position()
   double above_since_ = 0.0;              // s, first sample of the current run over threshold
   bool above_ = false;
   double travel_ = 0.0;

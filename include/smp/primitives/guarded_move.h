@@ -5,7 +5,8 @@
 // contact, and then stops. Faults: `over_force`, `no_contact` (see ContactMonitor); it stops.
 // Reads the conditioned wrench (tool frame) and the tool position (task frame).
 // Sensing outputs: "phase" (0 seeking, 1 maintaining, 2 lost, 3 fault), "force" (N, opposing),
-// "travel" (m along the direction, since activation while seeking, since contact after).
+// "travel" (m along the direction, since activation while seeking, since contact after; with
+// lost_at_rest, after contact, to where the tool will come to rest).
 #include "smp/primitives/contact_monitor.h"
 
 namespace smp {

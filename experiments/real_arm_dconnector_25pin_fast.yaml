@@ -1,0 +1,35 @@
+# The fast DB-25 where a real arm's cell differs from the cell it was tuned in (issue 35), on seeds
+# 141000-141199 that nothing was tuned on: everything sweeps/dconnector_25pin_fast_physics.yaml
+# draws, as it draws it, and per trial a slower servo (the weld's time constant 2-20 ms against the
+# default 4 ms), a fixture out of true (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about
+# each of task x and y), and the grasp's damping and slip force and torque off the world's by up
+# to 40 %. `smp sweep` reports what broke the skill (the sensitivity table, docs/sweeps.md).
+sweep: real_arm_dconnector_25pin_fast
+description: >
+  Fast DB-25 insertion with the physics, a slow servo, a misaligned fixture and the grasp drawn.
+skill: ../skills/dconnector_25pin_fast.yaml
+world: ../worlds/dconnector_25pin_fast.yaml
+trials: 200
+seed: 141000
+max_time: 30 s
+parameters:
+  part.friction: {uniform: [0.15, 0.5]}
+  dsub.clearance: {uniform: [0.1 mm, 0.3 mm]}
+  part.mass: {uniform: [15 g, 100 g]}
+  grasp.linear_stiffness: {uniform: [10000 N/m, 40000 N/m]}
+  grasp.angular_stiffness: {uniform: [10 N m/rad, 40 N m/rad]}
+  dsub.pin_force_per_contact: {uniform: [0.25 N, 3.3 N]}
+  start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
+  start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}
+  start.position_error.z: {normal: {mean: 0.3 mm, std: 0.3 mm}}
+  start.rotation_error.x: {normal: {mean: 0.3 deg, std: 0.3 deg}}
+  start.rotation_error.y: {normal: {mean: -0.2 deg, std: 0.3 deg}}
+  start.rotation_error.z: {normal: {mean: 0.5 deg, std: 0.3 deg}}
+  servo.weld_timeconst: {uniform: [2 ms, 20 ms]}
+  receptacle.yaw: {uniform: [-1 deg, 1 deg]}
+  receptacle.tilt_x: {uniform: [-0.35 deg, 0.35 deg]}
+  receptacle.tilt_y: {uniform: [-0.35 deg, 0.35 deg]}
+  grasp.linear_damping: {uniform: [6 N s/m, 14 N s/m]}
+  grasp.angular_damping: {uniform: [0.03 N m s/rad, 0.07 N m s/rad]}
+  grasp.slip_force: {uniform: [120 N, 280 N]}
+  grasp.slip_torque: {uniform: [0.9 N m, 2.1 N m]}

@@ -43,9 +43,10 @@ parameters:
                               # the plug reached the wall in a run in ten; the compliant y push on
                               # the wall stalls at 5 N)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.414 mm   # travel along y after contact that means contact lost: the
-                              # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
-                              # the flange goes on at 40 mm/s after the event (measured)
+  connector_width: 8.78 mm    # travel along y after contact to where the tool comes to rest
+                              # (lost_at_rest): over the receptacle's centre whatever the servo's
+                              # lag (issue 35: 8.414 mm counted to where the tool was; set on
+                              # seed 1 at 4 and 13 ms: the tip 0.02 and 0.01 mm off the centre)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
   edge_stick_speed: 47.87 mm/s  # along y in contact and once over the wall, until contact_lost
   insert_speed: 8.916 mm/s    # downward offset while dithering over the mouth
@@ -110,6 +111,7 @@ primitives:
     debounce: $edge_debounce
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
+    lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
     max_force: 30 N
     max_distance: 30 mm
   lift:

@@ -42,9 +42,11 @@ parameters:
                               # (1.75 N a sample, 0.7 N after the 50 Hz low-pass) before the plug
                               # reached the wall in a run in ten; a higher force counts the edge
                               # search's width from further into a soft grasp
-  connector_width: 8.342 mm   # travel along y after contact that means contact lost: the
-                              # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
-                              # the flange goes on at 40 mm/s after the event (measured)
+  connector_width: 8.72 mm    # travel along y after contact to where the tool comes to rest
+                              # (lost_at_rest): over the receptacle's centre whatever the servo's
+                              # lag (issue 35: 8.342 mm counted to where the tool was, and a
+                              # 13 ms servo's lag carried it 0.7 mm past; set on seed 1 at 4 and
+                              # 13 ms: the tip 0.01 and 0.03 mm off the centre)
   lift_speed: 6.865 mm/s      # up the insertion axis while keeping contact
   edge_stick_speed: 40.57 mm/s  # along y in contact and once over the wall, until contact_lost
   insert_speed: 6.553 mm/s    # downward offset while dithering over the mouth
@@ -103,6 +105,7 @@ primitives:
     debounce: $edge_debounce
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
+    lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
     max_force: 30 N
     max_distance: 30 mm
   lift:

@@ -104,22 +104,23 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(smp_run_jammed_is_a_failure check_transition.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed EXPECT=jammed
                 "ARGS=--seed|30110|--set|start.rotation_error.x=3deg|--set|start.rotation_error.y=0deg")
-  # The fast DB-25's one false goal in its first 1000 held-out trials (seeds 76000 on, trial
-  # 616): a plug caught by one end of the mouth, which the tool's turn (jam_tilt) now tells.
-  # Since the skill's 4 N edge contact (issue 34) trial 616 itself seats; 2.2 mm off in x instead
-  # of its 2.0 the plug is caught 2.6 mm deep (with jam_tilt=30deg: a FALSE GOAL 3.0 mm deep).
-  set(trial_616 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 76616
-      --set dsub.clearance=0.2mm --set start.position_error.x=0.0022
-      --set start.position_error.y=0.00035751921604028109
-      --set start.position_error.z=0.00023183128874142356
-      --set start.rotation_error.x=0.010167110494999005
-      --set start.rotation_error.y=-0.0096069053336846101
-      --set start.rotation_error.z=0.014906820965814863)
-  list(JOIN trial_616 "|" trial_616)
+  # A plug caught by one end of the mouth, which the tool's turn (jam_tilt) tells: one of the
+  # fast DB-25's two jams in its held-out trials since its edge search counts to where the tool
+  # comes to rest (issue 35; sweeps/dconnector_25pin_fast.yaml, trial 470), caught 2.63 mm deep and
+  # 8.4 deg off the axis (with jam_tilt=30deg: a FALSE GOAL 3.0 mm deep). Issue 15's trial 616
+  # (seeds 76000 on), which this test held before, now seats.
+  set(caught_by_one_end --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 81470
+      --set dsub.clearance=0.2mm --set start.position_error.x=0.0018653958924177002
+      --set start.position_error.y=0.00033115492817346187
+      --set start.position_error.z=0.00043174123996486951
+      --set start.rotation_error.x=0.0087539025181685246
+      --set start.rotation_error.y=-0.0093175135356648713
+      --set start.rotation_error.z=0.0034615253391268169)
+  list(JOIN caught_by_one_end "|" caught_by_one_end)
   smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_transition.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EXPECT=jammed
-                TO_STATE=jammed EVENT=tilted.limit "ARGS=${trial_616}")
+                TO_STATE=jammed EVENT=tilted.limit "ARGS=${caught_by_one_end}")
   # The fast DE-9 on the UR5e whose push landed on the shell's face and read the grasp's give as
   # entering (sweeps/dconnector_9pin_fast_ur5e.yaml's first run, seed 130012): the seat push
   # passes floor_force 3 mm down, short of floor_travel, and the skill says blocked (with

@@ -63,9 +63,8 @@ if(SMP_BUILD_TESTS)
                 "COLUMNS=arm.q1|arm.q6|arm.manipulability|arm.damping|truth.depth")
   # The fast skills unchanged on the UR5e arm with the e-Series' own force/torque sensor
   # (issue 33; worlds/dconnector_*pin_ur5e.yaml): each must seat, and the trace has the arm's
-  # joints. The DE-9's is disabled: its skill's connector_width counts on the ideal servo's
-  # overrun after a stop (docs/world-files.md, "The robot"), so on an arm it times out with the
-  # plug on the mouth's edge, 0.42 mm short in y. Enable it when the skill is tuned for an arm.
+  # joints. (The DE-9's timed out on an arm until its edge search counted to where the tool comes
+  # to rest, issue 35: its connector_width had counted on the ideal servo's overrun.)
   foreach(pins 9 25)
     smp_cli_check(smp_run_dconnector_${pins}pin_fast_ur5e check_run.cmake
                   SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_${pins}pin_fast.yaml
@@ -73,14 +72,6 @@ if(SMP_BUILD_TESTS)
                   OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_${pins}pin_fast_ur5e
                   EXPECT_SEATED=ON "COLUMNS=arm.q1|arm.q6|arm.manipulability|truth.depth")
   endforeach()
-  set_tests_properties(smp_run_dconnector_9pin_fast_ur5e PROPERTIES DISABLED ON)
-  # The diagnosis, checked: the same DE-9 run seats once connector_width has the 0.42 mm the arm
-  # does not overrun (8.342 + 0.42 mm; not a retuning of the skill, whose file is unchanged).
-  smp_cli_check(smp_run_dconnector_9pin_fast_ur5e_without_the_servos_overrun check_run.cmake
-                SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_9pin_fast.yaml
-                WORLD=${PROJECT_SOURCE_DIR}/worlds/dconnector_9pin_ur5e.yaml
-                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dconnector_9pin_fast_ur5e_width
-                EXPECT_SEATED=ON "SETS=connector_width=8.76mm")
   # The round peg (issue 14): from on the hole's axis, and 2 mm off it and 1 deg tilted, where
   # the spiral search must find the hole.
   set(PEG ${PROJECT_SOURCE_DIR}/skills/peg_in_hole.yaml)

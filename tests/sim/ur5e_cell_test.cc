@@ -126,7 +126,8 @@ TEST(Ur5eCell, TracksAToolVelocityStep) {
 // of at most a period dt; the arm's tool stops where its set point does, within its joint
 // servos' lag. The ideal cartesian servo's flange, behind its target by the weld's lag, goes on
 // further; its overrun is printed beside the arm's (docs/world-files.md: why the fast DE-9
-// skill, whose connector_width counts on that overrun, ends short in y on an arm).
+// skill, whose connector_width counted on that overrun, ended short in y on an arm until its edge
+// search counted to where the tool comes to rest).
 struct Overrun {
   double tool = 0.0;       // m, along y after the stop
   double set_point = 0.0;  // m

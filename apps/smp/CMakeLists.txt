@@ -224,17 +224,15 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
     set_tests_properties(${name} PROPERTIES TIMEOUT 120 RESOURCE_LOCK ur_controller_ports
                                             RUN_SERIAL TRUE)
   endfunction()
-  # The fast DE-9 and DB-25 seat on the emulated arm as in the lockstep UR5e worlds. The DE-9's
-  # connector_width as in smp_run_dconnector_9pin_fast_ur5e_without_the_servos_overrun (an arm
-  # does not coast past the edge as the ideal servo does).
+  # The fast DE-9 and DB-25 seat on the emulated arm as in the lockstep UR5e worlds, unchanged.
   ursim_check(smp_ursim_dconnector_9pin_fast dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
-              127.0.0.21 seated -- --set connector_width=8.76mm)
+              127.0.0.21 seated)
   ursim_check(smp_ursim_dconnector_25pin_fast dconnector_25pin_ur5e.yaml
               dconnector_25pin_fast.yaml 127.0.0.22 seated)
   # A controller whose force limit is 20 N stops the arm in a protective stop at the first
   # firm contact: the run ends with the fault protective_stop, the part not seated.
   ursim_check(smp_ursim_protective_stop dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
-              127.0.0.23 protective_stop --protective-stop-force 20 -- --set connector_width=8.76mm)
+              127.0.0.23 protective_stop --protective-stop-force 20)
   # The identification run over the protocols, the cell fitted to it (docs/identify.md).
   add_test(NAME smp_identify_ursim
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_identify.sh $<TARGET_FILE:smp_cli>
@@ -245,7 +243,7 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # The cell's own F/T sensor instead of the controller's: an ATI Net F/T over RDT (UDP).
   set(UR5E_ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5e_ursim_netft.yaml)
   ursim_check(smp_ursim_netft_dconnector_9pin_fast dconnector_9pin_ur5e.yaml
-              dconnector_9pin_fast.yaml 127.0.0.34 seated --netft -- --set connector_width=8.76mm)
+              dconnector_9pin_fast.yaml 127.0.0.34 seated --netft)
   set(UR5E_ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5e_ursim.yaml)
   # Faults injected 1 s after the driver's program connects back, the arm then moving down to
   # the connector: each ends the run with its fault named, the arm halted, every row kept.
@@ -269,7 +267,7 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
     endif()
     string(REGEX REPLACE "[:.]" "_" name ${injected})
     ursim_check(smp_ursim_fault_${name} dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
-                127.0.0.${address} ${named} --fault ${at} -- --set connector_width=8.76mm)
+                127.0.0.${address} ${named} --fault ${at})
   endforeach()
   # A program that stops reading its reverse socket goes on with its last command, which is
   # harmless and invisible until the skill changes its command: then the controller's target
@@ -277,8 +275,7 @@ if(SMP_BUILD_TESTS AND TARGET smp::ursim)
   # the program by one that stops the arm. The bounds start from the injection, so they hold the
   # skill's next change of command too (lift_clear's constant move: about 80 ms).
   ursim_check(smp_ursim_fault_reverse_unread dconnector_9pin_ur5e.yaml dconnector_9pin_fast.yaml
-              127.0.0.35 command_link_lost --fault reverse_unread@1.0 --
-              --set connector_width=8.76mm)
+              127.0.0.35 command_link_lost --fault reverse_unread@1.0)
   set_tests_properties(smp_ursim_fault_reverse_unread PROPERTIES ENVIRONMENT "HALT_BOUNDS=0.2 0.3")
   # `smp sweep --ursim`: 4 trials over the protocols, two emulated controllers at once
   # (127.0.0.60-61), against the same 4 in the cell (check_sweep_ursim.sh).

@@ -8,7 +8,9 @@
 # tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200, and the first run of this
 # file, on seeds 130000-130199, led to the skill's edge_debounce, bumpless_time and floor_travel
 # (docs/hardware-ur.md). connector_width is the arm's: its tool stops where its set point does,
-# where the ideal servo's coasts 0.49 mm on (docs/world-files.md).
+# where the ideal servo's coasts 0.49 mm on (docs/world-files.md). (Kept as the sweep ran: since
+# issue 35 the skill counts its edge search to where the tool comes to rest, and its own 8.72 mm
+# is the same place within 0.04 mm on the servo and the arm.)
 sweep: dconnector_9pin_fast_ur5e
 description: >
   Fast DE-9 insertion by a UR5e, the start error drawn per trial as

@@ -48,7 +48,8 @@ else
   trap - EXIT
   [ $rc -eq 0 ] || { cat "$out/run.out"; echo "the identification run over the protocols failed"; exit 1; }
 fi
-"$smp" identify "$out/run/trace.csv" --world "$world" --out "$out" -q > "$out/identify.out" 2>&1 ||
+# One replay at a time (-j 1): ctest runs other tests beside this one, some in real time.
+"$smp" identify "$out/run/trace.csv" --world "$world" --out "$out" -q -j 1 > "$out/identify.out" 2>&1 ||
   { cat "$out/identify.out"; echo "smp identify failed"; exit 1; }
 cat "$out/identify.out"
 [ -s "$out/identify.png" ] || { echo "no identify.png"; exit 1; }

@@ -66,6 +66,13 @@ void expect_sensor_recovered(const SensorFit& f, const sim::SensorConfig& truth)
   }
 }
 
+// One replay at a time: ctest runs other tests beside this one (some in real time).
+FitOptions one_thread() {
+  FitOptions o;
+  o.threads = 1;
+  return o;
+}
+
 void expect_every_axis_followed(const ServoFit& fit) {
   for (int axis = 0; axis < 6; ++axis) {
     EXPECT_GE(fit.axes[axis].segments, 5) << kAxisNames[axis];
@@ -83,7 +90,7 @@ TEST(Identify, GivesBackTheCartesianServosTimeConstantLatencyAndSensor) {
   EXPECT_NEAR(trace.period, 1e-3, 1e-12);
 
   const sim::WorldConfig cell = identification_world();  // 4 ms, no latency, the Lord sensor
-  const ServoFit fit = fit_servo(cell, trace);
+  const ServoFit fit = fit_servo(cell, trace, one_thread());
   EXPECT_EQ(fit.parameter.field, "servo.weld_timeconst");
   EXPECT_NEAR(fit.value, 0.010, 0.02 * 0.010);
   EXPECT_NEAR(fit.dead_time, 0.006, 1e-4);
@@ -112,7 +119,7 @@ TEST(Identify, GivesBackAFastServoWithoutLatency) {
   const IdentificationTrace trace = identification_trace(identification_run(robot));
   sim::WorldConfig cell = identification_world();
   cell.servo.dead_time = 0.003;  // a world's own latency is not a start: it is fitted from 0
-  const ServoFit fit = fit_servo(cell, trace);
+  const ServoFit fit = fit_servo(cell, trace, one_thread());
   EXPECT_NEAR(fit.value, 0.002, 0.02 * 0.002);
   EXPECT_LT(fit.dead_time, 1e-4);
   expect_every_axis_followed(fit);
@@ -126,7 +133,7 @@ TEST(Identify, GivesBackAnArmsJointBandwidthAndLatency) {
   const IdentificationTrace trace = identification_trace(identification_run(robot));
   sim::WorldConfig cell = identification_world();
   cell.robot = sim::RobotKind::kPuma560;
-  const ServoFit fit = fit_servo(cell, trace);
+  const ServoFit fit = fit_servo(cell, trace, one_thread());
   EXPECT_EQ(fit.parameter.field, "arm.joint_bandwidth");
   EXPECT_NEAR(fit.value, 15.0, 0.02 * 15.0);
   EXPECT_NEAR(fit.dead_time, 0.004, 1e-4);

@@ -2,13 +2,13 @@
 // The paper's multi-state guarded move, as a reusable piece (used by GuardedMove and Sweep):
 //   seeking --(opposing force >= threshold for `debounce` s)--> maintaining   raises contact
 //   maintaining --(moved > lost_distance along the direction since contact)--> lost   contact_lost
-// With lost_at_rest, "moved" is where the tool will come to rest rather than where it is: its
-// position at activation plus the integral of the reference velocity since (what a servo that
-// follows its commands reaches once they stop; a slower servo lags further behind its commands,
-// and would carry the tool past lost_distance by its lag).
 //   any --(opposing force > max_force)--> fault   over_force
 //   seeking --(travelled > max_distance along the direction)--> fault   no_contact
 // The opposing force is -(F . d): the part pushing against what it moves into reads positive.
+// With lost_at_rest, "moved" is to where the tool will come to rest rather than where it is: its
+// position at activation plus the integral of the reference velocity since (what a servo that
+// follows its commands reaches once they stop; a slower servo lags further behind its commands,
+// and would carry the tool past lost_distance by its lag).
 #include <array>
 #include <string_view>
 #include <utility>
@@ -93,8 +93,6 @@ class ContactMonitor {
   // raised into `events`.
   void update(double t, double opposing, const Vec3& position, const Vec3& d_task,
               const Vec3& v_ref_task, double dt, EventSet& events) noexcept;
-  // m, task frame: where the tool will come to rest, its start plus the reference's integral.
-  const Vec3& rest_position() const noexcept { return rest_; }
 
   ContactPhase phase() const noexcept { return phase_; }
   // m, travel along the direction since activation (seeking) or since contact (maintaining).
@@ -108,7 +106,7 @@ class ContactMonitor {
   ContactPhase phase_ = ContactPhase::kSeeking;
   Vec3 start_ = Vec3::Zero();             // m, task frame, activation position
   Vec3 contact_position_ = Vec3::Zero();  // m, task frame, where contact was declared
-  Vec3 rest_ = Vec3::Zero();              // m, task frame, rest_position()
+  Vec3 rest_ = Vec3::Zero();  // m, task frame: where the tool will come to rest (start + integral)
   double above_since_ = 0.0;              // s, first sample of the current run over threshold
   bool above_ = false;
   double travel_ = 0.0;

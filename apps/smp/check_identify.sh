@@ -13,6 +13,7 @@
 # Usage: check_identify.sh SMP CMAKE ROOT OUT cell|ursim [HOST]
 set -eu
 smp=$1 cmake=$2 root=$3 out=$4 where=$5 host=${6:-}
+. "$(dirname "$0")/ursim_support.sh"
 json_field() {  # FILE FIELD...: the value, or exit 1
   "$cmake" -DFILE="$1" -DFIELD="$(shift; echo "$*" | tr ' ' ';')" -P "$(dirname "$0")/json_field.cmake"
 }
@@ -35,11 +36,7 @@ else
   "$smp" ursim "$world" --host "$host" --running > "$out/ursim.out" 2>&1 &
   ursim=$!
   trap 'kill -TERM $ursim 2>/dev/null || true' EXIT
-  for _ in $(seq 1 100); do  # serving within 10 s
-    grep -q "smp ursim: a UR5e controller" "$out/ursim.out" 2>/dev/null && break
-    kill -0 $ursim 2>/dev/null || { cat "$out/ursim.out"; echo "smp ursim did not start"; exit 1; }
-    sleep 0.1
-  done
+  wait_until_serving $ursim "$out/ursim.out"
   rc=0
   "$smp" run "$skill" --robot "$out/robot.yaml" --out "$out/run" --max-time 30 --no-figures \
     > "$out/run.out" 2>&1 || rc=$?

@@ -16,6 +16,7 @@ ursim_args="" run_args=""
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do ursim_args="$ursim_args $1"; shift; done
 [ $# -gt 0 ] && shift
 run_args="$*"
+. "$(dirname "$0")/ursim_support.sh"
 json_field() {  # FILE FIELD...: the value, or exit 1
   "$cmake" -DFILE="$1" -DFIELD="$(shift; echo "$*" | tr ' ' ';')" -P "$(dirname "$0")/json_field.cmake"
 }
@@ -28,11 +29,7 @@ sed "s/^  host: .*/  host: $host/" "$robot" > "$out/robot.yaml"
   $ursim_args > "$out/ursim.out" 2>&1 &
 ursim=$!
 trap 'kill -TERM $ursim 2>/dev/null || true' EXIT
-for _ in $(seq 1 100); do  # serving within 10 s
-  grep -q "smp ursim: a UR5e controller" "$out/ursim.out" 2>/dev/null && break
-  kill -0 $ursim 2>/dev/null || { cat "$out/ursim.out"; echo "smp ursim did not start"; exit 1; }
-  sleep 0.1
-done
+wait_until_serving $ursim "$out/ursim.out"
 rc=0
 # shellcheck disable=SC2086
 "$smp" run "$skill" --robot "$out/robot.yaml" --out "$out/run" --max-time 30 --no-figures \

@@ -1,7 +1,6 @@
 #include "smp/report/figures.h"
 
 #include <fmt/format.h>
-#include <stdlib.h>    // mkdtemp (POSIX)
 
 #include <algorithm>
 #include <cctype>
@@ -31,30 +30,6 @@ using gnuplot::find_terminal;
 using gnuplot::Terminal;
 
 std::string gq(std::string_view s) { return gnuplot::quoted(s); }
-
-// A temporary folder removed when this goes out of scope (unless released).
-class WorkDir {
- public:
-  explicit WorkDir(const fs::path& keep) : path_(keep) {}
-  WorkDir() {
-    std::string pattern = (fs::temp_directory_path() / "smp_figures_XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr)
-      throw std::runtime_error("cannot create a temporary folder " + pattern);
-    path_ = pattern;
-    owned_ = true;
-  }
-  ~WorkDir() {
-    std::error_code ignored;
-    if (owned_) fs::remove_all(path_, ignored);
-  }
-  WorkDir(const WorkDir&) = delete;
-  WorkDir& operator=(const WorkDir&) = delete;
-  const fs::path& path() const noexcept { return path_; }
-
- private:
-  fs::path path_;
-  bool owned_ = false;
-};
 
 struct StateMark {
   double t;
@@ -243,9 +218,8 @@ std::string truth_data(const Trace& trace) {
   const auto& t = trace.column("t");
   const auto &depth = trace.column("truth.depth"), &x = trace.column("truth.x"),
              &y = trace.column("truth.y"), &z = trace.column("truth.z"),
-             &tilt = trace.column("truth.tilt"),
-             &seated = trace.column("truth.seated"), &fx = trace.column("fx"),
-             &fy = trace.column("fy"), &fz = trace.column("fz");
+             &tilt = trace.column("truth.tilt"), &seated = trace.column("truth.seated"),
+             &fx = trace.column("fx"), &fy = trace.column("fy"), &fz = trace.column("fz");
   std::string out =
       "# t (s), depth (mm), lateral offset (mm), tilt (deg), |f| (N), seated, tip below the "
       "mating face (mm)\n";
@@ -276,8 +250,9 @@ std::string seated_spans(const Trace& trace) {
 
 std::string truth_script(const Context& c, const std::string& data) {
   const std::string range = fmt::format("set xrange [{:.9g}:{:.9g}]\n", c.t0, padded(c.t0, c.t1));
-  std::string s = fmt::format("set multiplot layout 3,1 title {} font ',13'\n",
-                              gq(fmt::format("the part's true motion, ground truth ({})", c.source)));
+  std::string s =
+      fmt::format("set multiplot layout 3,1 title {} font ',13'\n",
+                  gq(fmt::format("the part's true motion, ground truth ({})", c.source)));
   s += range + "set key default\nset key inside right top box lc rgb '#bbbbbb' samplen 2.5\n";
   s += seated_spans(c.trace);
   // The states named on the top panel, their lines on all three.
@@ -289,11 +264,12 @@ std::string truth_script(const Context& c, const std::string& data) {
               : "unset xlabel\nset tmargin 2\nset bmargin 1\n";
     return p + "plot " + plot + "\n";
   };
-  s += panel("depth in the hole (mm)", 0,
-             fmt::format("{0} using 1:2 with lines lw 1.8 lc rgb '#1f77b4' title 'depth in the hole "
-                         "(shaded: seated)', \\\n     {0} using 1:7 with lines lw 1.2 dt 2 lc rgb "
-                         "'#505050' title 'tip below the mating face (negative: above it)'",
-                         gq(data)));
+  s +=
+      panel("depth in the hole (mm)", 0,
+            fmt::format("{0} using 1:2 with lines lw 1.8 lc rgb '#1f77b4' title 'depth in the hole "
+                        "(shaded: seated)', \\\n     {0} using 1:7 with lines lw 1.2 dt 2 lc rgb "
+                        "'#505050' title 'tip below the mating face (negative: above it)'",
+                        gq(data)));
   s += panel("offset (mm), tilt (deg)", 1,
              fmt::format("{0} using 1:3 with lines lw 1.6 lc rgb '#ff7f0e' title 'lateral offset "
                          "from the axis (mm)', \\\n     {0} using 1:4 with lines lw 1.6 lc rgb "
@@ -306,7 +282,6 @@ std::string truth_script(const Context& c, const std::string& data) {
   return s + "unset multiplot\n";
 }
 }  // namespace
-
 
 // ---- the figures ---------------------------------------------------------------------------
 
@@ -417,8 +392,9 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
   std::error_code ec;
   fs::create_directories(out, ec);
   if (!fs::is_directory(out)) throw std::runtime_error("cannot create the folder " + out.string());
-  std::unique_ptr<WorkDir> work =
-      options.keep_scripts ? std::make_unique<WorkDir>(out) : std::make_unique<WorkDir>();
+  std::unique_ptr<gnuplot::WorkFolder> work = options.keep_scripts
+                                                  ? std::make_unique<gnuplot::WorkFolder>(out)
+                                                  : std::make_unique<gnuplot::WorkFolder>();
   c.work = fs::absolute(work->path());
 
   const std::vector<double>& t = trace.column("t");
@@ -548,7 +524,8 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
   // The part's true motion, for a run in the simulated cell.
   if (has_truth(trace)) {
     write_text(c.work / "truth.dat", truth_data(trace));
-    draw("truth", header(c, in_dir("truth"), options.height * 2, "") + truth_script(c, "truth.dat"));
+    draw("truth",
+         header(c, in_dir("truth"), options.height * 2, "") + truth_script(c, "truth.dat"));
   }
 
   if (options.dither_figures) {
@@ -628,7 +605,8 @@ std::vector<std::string> write_figures(const Trace& trace, const std::string& ou
     written.insert(written.end(), scripts.begin(), scripts.end());
   }
   if (!failures.empty()) {
-    std::string message = fmt::format("drew {} of {} figures", pngs.size(), pngs.size() + failures.size());
+    std::string message =
+        fmt::format("drew {} of {} figures", pngs.size(), pngs.size() + failures.size());
     for (const std::string& f : failures) message += "; " + f;
     throw FiguresIncomplete(message, written);
   }

@@ -1,6 +1,7 @@
 #include "smp/report/gnuplot.h"
 
 #include <fmt/format.h>
+#include <stdlib.h>    // mkdtemp (POSIX)
 #include <sys/wait.h>  // WIFEXITED
 
 #include <cstdio>
@@ -47,13 +48,26 @@ void draw(const std::string& program, const std::filesystem::path& work,
           const std::filesystem::path& script, const std::filesystem::path& png) {
   std::error_code ignored;
   std::filesystem::remove(png, ignored);
-  const CommandResult r = run_command("cd " + shell_quote(work.string()) + " && " +
-                                      shell_quote(program) + " " +
-                                      shell_quote(script.filename().string()));
+  const CommandResult r =
+      run_command("cd " + shell_quote(work.string()) + " && " + shell_quote(program) + " " +
+                  shell_quote(script.filename().string()));
   if (r.status != 0 || !std::filesystem::exists(png) || std::filesystem::file_size(png) == 0) {
     throw GnuplotError(fmt::format("gnuplot failed to draw {} (exit status {}): {}",
                                    png.filename().string(), r.status, r.output));
   }
+}
+
+WorkFolder::WorkFolder() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "smp_figures_XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    throw std::runtime_error("cannot create a temporary folder " + pattern);
+  path_ = pattern;
+  owned_ = true;
+}
+
+WorkFolder::~WorkFolder() {
+  std::error_code ignored;
+  if (owned_) std::filesystem::remove_all(path_, ignored);
 }
 
 }  // namespace smp::report::gnuplot

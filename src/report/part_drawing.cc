@@ -1,7 +1,6 @@
 #include "smp/report/part_drawing.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <iterator>
@@ -172,26 +171,20 @@ void draw_part(const geometry::PartGeometry& g, const Pose& start, const std::st
   const Pose seated(Vec3(0, 0, -g.depth), Quat::Identity());
   const Views fixture = views(g.fixture, Pose()), at_start = views(g.plug, start),
               in = views(g.plug, seated);
-  const fs::path work = fs::temp_directory_path() / fmt::format("smp-draw-{}", ::getpid());
-  fs::create_directories(work);
-  try {
-    files::write_file_atomically((work / "fixture_top.dat").string(), polygons_mm(fixture.top));
-    files::write_file_atomically((work / "fixture_side.dat").string(), polygons_mm(fixture.side));
-    files::write_file_atomically((work / "start_top.dat").string(), polygons_mm(at_start.top));
-    files::write_file_atomically((work / "start_side.dat").string(), polygons_mm(at_start.side));
-    files::write_file_atomically((work / "seated_top.dat").string(), polygons_mm(in.top));
-    files::write_file_atomically((work / "seated_side.dat").string(), polygons_mm(in.side));
-    const gnuplot::Terminal t = gnuplot::find_terminal(gnuplot);
-    const fs::path target = fs::absolute(png);
-    files::write_file_atomically(
-        (work / "draw.gp").string(),
-        script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
-    gnuplot::draw(gnuplot, work, work / "draw.gp", target);
-  } catch (...) {
-    fs::remove_all(work);
-    throw;
-  }
-  fs::remove_all(work);
+  const gnuplot::WorkFolder folder;
+  const fs::path& work = folder.path();
+  files::write_file_atomically((work / "fixture_top.dat").string(), polygons_mm(fixture.top));
+  files::write_file_atomically((work / "fixture_side.dat").string(), polygons_mm(fixture.side));
+  files::write_file_atomically((work / "start_top.dat").string(), polygons_mm(at_start.top));
+  files::write_file_atomically((work / "start_side.dat").string(), polygons_mm(at_start.side));
+  files::write_file_atomically((work / "seated_top.dat").string(), polygons_mm(in.top));
+  files::write_file_atomically((work / "seated_side.dat").string(), polygons_mm(in.side));
+  const gnuplot::Terminal t = gnuplot::find_terminal(gnuplot);
+  const fs::path target = fs::absolute(png);
+  files::write_file_atomically(
+      (work / "draw.gp").string(),
+      script(t.name, target.string(), title, dimensions(g, start), 1e3 * start.position));
+  gnuplot::draw(gnuplot, work, work / "draw.gp", target);
 }
 
 }  // namespace smp::report

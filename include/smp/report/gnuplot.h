@@ -35,6 +35,22 @@ struct Terminal {
 // The best PNG terminal of `program`. @throw GnuplotError when there is none or no program.
 Terminal find_terminal(const std::string& program);
 
+// A figure's data and script: a fresh temporary folder (mkdtemp), removed when this goes out of
+// scope; or, given a folder, that folder, kept. @throw std::runtime_error if none can be made.
+class WorkFolder {
+ public:
+  WorkFolder();
+  explicit WorkFolder(const std::filesystem::path& keep) : path_(keep) {}
+  ~WorkFolder();
+  WorkFolder(const WorkFolder&) = delete;
+  WorkFolder& operator=(const WorkFolder&) = delete;
+  const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  bool owned_ = false;
+};
+
 // Runs `program script` inside `work` (the script names its files relative to it) and checks
 // that it drew `png`. @throw GnuplotError with gnuplot's output when it did not.
 void draw(const std::string& program, const std::filesystem::path& work,

@@ -53,7 +53,7 @@ void print_servo(const identify::ServoFit& f) {
         a.dead_time_se * 1e3, 100.0 * a.vaf, 100.0 * a.vaf_pooled);
   }
   fmt::print("  all   {:>8}  {:>10.4g} +- {:<7.2g} {:<3}  {:>8.4g} +- {:<6.2g} ms\n",
-             f.segments.size(), v(f.value), v(f.value_se), p.unit, f.dead_time * 1e3,
+             f.pooled_segments, v(f.value), v(f.value_se), p.unit, f.dead_time * 1e3,
              f.dead_time_se * 1e3);
 }
 

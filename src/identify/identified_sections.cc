@@ -35,13 +35,11 @@ std::string wrench_comment(const Vec6& se) {
 std::string identified_sections(const ServoFit& servo, const std::optional<SensorFit>& sensor,
                                 const std::string& source) {
   const ServoParameter& p = servo.parameter;
-  int segments = 0;
-  for (const AxisFit& a : servo.axes) segments += a.segments >= 2 ? a.segments : 0;
   std::string y = fmt::format(
       "# {}\n# Paste over the world file's own fields (those not listed keep the world's). "
       "Uncertainties are 1 sigma:\n# the servo's over {} segments of the excited axes, the "
       "sensor's for white noise (docs/identify.md).\n",
-      source, segments);
+      source, servo.pooled_segments);
   const std::string section = p.field.substr(0, p.field.find('.'));
   const std::string value = servo_value(p, servo.value);
   const std::string dead = fmt::format("{:.4g} ms", servo.dead_time * 1e3);
@@ -90,7 +88,7 @@ json::Json identified_json(const ServoFit& servo, const std::optional<SensorFit>
                 {"value_se", number(servo.value_se)},
                 {"dead_time_s", number(servo.dead_time)},
                 {"dead_time_se_s", number(servo.dead_time_se)},
-                {"segments", servo.segments.size()},
+                {"segments", servo.pooled_segments},
                 {"axes", axes}};
   j["sensor"] = sensor ? Json({{"samples", sensor->samples},
                                {"duration_s", number(sensor->duration)},

@@ -299,6 +299,7 @@ ServoFit fit_servo(const sim::WorldConfig& world, const IdentificationTrace& tra
   }
   const MeanSe v = mean_se(all_values), d = mean_se(all_dead);
   fit.value = v.mean, fit.value_se = v.se, fit.dead_time = d.mean, fit.dead_time_se = d.se;
+  fit.pooled_segments = static_cast<int>(all_values.size());
 
   // How much of each axis's measured motion the cell reproduces, at the axis's fit and the
   // pooled one (the grid point and row nearest).

@@ -74,10 +74,13 @@ FitOptions one_thread() {
 }
 
 void expect_every_axis_followed(const ServoFit& fit) {
+  int pooled = 0;
   for (int axis = 0; axis < 6; ++axis) {
     EXPECT_GE(fit.axes[axis].segments, 5) << kAxisNames[axis];
     EXPECT_GT(fit.axes[axis].vaf_pooled, 0.999) << kAxisNames[axis];
+    pooled += fit.axes[axis].segments;
   }
+  EXPECT_EQ(fit.pooled_segments, pooled);
   EXPECT_TRUE(fit.warnings.empty()) << fit.warnings.front();
 }
 

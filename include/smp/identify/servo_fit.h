@@ -63,10 +63,12 @@ struct AxisFit {
 
 struct ServoFit {
   ServoParameter parameter;
-  std::vector<SegmentFit> segments;
-  std::array<AxisFit, 6> axes;                 // segments 0: the axis was not excited
-  double value = 0.0, value_se = 0.0;          // SI, pooled over every segment
+  std::vector<SegmentFit>
+      segments;                 // every segment found (an axis with one is left out of the pool)
+  std::array<AxisFit, 6> axes;  // segments 0: the axis was not excited
+  double value = 0.0, value_se = 0.0;          // SI, pooled over the excited axes' segments
   double dead_time = 0.0, dead_time_se = 0.0;  // s
+  int pooled_segments = 0;                     // how many that is
   // What a user must know before using the values: an axis not excited; an axis whose value is
   // apart from the pooled by more than 3 sigma and 5 %; an axis the cell accounts for less than
   // 90 % of at the pooled fit; segments at the grid's end.

@@ -47,6 +47,8 @@ parameters:
                               # (lost_at_rest): over the receptacle's centre whatever the servo's
                               # lag (issue 35: 8.414 mm counted to where the tool was; set on
                               # seed 1 at 4 and 13 ms: the tip 0.02 and 0.01 mm off the centre)
+  edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the plug turns to lie along it (as the
+                              # DE-9 skill's, issue 35: a fixture turned 1 deg)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
   edge_stick_speed: 47.87 mm/s  # along y in contact and once over the wall, until contact_lost
   insert_speed: 8.916 mm/s    # downward offset while dithering over the mouth
@@ -62,6 +64,8 @@ parameters:
   search_x: 0.5 mm/s/N        # x, over the mouth
   search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
                               # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
+  seat_x_admittance: 4 mm/s/N # x, in the shell: twice the phase margin of the goal's correlation
+                              # on a soft grasp behind a slow servo (as the DE-9 skill's, issue 35)
   seat_admittance: 0.125 mm/s/N  # z, in the shell: the 15.3 mm/s push stalls at 123 N, past the
                               # datasheet's 83 N mating force of a 25-way (3.3 N a contact)
   seat_max_force: 170 N       # the seat push's guarded limit (the world's grip holds 200 N)
@@ -71,6 +75,9 @@ parameters:
                               # tool until the plug's axis is the cavity's (a 3 deg start tilt
                               # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  landing_force: 3 N          # the push's force on the mouth that counts as landing (1 N before
+                              # issue 35: it fired on the UR e-Series sensor's noise above the
+                              # mouth; the push stalls there at 8.9 N)
   entry_depth: 1.477 mm       # travel down after landing on the mouth that means "went in" (as
                               # skills/dconnector_25pin.yaml; at 1 mm a plug caught 2.5 mm off in x
                               # by one end on the mouth went on to the seat push, which jammed it)
@@ -112,7 +119,8 @@ primitives:
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
     lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
-    max_force: 30 N
+    max_force: 40 N             # the stick push stalls at 24 N on the wall (30 N before issue 35:
+                                # behind a servo's 3-8 ms latency the push overshot to 30.4-31.8 N)
     max_distance: 30 mm
   lift:
     type: velocity
@@ -123,7 +131,7 @@ primitives:
     frame: task
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, 0.25 mm/s/N]
-      angular: [0, 0, 0]
+      angular: [0, 0, $edge_yaw_admittance]
   search:
     type: accommodation
     frame: task
@@ -134,7 +142,7 @@ primitives:
     type: accommodation
     frame: task
     matrix:
-      linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
+      linear: [$seat_x_admittance, 2 mm/s/N, $seat_admittance]
       angular: [$seat_tilt_admittance, $seat_tilt_admittance, $seat_yaw_admittance]
   twist:
     type: dither
@@ -171,7 +179,7 @@ primitives:
     direction: [0, 0, -1]
     frame: task
     speed: $insert_speed
-    force_threshold: 1 N
+    force_threshold: $landing_force
     stick_speed: $insert_speed
     lost_distance: $entry_depth
     max_force: 40 N

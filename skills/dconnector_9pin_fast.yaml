@@ -21,8 +21,8 @@ description: >
   the shell; sooner, it is on the shell's face or caught at its mouth, and the skill ends
   blocked): the correlation of the wiggle with the reference velocity, computed from then on,
   falls below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
-  connector mated, unless a torque about x above jam_torque says the plug is jammed tilted in the
-  shell. What the slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm
+  connector mated, unless a torque about x above jam_torque, or a turn of the tool by jam_tilt off
+  the insertion axis since the plug went in, says the plug is jammed tilted in the shell. What the slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm
   (here 6.9 mm/s, and 41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm
   against the x dither (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7
   Hz whose correlation needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
@@ -47,6 +47,10 @@ parameters:
                               # lag (issue 35: 8.342 mm counted to where the tool was, and a
                               # 13 ms servo's lag carried it 0.7 mm past; set on seed 1 at 4 and
                               # 13 ms: the tip 0.01 and 0.03 mm off the centre)
+  edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the wall's torque on a plug that meets
+                              # it by one end turns the tool until the plug lies along it (issue
+                              # 35: a fixture turned 1 deg and a start yaw error the other way,
+                              # 1.6-1.8 deg in all, were past the twist's 1.1 and 1.7 deg reach)
   lift_speed: 6.865 mm/s      # up the insertion axis while keeping contact
   edge_stick_speed: 40.57 mm/s  # along y in contact and once over the wall, until contact_lost
   insert_speed: 6.553 mm/s    # downward offset while dithering over the mouth
@@ -62,6 +66,12 @@ parameters:
   search_x: 0.5 mm/s/N        # x, over the mouth
   search_y: 0 mm/s/N          # y, over the mouth: none, the edge search has set y (a flank the
                               # x dither catches pushes y at tan 10 deg of its 15 N: 2.6 N)
+  seat_x_admittance: 4 mm/s/N # x, in the shell: the goal's correlation is the phase of v_ref
+                              # against the x dither, cos^-1(0.95 / (pi^2/8)) = 40 deg at the
+                              # threshold; held in x through the grasp, v_ref leads by about
+                              # atan(a k / w): a soft grasp (10-15 kN/m) behind a slow servo gave
+                              # 40 deg at 2 mm/s/N and never crossed (issue 35), twice a gives
+                              # about 60
   seat_admittance: 0.27 mm/s/N  # z, in the shell: the 17.8 mm/s push stalls at 66 N, past the
                               # datasheet's 30 N mating force of a 9-way (Harting: 3.3 N a contact)
   seat_max_force: 110 N       # the seat push's guarded limit (the world's grip holds 120 N)
@@ -69,6 +79,9 @@ parameters:
                               # tool until the plug's axis is the cavity's (a 3 deg start tilt
                               # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  landing_force: 3 N          # the push's force on the mouth that counts as landing (1 N before
+                              # issue 35: held 20 ms, it fired on the UR e-Series sensor's noise
+                              # 2 mm above the mouth, and entry_depth then counted from there)
   entry_depth: 0.8726 mm      # travel down after landing on the mouth that means "went in"
                               # (0.5 mm is taken by a dip into the mouth's chamfer and the grasp's
                               # give under the 6.6 N push: the hard push then tilts the plug there)
@@ -88,6 +101,10 @@ parameters:
   goal_hold: 0.1087 s         # ... for this long (while the seat push goes on)
   jam_torque: 0.3 N m         # about x, in seating: a plug jammed tilted in the shell (a seated
                               # one, pushed at 49 N with the tilt admittance: at most 0.16 N m)
+  jam_tilt: 4 deg             # the tool's turn off the insertion axis since the plug went in (as
+                              # skills/dconnector_25pin_fast.yaml): a plug that enters by one end
+                              # turns the tool with it under the seat push (issue 35: 6.7 deg at
+                              # the floor, the plug 8 deg, a soft grasp's give taking floor_travel)
 
 sensing:
   tare:
@@ -117,7 +134,7 @@ primitives:
     frame: task
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, 0.25 mm/s/N]
-      angular: [0, 0, 0]
+      angular: [0, 0, $edge_yaw_admittance]
   search:
     type: accommodation
     frame: task
@@ -128,7 +145,7 @@ primitives:
     type: accommodation
     frame: task
     matrix:
-      linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
+      linear: [$seat_x_admittance, 2 mm/s/N, $seat_admittance]
       angular: [$seat_tilt_admittance, $seat_tilt_admittance, $seat_yaw_admittance]
   twist:
     type: dither
@@ -165,7 +182,7 @@ primitives:
     direction: [0, 0, -1]
     frame: task
     speed: $insert_speed
-    force_threshold: 1 N
+    force_threshold: $landing_force
     stick_speed: $insert_speed
     lost_distance: $entry_depth
     max_force: 40 N
@@ -204,6 +221,11 @@ primitives:
     limit: $jam_torque
     direction: [-1, 0, 0]
     frame: task
+  tilted:
+    type: rotation_limit
+    limit: $jam_tilt
+    axes: [1, 1, 0]
+    frame: task
   # The correlation of the search wiggle over the mouth, watched only (no transition uses it):
   # the paper's Fig. 5b, pi^2/8 while the x dither moves freely above the receptacle.
   watch:
@@ -240,24 +262,27 @@ states:
     distance: {beyond: $direct_depth, direction: [0, 0, -1], frame: task, to: enter}
     timeout: {after: 15 s, to: timed_out}
   enter:                      # in the shell: the floor counts only floor_travel down
-    run: [wiggle, seat, seat_compliant, floor]
+    run: [wiggle, seat, seat_compliant, floor, tilted]
     on:
       seat.over_force: over_force
       floor.limit: blocked
+      tilted.limit: jammed
     distance: {beyond: $floor_travel, direction: [0, 0, -1], frame: task, to: in_shell}
     timeout: {after: 15 s, to: timed_out}
   in_shell:                   # the same push, its instances running on
-    run: [wiggle, seat, seat_compliant, floor]
+    run: [wiggle, seat, seat_compliant, floor, tilted]
     on:
       seat.over_force: over_force
       floor.limit: seating
+      tilted.limit: jammed
     timeout: {after: 15 s, to: timed_out}
   seating:
-    run: [wiggle, seat, mated, seat_compliant, jam_plus, jam_minus]
+    run: [wiggle, seat, mated, seat_compliant, jam_plus, jam_minus, tilted]
     on:
       mated.goal: {to: mated, when: $goal_detection}
       jam_plus.limit: jammed
       jam_minus.limit: jammed
+      tilted.limit: jammed
       seat.over_force: over_force
     timeout: {after: 20 s, to: timed_out}
   mated:
@@ -265,7 +290,7 @@ states:
     reason: connector mated (correlation of the x dither below the threshold)
   jammed:
     final: failure
-    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating)
+    reason: the plug is jammed tilted in the shell (torque about x above jam_torque while seating, or the tool turned jam_tilt off the axis since the plug went in)
   blocked:
     final: failure
     reason: the seat push passed floor_force before the plug went floor_travel down in the shell (on the shell's face or caught at its mouth)

@@ -1,16 +1,21 @@
 # The fast DE-9 where a real arm's cell differs from the cell it was tuned in (issue 35), on seeds
-# 140000-140199 that nothing was tuned on: everything sweeps/dconnector_9pin_fast_physics.yaml
+# 146000-146399 that nothing was tuned on: everything sweeps/dconnector_9pin_fast_physics.yaml
 # draws, as it draws it, and per trial a slower servo (the weld's time constant 2-20 ms against the
-# default 4 ms), a fixture out of true (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about
-# each of task x and y), and the grasp's damping and slip force and torque off the world's by up
-# to 40 %. `smp sweep` reports what broke the skill (the sensitivity table, docs/sweeps.md).
+# default 4 ms, and a latency of 0-8 ms before the servo sees a command), a fixture out of true
+# (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about each of task x and y), and the grasp's
+# damping and slip force and torque off the world's by up to 40 %; each draw with the Lord-class
+# sensor and with the UR e-Series' own (a grid: 200 trials each). `smp sweep` reports what broke
+# the skill (the sensitivity table, docs/sweeps.md). The first runs (seeds 140000-140199,
+# without the latency and the e-Series sensor) are now training trials: their failures were read
+# to change the skill (docs/results.md, "Where a real arm differs").
 sweep: real_arm_dconnector_9pin_fast
 description: >
-  Fast DE-9 insertion with the physics, a slow servo, a misaligned fixture and the grasp drawn.
+  Fast DE-9 insertion with the physics, a slow servo with a latency, a misaligned fixture,
+  the grasp and the sensor drawn.
 skill: ../skills/dconnector_9pin_fast.yaml
 world: ../worlds/dconnector_9pin_fast.yaml
 trials: 200
-seed: 140000
+seed: 146000
 max_time: 30 s
 parameters:
   part.friction: {uniform: [0.15, 0.5]}
@@ -33,3 +38,5 @@ parameters:
   grasp.angular_damping: {uniform: [0.03 N m s/rad, 0.07 N m s/rad]}
   grasp.slip_force: {uniform: [72 N, 168 N]}
   grasp.slip_torque: {uniform: [0.6 N m, 1.4 N m]}
+  servo.dead_time: {uniform: [0 ms, 8 ms]}
+  sensor.model: {grid: [lord_15_50, ur_eseries]}

@@ -43,10 +43,12 @@ parameters:
                               # the plug reached the wall in a run in ten; the compliant y push on
                               # the wall stalls at 5 N)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.78 mm    # travel along y after contact to where the tool comes to rest
+  connector_width: 8.73 mm    # travel along y after contact to where the tool comes to rest
                               # (lost_at_rest): over the receptacle's centre whatever the servo's
                               # lag (issue 35: 8.414 mm counted to where the tool was; set on
-                              # seed 1 at 4 and 13 ms: the tip 0.02 and 0.01 mm off the centre)
+                              # seed 1 at 4 and 13 ms: the tip 0.00 and 0.04 mm off the centre;
+                              # 8.78 mm before the plug's yaw complied on the wall, which a plug
+                              # 0.5 deg off touches by its end 0.17 mm short)
   edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the plug turns to lie along it (as the
                               # DE-9 skill's, issue 35: a fixture turned 1 deg)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact

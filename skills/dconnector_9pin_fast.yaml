@@ -22,10 +22,11 @@ description: >
   blocked): the correlation of the wiggle with the reference velocity, computed from then on,
   falls below 0.95 as the shell holds the plug in x, and after goal_hold the skill declares the
   connector mated, unless a torque about x above jam_torque, or a turn of the tool by jam_tilt off
-  the insertion axis since the plug went in, says the plug is jammed tilted in the shell. What the slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm
-  (here 6.9 mm/s, and 41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm
-  against the x dither (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7
-  Hz whose correlation needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
+  the insertion axis since the plug went in, says the plug is jammed tilted in the shell. What the
+  slow skill spends its 17 s on, and this one not: the lift at 1 mm/s over 4 mm (here 6.9 mm/s, and
+  41 mm/s along y); 4 s of light pushing through the shell's first 1.5 mm against the x dither
+  (here entry_depth 0.87 mm, then the seat push at 18 mm/s); a dither of 0.7 Hz whose correlation
+  needs a period to fall (here 3.5 Hz) and a 1.5 s goal hold (here 0.11 s).
 
 settings:
   control_period: 1 ms
@@ -104,7 +105,8 @@ parameters:
   jam_tilt: 4 deg             # the tool's turn off the insertion axis since the plug went in (as
                               # skills/dconnector_25pin_fast.yaml): a plug that enters by one end
                               # turns the tool with it under the seat push (issue 35: 6.7 deg at
-                              # the floor, the plug 8 deg, a soft grasp's give taking floor_travel)
+                              # the floor, the plug 8 deg, a soft grasp's give taking floor_travel;
+                              # no seated plug of 400 pilot and 1500 held-out trials fired it)
 
 sensing:
   tare:

@@ -35,11 +35,16 @@ settings:
 parameters:
   goal_detection: true        # false: the paper's Figure 6 run (the motion goes on after mating)
   approach_speed: 10 mm/s     # guarded move along y toward the shell
-  contact_force: 2 N          # opposing force that counts as contact
+  contact_force: 4 N          # opposing force that counts as contact (2 N before issue 35: as the
+                              # fast DB-25's since issue 34, above the UR e-Series sensor's noise)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.414 mm   # travel along y after contact that means contact lost: the
-                              # receptacle's half width and the plug's (8.9 mm) less the 0.6 mm
-                              # the flange goes on at 40 mm/s after the event (measured)
+  connector_width: 8.73 mm    # travel along y after contact to where the tool comes to rest
+                              # (lost_at_rest, as the fast DB-25's since issue 35): over the
+                              # receptacle's centre whatever the servo's lag (8.414 mm before,
+                              # counted to where the tool was, less the 0.6 mm the flange went on
+                              # at 40 mm/s after the event); each shell's sweep sets its own
+  edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the plug turns to lie along it (as the
+                              # fast DB-25's, issue 35: a fixture turned 1 deg)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
   edge_stick_speed: 47.87 mm/s  # along y in contact and once over the wall, until contact_lost
   insert_speed: 8.916 mm/s    # downward offset while dithering over the mouth
@@ -58,6 +63,8 @@ parameters:
   search_yaw: 0 rad/s/Nm      # about z, over the mouth: 0, the twist alone sets the yaw (shells
                               # E, A, B); a longer shell leaves less yaw play, and its sweep lets
                               # the mouth's walls turn the plug (as skills/dsub.yaml)
+  seat_x_admittance: 4 mm/s/N # x, in the shell: twice the phase margin of the goal's correlation
+                              # on a soft grasp behind a slow servo (as the fast DE-9's, issue 35)
   seat_admittance: 0.125 mm/s/N  # z, in the shell: the 15.3 mm/s push stalls at 123 N, past the
                               # datasheet's 83 N mating force of a 25-way (3.3 N a contact)
   seat_max_force: 170 N       # the seat push's guarded limit (the world's grip holds 200 N)
@@ -71,6 +78,9 @@ parameters:
                               # tool until the plug's axis is the cavity's (a 3 deg start tilt
                               # otherwise ends 5.9 mm deep and 3 deg off the axis)
   seat_yaw_admittance: 1 rad/s/Nm  # about z, in the shell: the grasp's torsion unloads
+  landing_force: 3 N          # the push's force on the mouth that counts as landing (1 N before
+                              # issue 35: it fired on the UR e-Series sensor's noise above the
+                              # mouth; the push stalls there at 8.9 N)
   entry_depth: 1.477 mm       # travel down after landing on the mouth that means "went in" (as
                               # skills/dconnector_25pin.yaml; at 1 mm a plug caught 2.5 mm off in x
                               # by one end on the mouth went on to the seat push, which jammed it)
@@ -116,7 +126,9 @@ primitives:
     debounce: $edge_debounce
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
-    max_force: 30 N
+    lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
+    max_force: 40 N             # the stick push stalls at 24 N on the wall (30 N before issue 35:
+                                # behind a servo's 3-8 ms latency the push overshot past 30 N)
     max_distance: 30 mm
   lift:
     type: velocity
@@ -127,7 +139,7 @@ primitives:
     frame: task
     matrix:
       linear: [2 mm/s/N, 2 mm/s/N, 0.25 mm/s/N]
-      angular: [0, 0, 0]
+      angular: [0, 0, $edge_yaw_admittance]
   search:
     type: accommodation
     frame: task
@@ -138,7 +150,7 @@ primitives:
     type: accommodation
     frame: task
     matrix:
-      linear: [2 mm/s/N, 2 mm/s/N, $seat_admittance]
+      linear: [$seat_x_admittance, 2 mm/s/N, $seat_admittance]
       angular: [$seat_tilt_admittance, $seat_tilt_admittance, $seat_yaw_admittance]
   back_lift:                  # pulls a jammed plug out
     type: velocity
@@ -185,7 +197,7 @@ primitives:
     direction: [0, 0, -1]
     frame: task
     speed: $insert_speed
-    force_threshold: 1 N
+    force_threshold: $landing_force
     stick_speed: $insert_speed
     lost_distance: $entry_depth
     max_force: 40 N

@@ -29,7 +29,7 @@ training:
   max_time: 30 s
   parameters:
     dsub.shell: D
-    connector_width: 11.114 mm
+    connector_width: 11.5 mm    # to where the tool stops (lost_at_rest; 11.114 mm before issue 35)
     start.position.y: -14 mm
     floor_force: 195 N
     seat_admittance: 0.0667 mm/s/N

@@ -95,29 +95,29 @@ if(SMP_BUILD_TESTS)
   smp_cli_check(smp_run_jammed_is_a_failure check_transition.cmake
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed EXPECT=jammed
                 "ARGS=--seed|30110|--set|start.rotation_error.x=3deg|--set|start.rotation_error.y=0deg")
-  # A plug caught by one end of the mouth, which the tool's turn (jam_tilt) tells: one of the
-  # fast DB-25's two jams in its held-out trials since its edge search counts to where the tool
-  # comes to rest (issue 35; sweeps/dconnector_25pin_fast.yaml, trial 470), caught 2.63 mm deep and
-  # 8.4 deg off the axis (with jam_tilt=30deg: a FALSE GOAL 3.0 mm deep). Issue 15's trial 616
-  # (seeds 76000 on), which this test held before, now seats.
+  # A plug caught by one end of the mouth, which the tool's turn (jam_tilt) tells: started 2.2 mm
+  # off in x and pitched 1.2 deg about y, it is caught 2.5 mm deep (with jam_tilt=30deg and
+  # jam_torque=5Nm: a FALSE GOAL 3.0 mm deep). The held-out trials' jams that this test held
+  # before (sweeps/dconnector_25pin_fast.yaml's trial 470, issue 15's trial 616) seat since
+  # issue 35's changes to the skill.
   set(caught_by_one_end --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 81470
-      --set dsub.clearance=0.2mm --set start.position_error.x=0.0018653958924177002
-      --set start.position_error.y=0.00033115492817346187
-      --set start.position_error.z=0.00043174123996486951
-      --set start.rotation_error.x=0.0087539025181685246
-      --set start.rotation_error.y=-0.0093175135356648713
-      --set start.rotation_error.z=0.0034615253391268169)
+      --set dsub.clearance=0.2mm --set start.position_error.x=2.2mm
+      --set start.position_error.y=0.33mm --set start.position_error.z=0.43mm
+      --set start.rotation_error.x=0.5deg --set start.rotation_error.y=-1.2deg
+      --set start.rotation_error.z=0.2deg)
   list(JOIN caught_by_one_end "|" caught_by_one_end)
   smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_transition.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EXPECT=jammed
                 TO_STATE=jammed EVENT=tilted.limit "ARGS=${caught_by_one_end}")
-  # The fast DE-9 on the UR5e whose push landed on the shell's face and read the grasp's give as
-  # entering (sweeps/dconnector_9pin_fast_ur5e.yaml's first run, seed 130012): the seat push
-  # passes floor_force 3 mm down, short of floor_travel, and the skill says blocked (with
-  # --set floor_travel=1mm the same run is a FALSE GOAL, the plug not in the shell).
+  # The fast DE-9 on the UR5e whose push lands on the shell's face and, with entry_depth set too
+  # short (0.2 mm), reads the grasp's give as entering (the start of
+  # sweeps/dconnector_9pin_fast_ur5e.yaml's first run, seed 130012, whose push read it so with
+  # the landing force then 1 N; since issue 35 that run seats): the seat push passes floor_force
+  # short of floor_travel, and the skill says blocked (with --set floor_travel=1mm the jam tests
+  # catch it, the plug 0.4 mm deep).
   set(on_the_face --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_9pin_ur5e.yaml --seed 130012
-      --set connector_width=8.76mm --set dsub.clearance=0.2mm
+      --set entry_depth=0.2mm --set dsub.clearance=0.2mm
       --set start.position_error.x=0.00051690251487150206
       --set start.position_error.y=0.0017284817330328443
       --set start.position_error.z=0.00055354247593048314
@@ -130,7 +130,7 @@ if(SMP_BUILD_TESTS)
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_on_the_face EXPECT=blocked
                 FROM_STATE=enter TO_STATE=blocked EVENT=floor.limit "ARGS=${on_the_face}")
   # The fast D-sub skill (skills/dsub_fast.yaml) with sweeps/dsub_C_fast.yaml's DC-37 numbers,
-  # started 1.5 mm off in x and pitched 1.75 deg about y: an end dips into the mouth, the seat push
+  # started 2.2 mm off in x and pitched 1.75 deg about y: an end dips into the mouth, the seat push
   # turns the tool 2 deg, the plug is backed out and searched for again, jams again the same way,
   # and the skill says so. (With sweeps/dsub_D_fast.yaml's entry_depth, 2.5 mm, it seats.)
   set(DSUB_FAST ${PROJECT_SOURCE_DIR}/skills/dsub_fast.yaml)
@@ -139,7 +139,7 @@ if(SMP_BUILD_TESTS)
       --set tilt_y_admittance=0rad/s/Nm --set search_yaw=1rad/s/Nm --set upright_slack=0.5deg
       --set floor_force=150N --set seat_admittance=0.0876mm/s/N --set seat_max_force=240N
       --set grasp.slip_force=300N --set supervisor.max_force=350N --seed 1
-      --set start.position_error.x=1.5mm --set start.rotation_error.y=-1.75deg)
+      --set start.position_error.x=2.2mm --set start.rotation_error.y=-1.75deg)
   list(JOIN dc37 "|" dc37)
   smp_cli_check(smp_run_dsub_fast_backs_out_then_says_jammed check_transition.cmake
                 SKILL=${DSUB_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_dsub_fast_jammed_twice

@@ -15,6 +15,7 @@ seed: 107000
 max_time: 30 s
 parameters:
   dsub.shell: C
+  edge_arm: 27 mm             # the C shell's D is 54.8 mm wide (issue 35)
   # The DC-37's 37 contacts rub up to 122 N (the datasheet's 3.3 N a contact): the floor gate
   # above that and the walls' friction, the push's stall above the gate (15.3 mm/s at 0.0876
   # mm/s/N: 175 N), its guarded limit, and a grip and a force limit to take it.

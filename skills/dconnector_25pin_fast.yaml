@@ -43,12 +43,15 @@ parameters:
                               # the plug reached the wall in a run in ten; the compliant y push on
                               # the wall stalls at 5 N)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.73 mm    # travel along y after contact to where the tool comes to rest
-                              # (lost_at_rest): over the receptacle's centre whatever the servo's
-                              # lag (issue 35: 8.414 mm counted to where the tool was; set on
-                              # seed 1 at 4 and 13 ms: the tip 0.00 and 0.04 mm off the centre;
-                              # 8.78 mm before the plug's yaw complied on the wall, which a plug
-                              # 0.5 deg off touches by its end 0.17 mm short)
+  connector_width: 8.60 mm    # travel along y from where the plug's face lies flat on the wall to
+                              # where the tool comes to rest (lost_at_rest, align_arm): over the
+                              # receptacle's centre whatever the servo's lag and the plug's yaw
+                              # (issue 35; set on seed 1 with the fixture turned 0 and +-1.5 deg:
+                              # the tip -0.05, +0.07 and -0.04 mm off the centre; 8.414 mm before,
+                              # counted to where the tool was)
+  edge_arm: 19 mm             # from the tool's axis to the end of the plug's face on the wall (the
+                              # DB-25's D is 38.3 mm wide): a plug turned t on the wall met it by
+                              # that end edge_arm sin t short of where its face lies flat
   edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the plug turns to lie along it (as the
                               # DE-9 skill's, issue 35: a fixture turned 1 deg)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
@@ -121,6 +124,8 @@ primitives:
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
     lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
+    align_arm: $edge_arm        # ... from where the plug's face lies flat on the wall, not from
+    align_axis: [0, 0, 1]       # where its end met it (the yaw complies on the wall)
     max_force: 40 N             # the stick push stalls at 24 N on the wall (30 N before issue 35:
                                 # behind a servo's 3-8 ms latency the push overshot to 30.4-31.8 N)
     max_distance: 30 mm

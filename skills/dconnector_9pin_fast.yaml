@@ -43,11 +43,16 @@ parameters:
                               # (1.75 N a sample, 0.7 N after the 50 Hz low-pass) before the plug
                               # reached the wall in a run in ten; a higher force counts the edge
                               # search's width from further into a soft grasp
-  connector_width: 8.72 mm    # travel along y after contact to where the tool comes to rest
-                              # (lost_at_rest): over the receptacle's centre whatever the servo's
-                              # lag (issue 35: 8.342 mm counted to where the tool was, and a
-                              # 13 ms servo's lag carried it 0.7 mm past; set on seed 1 at 4 and
-                              # 13 ms: the tip 0.01 and 0.03 mm off the centre)
+  connector_width: 8.65 mm    # travel along y from where the plug's face lies flat on the wall to
+                              # where the tool comes to rest (lost_at_rest, align_arm): over the
+                              # receptacle's centre whatever the servo's lag and the plug's yaw
+                              # (issue 35; set on seed 1 with the fixture turned 0 and +-1.5 deg:
+                              # the tip 0.00, +0.05 and -0.05 mm off the centre; 8.72 mm counted
+                              # from where the end met the wall, 8.342 mm before that to where
+                              # the tool was, and a 13 ms servo's lag carried it 0.7 mm past)
+  edge_arm: 8 mm              # from the tool's axis to the end of the plug's face on the wall (the
+                              # DE-9's D is 16.3 mm wide): a plug turned t on the wall met it by
+                              # that end edge_arm sin t short of where its face lies flat
   edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the wall's torque on a plug that meets
                               # it by one end turns the tool until the plug lies along it (issue
                               # 35: a fixture turned 1 deg and a start yaw error the other way,
@@ -125,6 +130,8 @@ primitives:
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
     lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
+    align_arm: $edge_arm        # ... from where the plug's face lies flat on the wall, not from
+    align_axis: [0, 0, 1]       # where its end met it (the yaw complies on the wall)
     max_force: 30 N
     max_distance: 30 mm
   lift:

@@ -38,11 +38,14 @@ parameters:
   contact_force: 4 N          # opposing force that counts as contact (2 N before issue 35: as the
                               # fast DB-25's since issue 34, above the UR e-Series sensor's noise)
   edge_debounce: 5 ms         # ... held this long (20 ms at 10 mm/s is 0.2 mm into the wall)
-  connector_width: 8.73 mm    # travel along y after contact to where the tool comes to rest
-                              # (lost_at_rest, as the fast DB-25's since issue 35): over the
-                              # receptacle's centre whatever the servo's lag (8.414 mm before,
-                              # counted to where the tool was, less the 0.6 mm the flange went on
-                              # at 40 mm/s after the event); each shell's sweep sets its own
+  connector_width: 8.60 mm    # travel along y from where the plug's face lies flat on the wall to
+                              # where the tool comes to rest (lost_at_rest, align_arm, as the fast
+                              # DB-25's since issue 35): over the receptacle's centre whatever the
+                              # servo's lag and the plug's yaw (8.414 mm before, counted to where
+                              # the tool was, less the 0.6 mm the flange went on at 40 mm/s after
+                              # the event); each shell's sweep sets its own
+  edge_arm: 19 mm             # from the tool's axis to the end of the plug's face on the wall (the
+                              # B shell's D is 38.3 mm wide; each shell's sweep sets its own)
   edge_yaw_admittance: 1 rad/s/Nm  # about z, on the wall: the plug turns to lie along it (as the
                               # fast DB-25's, issue 35: a fixture turned 1 deg)
   lift_speed: 8.576 mm/s      # up the insertion axis while keeping contact
@@ -127,6 +130,8 @@ primitives:
     stick_speed: $edge_stick_speed
     lost_distance: $connector_width
     lost_at_rest: true          # to where the tool will stop, not where it is (the servo's lag)
+    align_arm: $edge_arm        # ... from where the plug's face lies flat on the wall, not from
+    align_axis: [0, 0, 1]       # where its end met it (the yaw complies on the wall)
     max_force: 40 N             # the stick push stalls at 24 N on the wall (30 N before issue 35:
                                 # behind a servo's 3-8 ms latency the push overshot past 30 N)
     max_distance: 30 mm

@@ -16,6 +16,8 @@ seed: 104000
 max_time: 30 s
 parameters:
   dsub.shell: A
+  edge_arm: 12 mm             # the A shell's D is 24.6 mm wide (issue 35), and the width from
+  connector_width: 8.65 mm    # where its face lies flat: set on seed 1, fixture 0 and +-1.5 deg
   dsub.clearance: 0.2 mm
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}

@@ -13,6 +13,8 @@ seed: 105000
 max_time: 30 s
 parameters:
   dsub.shell: A
+  edge_arm: 12 mm             # the A shell's D is 24.6 mm wide (issue 35), and the width from
+  connector_width: 8.65 mm    # where its face lies flat: set on seed 1, fixture 0 and +-1.5 deg
   part.friction: {uniform: [0.15, 0.5]}
   dsub.clearance: {uniform: [0.1 mm, 0.3 mm]}
   part.mass: {uniform: [15 g, 100 g]}

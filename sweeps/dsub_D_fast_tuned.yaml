@@ -16,7 +16,8 @@ parameters:
   dsub.clearance: 0.2 mm
   # The taller shell (as sweeps/dsub_D.yaml): the edge search's travel after contact lost is
   # 2.7 mm longer to reach the mouth's centre, and the plug starts 2 mm further out.
-  connector_width: 11.5 mm    # to where the tool stops (lost_at_rest; 11.114 mm before issue 35)
+  connector_width: 11.4 mm    # from where the face lies flat (issue 35; 11.114 mm before)
+  edge_arm: 26 mm             # the D shell's D is 52.2 mm wide
   start.position.y: -14 mm
   # The DD-50's 50 contacts rub up to 165 N (the datasheet's 3.3 N a contact): the floor gate
   # above that and the walls' friction, the push's stall above the gate (15.3 mm/s at 0.0667

@@ -29,7 +29,8 @@ training:
   max_time: 30 s
   parameters:
     dsub.shell: D
-    connector_width: 11.5 mm    # to where the tool stops (lost_at_rest; 11.114 mm before issue 35)
+    connector_width: 11.4 mm    # from where the face lies flat (issue 35; 11.114 mm before)
+    edge_arm: 26 mm             # the D shell's D is 52.2 mm wide
     start.position.y: -14 mm
     floor_force: 195 N
     seat_admittance: 0.0667 mm/s/N

@@ -135,7 +135,7 @@ if(SMP_BUILD_TESTS)
   # and the skill says so. (With sweeps/dsub_D_fast.yaml's entry_depth, 2.5 mm, it seats.)
   set(DSUB_FAST ${PROJECT_SOURCE_DIR}/skills/dsub_fast.yaml)
   set(dc37 --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --max-time 30
-      --set dsub.shell=C --set dsub.clearance=0.2mm --set jam_tilt=2deg
+      --set dsub.shell=C --set edge_arm=27mm --set dsub.clearance=0.2mm --set jam_tilt=2deg
       --set tilt_y_admittance=0rad/s/Nm --set search_yaw=1rad/s/Nm --set upright_slack=0.5deg
       --set floor_force=150N --set seat_admittance=0.0876mm/s/N --set seat_max_force=240N
       --set grasp.slip_force=300N --set supervisor.max_force=350N --seed 1

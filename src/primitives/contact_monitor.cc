@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "smp/spatial/rotation_vector.h"
+
 namespace smp {
 
 namespace {
@@ -17,6 +21,10 @@ void check_contact_params(std::string_view type, const ContactParams& p) {
     throw ParamError(std::string(type), "max_force",
                      fmt::format("= {:g} N must exceed force_threshold = {:g} N", p.max_force,
                                  p.force_threshold));
+  }
+  if (p.align_arm > 0 && !(p.align_axis.norm() > 1e-9)) {
+    throw ParamError(std::string(type), "align_axis",
+                     "must not be zero when align_arm is set (the turn is measured about it)");
   }
 }
 
@@ -37,8 +45,10 @@ void ContactMonitor::sense(double opposing,
   sensing[kTravel] = travel_;
 }
 
-void ContactMonitor::update(double t, double opposing, const Vec3& position, const Vec3& d_task,
-                            const Vec3& v_ref_task, double dt, EventSet& events) noexcept {
+void ContactMonitor::update(double t, double opposing, const Pose& task_T_tool,
+                            const Vec3& d_task, const Vec3& v_ref_task, double dt,
+                            EventSet& events) noexcept {
+  const Vec3& position = task_T_tool.position;
   rest_ += v_ref_task * dt;
   if (phase_ == ContactPhase::kFault) return;
   if (opposing > p_.max_force) {
@@ -56,6 +66,7 @@ void ContactMonitor::update(double t, double opposing, const Vec3& position, con
         if (t - above_since_ >= p_.debounce - 1e-9) {
           phase_ = ContactPhase::kMaintaining;
           contact_position_ = position;
+          contact_orientation_ = task_T_tool.orientation;
           travel_ = 0.0;
           events.insert(Event::kContact);
           return;
@@ -71,6 +82,11 @@ void ContactMonitor::update(double t, double opposing, const Vec3& position, con
     }
     case ContactPhase::kMaintaining:
       travel_ = ((p_.lost_at_rest ? rest_ : position) - contact_position_).dot(d_task);
+      if (p_.align_arm > 0) {  // the turn since contact, task frame, about align_axis
+        const Vec3 turn = rotation_vector_from_quat(task_T_tool.orientation *
+                                                    contact_orientation_.conjugate());
+        travel_ -= p_.align_arm * std::abs(std::sin(turn.dot(align_unit_)));
+      }
       if (travel_ > p_.lost_distance) {
         phase_ = ContactPhase::kLost;
         events.insert(Event::kContactLost);

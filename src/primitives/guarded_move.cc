@@ -27,7 +27,7 @@ void GuardedMove::step(const Signals& s) noexcept {
   const Vec3 d_tool = rotation_between(Frame::kTool, p_.frame, s.task_T_tool) * p_.direction;
   const Vec3 d_task = s.task_T_tool.rotation() * d_tool;
   const double opposing = -s.wrench.force().dot(d_tool);
-  monitor_.update(s.t, opposing, s.task_T_tool.position, d_task,
+  monitor_.update(s.t, opposing, s.task_T_tool, d_task,
                   s.task_T_tool.rotation() * s.v_ref_prev.linear(), s.dt, out_.events);
 
   double speed = 0.0;

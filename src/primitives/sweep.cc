@@ -47,7 +47,7 @@ void Sweep::step(const Signals& s) noexcept {
   const Vec3 d_tool = tool_R_frame * p_.direction;
   const Vec3 d_task = s.task_T_tool.rotation() * d_tool;
   const double opposing = -s.wrench.force().dot(d_tool);
-  monitor_.update(s.t, opposing, s.task_T_tool.position, d_task,
+  monitor_.update(s.t, opposing, s.task_T_tool, d_task,
                   s.task_T_tool.rotation() * s.v_ref_prev.linear(), s.dt, out_.events);
 
   switch (monitor_.phase()) {

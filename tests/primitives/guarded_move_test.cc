@@ -166,7 +166,7 @@ TEST(GuardedMove, DescribesItsPortsAndEvents) {
   EXPECT_EQ(info.primitive_class(), PrimitiveClass::kReactivePlanning);
   EXPECT_TRUE(info.events.contains(Event::kContactLost));
   EXPECT_FALSE(info.events.contains(Event::kGoal));
-  EXPECT_EQ(info.params.size(), 10u);  // its 3 and the 7 contact parameters
+  EXPECT_EQ(info.params.size(), 12u);  // its 3 and the 9 contact parameters
 }
 
 }  // namespace
@@ -230,6 +230,67 @@ TEST(GuardedMove, LostAtRestEndsTheMoveWhereTheToolComesToRestWhateverTheServosL
     // Counted where it will come to rest: lost_distance, to a period's travel (0.04 mm).
     EXPECT_NEAR(rest_after_contact_lost(true, tau), 0.0089, 0.04 * 1e-3 + 1e-6) << tau;
   }
+}
+
+
+// Along +y at 10 mm/s (an ideal servo), a wall at y = 0 pushing back until the tool is 2 mm past
+// it; from contact the tool turns at 0.5 rad/s about `turn_axis` (task frame) to `turn` rad and
+// holds it, as a yaw accommodation turns a plug that met the wall by one end until its face
+// lies flat. Returns the tool's travel along y from contact to contact_lost (m).
+double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double turn) {
+  GuardedMove::Params p;
+  p.direction = Vec3::UnitY();
+  p.speed = 0.01;
+  p.stick_speed = 0.01;
+  p.force_threshold = 2.0;
+  p.debounce = 0.0;
+  p.lost_distance = 0.0089;
+  p.max_force = 1000.0;
+  p.align_arm = align_arm;
+  p.align_axis = Vec3(0, 0, 2);  // any length: normalised
+  GuardedMove g(p);
+  Signals s;
+  s.task_T_tool.position = Vec3(0, -0.001, 0);
+  g.reset(s);
+  double contact_y = NAN, turned = 0.0;
+  for (int k = 0; k < 5000 && g.phase() != ContactPhase::kLost; ++k) {
+    const double y = s.task_T_tool.position.y();
+    s.wrench = Wrench(Vec3(0, y > 0.0 && y < 0.002 ? -5.0 : 0.0, 0), Vec3::Zero());
+    g.step(s);
+    if (g.output().events.contains(Event::kContact)) contact_y = y;
+    if (!std::isnan(contact_y) && turned != turn) {  // toward turn, 0.5 rad/s
+      turned = turn > 0 ? std::min(turn, turned + 0.5 * s.dt) : std::max(turn, turned - 0.5 * s.dt);
+      s.task_T_tool.orientation = Quat(Eigen::AngleAxisd(turned, turn_axis.normalized()));
+    }
+    test::advance(s, g.output().twist);
+  }
+  EXPECT_EQ(g.phase(), ContactPhase::kLost);
+  return s.task_T_tool.position.y() - contact_y;
+}
+
+TEST(GuardedMove, AlignArmCountsFromWhereTheTurnedFaceLiesFlat) {
+  const double step = 0.01 * 1e-3;  // m, one period's travel at 10 mm/s
+  const double turn = 1.5 * std::numbers::pi / 180.0;  // rad
+  // Without the arm, or without a turn, lost_distance from the contact point.
+  EXPECT_NEAR(travel_to_contact_lost(0.0, Vec3::UnitZ(), turn), 0.0089, step + 1e-9);
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), 0.0), 0.0089, step + 1e-9);
+  // A 38 mm face turned 1.5 deg about z met the wall by its end 19 mm sin(1.5 deg) = 0.497 mm
+  // short of where the flat face does: that much further.
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), turn),
+              0.0089 + 0.019 * std::sin(turn), step + 1e-9);
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), -turn),
+              0.0089 + 0.019 * std::sin(turn), step + 1e-9);  // either way
+  // A turn about another axis is not the one that lays this face flat.
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitX(), turn), 0.0089, step + 1e-9);
+}
+
+TEST(GuardedMove, RefusesAnAlignArmWithoutAnAxis) {
+  GuardedMove::Params p;
+  p.align_arm = 0.01;
+  p.align_axis = Vec3::Zero();
+  EXPECT_THROW(GuardedMove{p}, ParamError);
+  p.align_arm = 0.0;
+  EXPECT_NO_THROW(GuardedMove{p});
 }
 
 }  // namespace

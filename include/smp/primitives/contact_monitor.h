@@ -9,6 +9,10 @@
 // position at activation plus the integral of the reference velocity since (what a servo that
 // follows its commands reaches once they stop; a slower servo lags further behind its commands,
 // and would carry the tool past lost_distance by its lag).
+// With align_arm, a part whose face meets the surface by its end (turned by t about align_axis)
+// and is then laid flat on it by a rotational accommodation has moved align_arm |sin t| along the
+// direction while it turned; lost_distance counts from where the face lies flat, contact plus
+// that, t the tool's turn about align_axis since contact.
 #include <array>
 #include <string_view>
 #include <utility>
@@ -29,6 +33,8 @@ struct ContactParams {
   double max_force = 50.0;       // N, opposing force above this is a fault
   double max_distance = 0.05;    // m, travel along the direction without contact is a fault
   bool lost_at_rest = false;     // lost_distance counts to where the tool will come to rest
+  double align_arm = 0.0;        // m, from the tool's axis to the end of the face that meets first
+  Vec3 align_axis = Vec3::UnitZ();  // 1, task frame: the turn that lays that face flat
 };
 
 // The sensing outputs every contact-seeking type has, in slot order.
@@ -57,7 +63,14 @@ std::vector<ParamSpec<P>> with_contact_params(std::vector<ParamSpec<P>> own) {
        boolean<P>("lost_at_rest", &P::lost_at_rest,
                   "lost_distance counts to where the tool will come to rest (its start plus the "
                   "reference velocity's integral), not to where it is: the servo's lag does not "
-                  "carry it further")});
+                  "carry it further"),
+       real<P>("align_arm", &P::align_arm, Quantity::kLength, Range::closed(0, 0.5),
+               "from the tool's axis to the end of the part's face that meets the surface first: "
+               "lost_distance counts from where that face lies flat (contact plus align_arm "
+               "|sin t|, t the tool's turn about align_axis since contact)"),
+       vector3<P>("align_axis", &P::align_axis, Quantity::kDimensionless, Range::any(),
+                  "task frame: the turn that lays the face flat is about it (any length but "
+                  "zero)")});
   return own;
 }
 
@@ -78,20 +91,21 @@ TypeDescription<P> contact_description(std::string_view type, std::string_view s
   };
 }
 
-// @throw ParamError when max_force <= force_threshold.
+// @throw ParamError when max_force <= force_threshold, or align_arm > 0 with a zero align_axis.
 void check_contact_params(std::string_view type, const ContactParams& p);
 
 class ContactMonitor {
  public:
-  explicit ContactMonitor(const ContactParams& p) : p_(p) {}
+  explicit ContactMonitor(const ContactParams& p)
+      : p_(p), align_unit_(p.align_axis.squaredNorm() > 0 ? p.align_axis.normalized() : p.align_axis) {}
 
   // start_task: tool position at activation (m, task frame).
   void reset(const Vec3& start_task) noexcept;
-  // opposing: -(F . d) in N; position: tool position (m, task frame); d_task: unit direction
+  // opposing: -(F . d) in N; task_T_tool: the tool's pose (task frame); d_task: unit direction
   // in the task frame; v_ref_task: the reference velocity the robot was given over the last
   // period dt (m/s, task frame; Signals::v_ref_prev), for lost_at_rest. Inserts the events
   // raised into `events`.
-  void update(double t, double opposing, const Vec3& position, const Vec3& d_task,
+  void update(double t, double opposing, const Pose& task_T_tool, const Vec3& d_task,
               const Vec3& v_ref_task, double dt, EventSet& events) noexcept;
 
   ContactPhase phase() const noexcept { return phase_; }
@@ -106,6 +120,8 @@ class ContactMonitor {
   ContactPhase phase_ = ContactPhase::kSeeking;
   Vec3 start_ = Vec3::Zero();             // m, task frame, activation position
   Vec3 contact_position_ = Vec3::Zero();  // m, task frame, where contact was declared
+  Quat contact_orientation_ = Quat::Identity();  // the tool's, task frame, then
+  Vec3 align_unit_ = Vec3::UnitZ();              // align_axis normalised
   Vec3 rest_ = Vec3::Zero();  // m, task frame: where the tool will come to rest (start + integral)
   double above_since_ = 0.0;              // s, first sample of the current run over threshold
   bool above_ = false;

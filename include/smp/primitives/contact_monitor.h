@@ -67,7 +67,7 @@ std::vector<ParamSpec<P>> with_contact_params(std::vector<ParamSpec<P>> own) {
        real<P>("align_arm", &P::align_arm, Quantity::kLength, Range::closed(0, 0.5),
                "from the tool's axis to the end of the part's face that meets the surface first: "
                "lost_distance counts from where that face lies flat (contact plus align_arm "
-               "|sin t|, t the tool's turn about align_axis since contact)"),
+               "abs(sin t), t the tool's turn about align_axis since contact)"),
        vector3<P>("align_axis", &P::align_axis, Quantity::kDimensionless, Range::any(),
                   "task frame: the turn that lays the face flat is about it (any length but "
                   "zero)")});

@@ -1,13 +1,14 @@
 # The fast DB-25 where a real arm's cell differs from the cell it was tuned in (issue 35), on seeds
-# 147000-147399 that nothing was tuned on: everything sweeps/dconnector_25pin_fast_physics.yaml
+# 161000-161399 that nothing was tuned on: everything sweeps/dconnector_25pin_fast_physics.yaml
 # draws, as it draws it, and per trial a slower servo (the weld's time constant 2-20 ms against the
 # default 4 ms, and a latency of 0-8 ms before the servo sees a command), a fixture out of true
 # (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about each of task x and y), and the grasp's
 # damping and slip force and torque off the world's by up to 40 %; each draw with the Lord-class
 # sensor and with the UR e-Series' own (a grid: 200 trials each). `smp sweep` reports what broke
-# the skill (the sensitivity table, docs/sweeps.md). The first runs (seeds 141000-141199,
-# without the latency and the e-Series sensor) are now training trials: their failures were read
-# to change the skill (docs/results.md, "Where a real arm differs").
+# the skill (the sensitivity table, docs/sweeps.md). Seeds 141000-141199 (the first runs, without
+# the latency and the e-Series sensor), 145000-145399 (pilots) and 147000-147399 (a held-out run of the
+# skill before align_arm) are training trials now: their failures were read to change the skill
+# (docs/results.md, "Where a real arm differs").
 sweep: real_arm_dconnector_25pin_fast
 description: >
   Fast DB-25 insertion with the physics, a slow servo with a latency, a misaligned fixture,
@@ -15,7 +16,7 @@ description: >
 skill: ../skills/dconnector_25pin_fast.yaml
 world: ../worlds/dconnector_25pin_fast.yaml
 trials: 200
-seed: 147000
+seed: 161000
 max_time: 30 s
 parameters:
   part.friction: {uniform: [0.15, 0.5]}

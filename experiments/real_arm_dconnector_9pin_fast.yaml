@@ -1,13 +1,14 @@
 # The fast DE-9 where a real arm's cell differs from the cell it was tuned in (issue 35), on seeds
-# 146000-146399 that nothing was tuned on: everything sweeps/dconnector_9pin_fast_physics.yaml
+# 160000-160399 that nothing was tuned on: everything sweeps/dconnector_9pin_fast_physics.yaml
 # draws, as it draws it, and per trial a slower servo (the weld's time constant 2-20 ms against the
 # default 4 ms, and a latency of 0-8 ms before the servo sees a command), a fixture out of true
 # (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about each of task x and y), and the grasp's
 # damping and slip force and torque off the world's by up to 40 %; each draw with the Lord-class
 # sensor and with the UR e-Series' own (a grid: 200 trials each). `smp sweep` reports what broke
-# the skill (the sensitivity table, docs/sweeps.md). The first runs (seeds 140000-140199,
-# without the latency and the e-Series sensor) are now training trials: their failures were read
-# to change the skill (docs/results.md, "Where a real arm differs").
+# the skill (the sensitivity table, docs/sweeps.md). Seeds 140000-140199 (the first runs, without
+# the latency and the e-Series sensor), 144000-144399 (pilots) and 146000-146399 (a held-out run of the
+# skill before align_arm) are training trials now: their failures were read to change the skill
+# (docs/results.md, "Where a real arm differs").
 sweep: real_arm_dconnector_9pin_fast
 description: >
   Fast DE-9 insertion with the physics, a slow servo with a latency, a misaligned fixture,
@@ -15,7 +16,7 @@ description: >
 skill: ../skills/dconnector_9pin_fast.yaml
 world: ../worlds/dconnector_9pin_fast.yaml
 trials: 200
-seed: 146000
+seed: 160000
 max_time: 30 s
 parameters:
   part.friction: {uniform: [0.15, 0.5]}

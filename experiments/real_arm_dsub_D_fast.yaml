@@ -1,5 +1,5 @@
 # The fast D-sub skill on the DD-50 where a real arm's cell differs from the cell it was tuned in
-# (issue 35), on seeds 151000-151399 that nothing was tuned on: the shell's numbers and the draws of
+# (issue 35), on seeds 163000-163399 that nothing was tuned on: the shell's numbers and the draws of
 # sweeps/dsub_D_fast_tuned_physics.yaml, as it draws them, and per trial what
 # experiments/real_arm_dconnector_25pin_fast.yaml draws beyond them: a slower servo (2-20 ms) with a
 # latency (0-8 ms), a fixture out of true (turned up to 1 deg, tilted 0.35 deg about each of x and
@@ -13,7 +13,7 @@ description: >
 skill: ../skills/dsub_fast.yaml
 world: ../worlds/dconnector_25pin_fast.yaml
 trials: 200
-seed: 151000
+seed: 163000
 max_time: 30 s
 parameters:
   dsub.shell: D

@@ -4,9 +4,9 @@
 # default 4 ms, and a latency of 0-8 ms before the servo sees a command), a fixture out of true
 # (turned up to 1 deg, tilted up to 0.5 deg: 0.35 deg about each of task x and y), and the grasp's
 # damping and slip force and torque off the world's by up to 40 %; each draw with the Lord-class
-# sensor and with the UR e-Series' own (a grid: 200 trials each). `smp sweep` reports what broke
-# the skill (the sensitivity table, docs/sweeps.md). Seeds 140000-140199 (the first runs, without
-# the latency and the e-Series sensor), 144000-144399 (pilots) and 146000-146399 (a held-out run of the
+# sensor and with the UR e-Series' own (a grid: 200 trials each). `smp sweep` reports what broke the
+# skill (the sensitivity table, docs/sweeps.md). Seeds 140000-140199 (the first runs, without the
+# latency and the e-Series sensor), 144000-144399 (pilots) and 146000-146399 (a held-out run of the
 # skill before align_arm) are training trials now: their failures were read to change the skill
 # (docs/results.md, "Where a real arm differs").
 sweep: real_arm_dconnector_9pin_fast

@@ -40,7 +40,8 @@ fi
 # Issue 15's fast DE-9 and DB-25 skills: their 1000 held-out trials each, the same with the
 # cell's physics drawn per trial (and the DB-25's on the DA-15, the fast D-sub skill's on the
 # DC-37 and DD-50), the section 6.1 grids (a few minutes each), the two where a real arm's cell
-# differs (issue 35: a slow servo, a fixture out of true, another grasp), and the trials per minute
+# differs (issue 35: a slow servo with a latency, a fixture out of true, another grasp and sensor;
+# for every fast skill), and the trials per minute
 # of the old and the new skills side by side.
 for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics \
              sweeps/dconnector_25pin_fast sweeps/dconnector_25pin_fast_physics \
@@ -50,7 +51,10 @@ for sweep in sweeps/dconnector_9pin_fast sweeps/dconnector_9pin_fast_physics \
              sweeps/dsub_D_fast_tuned sweeps/dsub_D_fast_tuned_physics \
              experiments/robustness_perpendicular_fast experiments/robustness_axis_fast \
              experiments/robustness_bias_fast \
-             experiments/real_arm_dconnector_9pin_fast experiments/real_arm_dconnector_25pin_fast; do
+             experiments/real_arm_dconnector_9pin_fast experiments/real_arm_dconnector_25pin_fast \
+             experiments/real_arm_dsub_C_fast experiments/real_arm_dsub_D_fast \
+             experiments/real_arm_peg_in_hole_fast experiments/real_arm_rect_peg_fast \
+             experiments/real_arm_hex_peg_fast; do
   "$SMP" sweep "$sweep.yaml" -j "$J" --out "$OUT/$(basename "$sweep")"
 done
 for skill in 9pin 25pin; do

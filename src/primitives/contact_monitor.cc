@@ -45,9 +45,8 @@ void ContactMonitor::sense(double opposing,
   sensing[kTravel] = travel_;
 }
 
-void ContactMonitor::update(double t, double opposing, const Pose& task_T_tool,
-                            const Vec3& d_task, const Vec3& v_ref_task, double dt,
-                            EventSet& events) noexcept {
+void ContactMonitor::update(double t, double opposing, const Pose& task_T_tool, const Vec3& d_task,
+                            const Vec3& v_ref_task, double dt, EventSet& events) noexcept {
   const Vec3& position = task_T_tool.position;
   rest_ += v_ref_task * dt;
   if (phase_ == ContactPhase::kFault) return;
@@ -83,8 +82,8 @@ void ContactMonitor::update(double t, double opposing, const Pose& task_T_tool,
     case ContactPhase::kMaintaining:
       travel_ = ((p_.lost_at_rest ? rest_ : position) - contact_position_).dot(d_task);
       if (p_.align_arm > 0) {  // the turn since contact, task frame, about align_axis
-        const Vec3 turn = rotation_vector_from_quat(task_T_tool.orientation *
-                                                    contact_orientation_.conjugate());
+        const Vec3 turn =
+            rotation_vector_from_quat(task_T_tool.orientation * contact_orientation_.conjugate());
         travel_ -= p_.align_arm * std::abs(std::sin(turn.dot(align_unit_)));
       }
       if (travel_ > p_.lost_distance) {
@@ -93,8 +92,7 @@ void ContactMonitor::update(double t, double opposing, const Pose& task_T_tool,
       }
       return;
     case ContactPhase::kLost:
-    case ContactPhase::kFault:
-      return;
+    case ContactPhase::kFault: return;
   }
 }
 

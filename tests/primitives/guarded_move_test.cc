@@ -156,8 +156,9 @@ TEST(GuardedMove, RefusesBadParameters) {
   try {
     GuardedMove g(p);
   } catch (const ParamError& e) {
-    EXPECT_STREQ(e.what(),
-                 "guarded_move: parameter 'direction' = [0, 0, 0] has norm 0, out of range (0, inf)");
+    EXPECT_STREQ(
+        e.what(),
+        "guarded_move: parameter 'direction' = [0, 0, 0] has norm 0, out of range (0, inf)");
   }
 }
 
@@ -232,7 +233,6 @@ TEST(GuardedMove, LostAtRestEndsTheMoveWhereTheToolComesToRestWhateverTheServosL
   }
 }
 
-
 // Along +y at 10 mm/s (an ideal servo), a wall at y = 0 pushing back until the tool is 2 mm past
 // it; from contact the tool turns at 0.5 rad/s about `turn_axis` (task frame) to `turn` rad and
 // holds it, as a yaw accommodation turns a plug that met the wall by one end until its face
@@ -269,17 +269,17 @@ double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double tu
 }
 
 TEST(GuardedMove, AlignArmCountsFromWhereTheTurnedFaceLiesFlat) {
-  const double step = 0.01 * 1e-3;  // m, one period's travel at 10 mm/s
+  const double step = 0.01 * 1e-3;                     // m, one period's travel at 10 mm/s
   const double turn = 1.5 * std::numbers::pi / 180.0;  // rad
   // Without the arm, or without a turn, lost_distance from the contact point.
   EXPECT_NEAR(travel_to_contact_lost(0.0, Vec3::UnitZ(), turn), 0.0089, step + 1e-9);
   EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), 0.0), 0.0089, step + 1e-9);
   // A 38 mm face turned 1.5 deg about z met the wall by its end 19 mm sin(1.5 deg) = 0.497 mm
   // short of where the flat face does: that much further.
-  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), turn),
-              0.0089 + 0.019 * std::sin(turn), step + 1e-9);
-  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), -turn),
-              0.0089 + 0.019 * std::sin(turn), step + 1e-9);  // either way
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), turn), 0.0089 + 0.019 * std::sin(turn),
+              step + 1e-9);
+  EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitZ(), -turn), 0.0089 + 0.019 * std::sin(turn),
+              step + 1e-9);  // either way
   // A turn about another axis is not the one that lays this face flat.
   EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitX(), turn), 0.0089, step + 1e-9);
 }

@@ -97,7 +97,8 @@ void check_contact_params(std::string_view type, const ContactParams& p);
 class ContactMonitor {
  public:
   explicit ContactMonitor(const ContactParams& p)
-      : p_(p), align_unit_(p.align_axis.squaredNorm() > 0 ? p.align_axis.normalized() : p.align_axis) {}
+      : p_(p),
+        align_unit_(p.align_axis.squaredNorm() > 0 ? p.align_axis.normalized() : p.align_axis) {}
 
   // start_task: tool position at activation (m, task frame).
   void reset(const Vec3& start_task) noexcept;
@@ -118,12 +119,12 @@ class ContactMonitor {
  private:
   ContactParams p_;
   ContactPhase phase_ = ContactPhase::kSeeking;
-  Vec3 start_ = Vec3::Zero();             // m, task frame, activation position
-  Vec3 contact_position_ = Vec3::Zero();  // m, task frame, where contact was declared
+  Vec3 start_ = Vec3::Zero();                    // m, task frame, activation position
+  Vec3 contact_position_ = Vec3::Zero();         // m, task frame, where contact was declared
   Quat contact_orientation_ = Quat::Identity();  // the tool's, task frame, then
-  Vec3 align_unit_ = Vec3::UnitZ();              // align_axis normalised
+  Vec3 align_unit_ = Vec3::UnitZ();              // 1, task frame: align_axis normalised
   Vec3 rest_ = Vec3::Zero();  // m, task frame: where the tool will come to rest (start + integral)
-  double above_since_ = 0.0;              // s, first sample of the current run over threshold
+  double above_since_ = 0.0;  // s, first sample of the current run over threshold
   bool above_ = false;
   double travel_ = 0.0;
 };

@@ -192,18 +192,25 @@ struct LaggingServo {
   }
 };
 
-// Along +y at 40 mm/s, a wall at y = 0 pushing back until the tool is 2 mm past it (an edge the
-// tool slides over), contact_lost at 8.9 mm after contact; then the robot is stopped. Returns
-// where the tool comes to rest, m from the contact point.
-double rest_after_contact_lost(bool at_rest, double tau) {
+// A guarded move along +y at `speed` (m/s, approach and stick), contact at 2 N at once, lost
+// 8.9 mm after it: the edge search of the fast D-sub skills, for a wall at y = 0.
+GuardedMove::Params along_the_wall(double speed) {
   GuardedMove::Params p;
   p.direction = Vec3::UnitY();
-  p.speed = 0.04;
-  p.stick_speed = 0.04;
+  p.speed = speed;
+  p.stick_speed = speed;
   p.force_threshold = 2.0;
   p.debounce = 0.0;
   p.lost_distance = 0.0089;
   p.max_force = 1000.0;
+  return p;
+}
+
+// Along +y at 40 mm/s, a wall at y = 0 pushing back until the tool is 2 mm past it (an edge the
+// tool slides over), contact_lost at 8.9 mm after contact; then the robot is stopped. Returns
+// where the tool comes to rest, m from the contact point.
+double rest_after_contact_lost(bool at_rest, double tau) {
+  GuardedMove::Params p = along_the_wall(0.04);
   p.lost_at_rest = at_rest;
   GuardedMove g(p);
   Signals s;
@@ -238,14 +245,7 @@ TEST(GuardedMove, LostAtRestEndsTheMoveWhereTheToolComesToRestWhateverTheServosL
 // holds it, as a yaw accommodation turns a plug that met the wall by one end until its face
 // lies flat. Returns the tool's travel along y from contact to contact_lost (m).
 double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double turn) {
-  GuardedMove::Params p;
-  p.direction = Vec3::UnitY();
-  p.speed = 0.01;
-  p.stick_speed = 0.01;
-  p.force_threshold = 2.0;
-  p.debounce = 0.0;
-  p.lost_distance = 0.0089;
-  p.max_force = 1000.0;
+  GuardedMove::Params p = along_the_wall(0.01);
   p.align_arm = align_arm;
   p.align_axis = Vec3(0, 0, 2);  // any length: normalised
   GuardedMove g(p);

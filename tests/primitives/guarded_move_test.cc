@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "support/alloc_counter.h"
 #include "support/signals.h"
 
 namespace smp {
@@ -243,8 +244,10 @@ TEST(GuardedMove, LostAtRestEndsTheMoveWhereTheToolComesToRestWhateverTheServosL
 // Along +y at 10 mm/s (an ideal servo), a wall at y = 0 pushing back until the tool is 2 mm past
 // it; from contact the tool turns at 0.5 rad/s about `turn_axis` (task frame) to `turn` rad and
 // holds it, as a yaw accommodation turns a plug that met the wall by one end until its face
-// lies flat. Returns the tool's travel along y from contact to contact_lost (m).
-double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double turn) {
+// lies flat. Returns the tool's travel along y from contact to contact_lost (m); `allocations`,
+// if given, gets how many heap allocations the steps made.
+double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double turn,
+                              std::size_t* allocations = nullptr) {
   GuardedMove::Params p = along_the_wall(0.01);
   p.align_arm = align_arm;
   p.align_axis = Vec3(0, 0, 2);  // any length: normalised
@@ -253,6 +256,7 @@ double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double tu
   s.task_T_tool.position = Vec3(0, -0.001, 0);
   g.reset(s);
   double contact_y = NAN, turned = 0.0;
+  const test::AllocationScope scope;
   for (int k = 0; k < 5000 && g.phase() != ContactPhase::kLost; ++k) {
     const double y = s.task_T_tool.position.y();
     s.wrench = Wrench(Vec3(0, y > 0.0 && y < 0.002 ? -5.0 : 0.0, 0), Vec3::Zero());
@@ -264,6 +268,7 @@ double travel_to_contact_lost(double align_arm, const Vec3& turn_axis, double tu
     }
     test::advance(s, g.output().twist);
   }
+  if (allocations != nullptr) *allocations = scope.allocations();
   EXPECT_EQ(g.phase(), ContactPhase::kLost);
   return s.task_T_tool.position.y() - contact_y;
 }
@@ -282,6 +287,14 @@ TEST(GuardedMove, AlignArmCountsFromWhereTheTurnedFaceLiesFlat) {
               step + 1e-9);  // either way
   // A turn about another axis is not the one that lays this face flat.
   EXPECT_NEAR(travel_to_contact_lost(0.019, Vec3::UnitX(), turn), 0.0089, step + 1e-9);
+}
+
+// The turn's measure runs in the control cycle: contact, the turn and contact_lost allocate
+// nothing.
+TEST(GuardedMove, AlignArmAllocatesNothing) {
+  std::size_t allocations = 1;
+  travel_to_contact_lost(0.019, Vec3::UnitZ(), 0.03, &allocations);
+  EXPECT_EQ(allocations, 0u);
 }
 
 TEST(GuardedMove, RefusesAnAlignArmWithoutAnAxis) {

@@ -7,10 +7,11 @@
 # which nothing was tuned or tried on: the skill was tuned on the ideal servo; the UR5e worlds were
 # tried on seeds 1-20 and 101-120, the fault campaign ran on 5001-5200, and the first run of this
 # file, on seeds 130000-130199, led to the skill's edge_debounce, bumpless_time and floor_travel
-# (docs/hardware-ur.md). connector_width is the arm's: its tool stops where its set point does,
-# where the ideal servo's coasts 0.49 mm on (docs/world-files.md). (Kept as the sweep ran: since
-# issue 35 the skill counts its edge search to where the tool comes to rest, and its own 8.72 mm
-# is the same place within 0.04 mm on the servo and the arm.)
+# (docs/hardware-ur.md). Those runs set connector_width: 8.76 mm, the arm's then (its tool stops
+# where its set point does, where the ideal servo's coasted 0.49 mm on); since issue 35 the skill
+# counts its edge search to where the tool comes to rest and from where the plug's face lies flat
+# on the wall, the same place on the servo and the arm, so its own width serves both and the
+# override is gone (8.76 mm would now carry the tip 0.11 mm past the centre).
 sweep: dconnector_9pin_fast_ur5e
 description: >
   Fast DE-9 insertion by a UR5e, the start error drawn per trial as
@@ -23,7 +24,6 @@ trials: 200
 seed: 132000
 max_time: 30 s
 parameters:
-  connector_width: 8.76 mm
   dsub.clearance: 0.2 mm
   start.position_error.x: {normal: {mean: 0.6 mm, std: 0.5 mm}}
   start.position_error.y: {normal: {mean: 0.4 mm, std: 0.5 mm}}

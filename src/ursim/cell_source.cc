@@ -76,7 +76,8 @@ void CellSource::run_script(const Script& script, Controller& controller) {
   if (!external) {
     // Not interpreted: the arm stops as it does with no program (stopj), which is what the
     // driver's own stop program (stopl) asks for.
-    if (log_) log_(fmt::format("script '{}' not run: {}; the program before it ended", script.name, why));
+    if (log_)
+      log_(fmt::format("script '{}' not run: {}; the program before it ended", script.name, why));
     return;
   }
   controller.load_program(script.name);
@@ -124,18 +125,14 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
   }
   if (program_start_ >= 0 && !faults_.empty()) inject_faults(t, program.get(), controller);
 
-  // The cell now: joints, the TCP's twist in the base's axes.
-  RobotState s;
-  cell_->read(s);
-  const Pose base_T_tcp = base_T_task_ * s.task_T_tool;
-  const Mat3 base_R_tcp_now = base_T_tcp.rotation();
-  JointVec q, qd;
-  for (int i = 0; i < 6; ++i) {
-    q[i] = s.joints.q[static_cast<std::size_t>(i)];
-    qd[i] = s.joints.qd[static_cast<std::size_t>(i)];
-  }
-  Vec6 twist_base;
-  twist_base << base_R_tcp_now * s.twist.linear(), base_R_tcp_now * s.twist.angular();
+  // The periods since the last cycle: the controller's thread late by whole periods skips their
+  // packages (controller.cc), but the arm moves on through them with the command it has, as a
+  // real arm does whatever its computer's lateness (at most kMaxCatchUpPeriods at once).
+  const int periods = last_sample_t_ < 0.0
+                          ? 1
+                          : static_cast<int>(std::clamp(std::lround((t - last_sample_t_) / dt), 1L,
+                                                        static_cast<long>(kMaxCatchUpPeriods)));
+  last_sample_t_ = t;
   if (program) motion_.set_servoj_lookahead_time(program->script().servoj_lookahead_time);
   const bool moving = command.mode == ControlMode::kSpeedL ||
                       command.mode == ControlMode::kSpeedJ || command.mode == ControlMode::kServoJ;
@@ -145,17 +142,31 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
                      control_mode_name(command.mode)));
     warned_mode_ = true;
   }
-  const MotionCommand motion = motion_.step(command, running, q, qd, twist_base, dt);
-  Vec6 command_base = motion.twist_base;  // the TCP's commanded twist, base axes
-  if (!motion.cartesian)
-    command_base = arm_.jacobian_base(q, flange_T_tcp_) * motion.qd;  // J(q) qd
-  commanded_twist_base_ = command_base;
-
-  // The cell: the command in the tool frame, one controller period of physics.
-  const Mat3 tcp_R_base = base_R_tcp_now.transpose();
-  cell_->write(Twist(tcp_R_base * command_base.head<3>(), tcp_R_base * command_base.tail<3>()));
-  cell_->advance(dt);
+  RobotState s;
   cell_->read(s);
+  for (int k = 0; k < periods; ++k) {
+    // The cell now: joints, the TCP's twist in the base's axes.
+    const Pose base_T_tcp = base_T_task_ * s.task_T_tool;
+    const Mat3 base_R_tcp_now = base_T_tcp.rotation();
+    JointVec q, qd;
+    for (int i = 0; i < 6; ++i) {
+      q[i] = s.joints.q[static_cast<std::size_t>(i)];
+      qd[i] = s.joints.qd[static_cast<std::size_t>(i)];
+    }
+    Vec6 twist_base;
+    twist_base << base_R_tcp_now * s.twist.linear(), base_R_tcp_now * s.twist.angular();
+    const MotionCommand motion = motion_.step(command, running, q, qd, twist_base, dt);
+    Vec6 command_base = motion.twist_base;  // the TCP's commanded twist, base axes
+    if (!motion.cartesian)
+      command_base = arm_.jacobian_base(q, flange_T_tcp_) * motion.qd;  // J(q) qd
+    commanded_twist_base_ = command_base;
+
+    // The cell: the command in the tool frame, one controller period of physics.
+    const Mat3 tcp_R_base = base_R_tcp_now.transpose();
+    cell_->write(Twist(tcp_R_base * command_base.head<3>(), tcp_R_base * command_base.tail<3>()));
+    cell_->advance(dt);
+    cell_->read(s);
+  }
 
   const Pose pose = base_T_task_ * s.task_T_tool;  // base_T_tcp
   const Mat3 base_R_tcp = pose.rotation();
@@ -205,13 +216,13 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
     state.safety_mode = static_cast<std::int32_t>(SafetyMode::kProtectiveStop);
   std::lock_guard lock(truth_mutex_);
   truth_ = cell_->truth();
+  physics_time_ = cell_->time();
   // After each injected fault: did the program still command motion, did the TCP still move?
-  const bool commanding =
-      command.running && program && program->end() == ScriptEnd::kRunning &&
-      commanded_twist_base_.norm() > 1e-6;
+  const bool commanding = command.running && program && program->end() == ScriptEnd::kRunning &&
+                          commanded_twist_base_.norm() > 1e-6;
   // A command that does not slow: neither its linear nor its angular speed came down.
-  const double linear = commanded_twist_base_.head<3>().norm();    // m/s
-  const double angular = commanded_twist_base_.tail<3>().norm();   // rad/s
+  const double linear = commanded_twist_base_.head<3>().norm();   // m/s
+  const double angular = commanded_twist_base_.tail<3>().norm();  // rad/s
   const bool unbraked = commanding && ((linear >= commanded_linear_ && linear > 1e-6) ||
                                        (angular >= commanded_angular_ && angular > 1e-6));
   commanded_linear_ = commanding ? linear : 0.0;
@@ -225,7 +236,8 @@ void CellSource::sample(double t, const ControllerInputs&, ControllerState& stat
   }
 }
 
-void CellSource::inject_faults(double t, ExternalControl* program, Controller* controller) noexcept {
+void CellSource::inject_faults(double t, ExternalControl* program,
+                               Controller* controller) noexcept {
   std::lock_guard lock(truth_mutex_);
   for (FaultRecord& r : faults_) {
     if (r.injected_at >= 0 || t - program_start_ < r.fault.at) continue;
@@ -267,9 +279,7 @@ void CellSource::inject_faults(double t, ExternalControl* program, Controller* c
         ft_frozen_ = true;
         frozen_reading_ = last_reading_;
         break;
-      case InjectedFaultKind::kFtBias:
-        ft_bias_ += r.fault.value;
-        break;
+      case InjectedFaultKind::kFtBias: ft_bias_ += r.fault.value; break;
       case InjectedFaultKind::kFtSaturate:
         ft_saturation_ = std::min(ft_saturation_, r.fault.value);
         break;
@@ -289,15 +299,17 @@ void CellSource::inject_faults(double t, ExternalControl* program, Controller* c
         break;
       }
     }
-    if (log_) log_(fmt::format("injected {} at t = {:.3f} s ({:.3f} s after the program began)",
-                               injected_fault_name(r.fault.kind), t, t - program_start_));
+    if (log_)
+      log_(fmt::format("injected {} at t = {:.3f} s ({:.3f} s after the program began)",
+                       injected_fault_name(r.fault.kind), t, t - program_start_));
   }
 }
 
 Wrench CellSource::faulted_reading(const Wrench& reading) noexcept {
   Wrench w = reading;
   w.vector[2] += ft_bias_;  // N, along the TCP's z
-  for (int i = 0; i < 3; ++i) w.vector[i] = std::clamp(w.vector[i], -ft_saturation_, ft_saturation_);
+  for (int i = 0; i < 3; ++i)
+    w.vector[i] = std::clamp(w.vector[i], -ft_saturation_, ft_saturation_);
   last_reading_ = w;
   return ft_frozen_ ? frozen_reading_ : w;
 }
@@ -310,6 +322,11 @@ std::vector<FaultRecord> CellSource::fault_records() const {
 sim::CellTruth CellSource::truth() const {
   std::lock_guard lock(truth_mutex_);
   return truth_;
+}
+
+double CellSource::physics_time() const {
+  std::lock_guard lock(truth_mutex_);
+  return physics_time_;
 }
 
 }  // namespace smp::ursim

@@ -58,10 +58,18 @@ class CellSource final : public StateSource {
   // state follows. Any thread.
   void run_script(const Script& script, Controller& controller);
 
+  static constexpr int kMaxCatchUpPeriods = 50;  // the most periods one late sample moves through
+
+  // One controller cycle at controller time t: the program's command, then the cell's physics
+  // through every period since the last sample (one, or the periods a late cycle skipped: the
+  // arm does not wait for the controller's computer), then the state at t.
   void sample(double t, const ControllerInputs& inputs, ControllerState& state) noexcept override;
 
   // The cell's ground truth (any thread; the latest cycle's).
   sim::CellTruth truth() const;
+  // s, the cell's physics time after the latest cycle (any thread): a period per controller
+  // period, the skipped ones included.
+  double physics_time() const;
   // The TCP in the flange frame (tcp_offset), as p[x, y, z, rx, ry, rz].
   Vector6 tcp_offset() const noexcept { return tcp_offset_; }
   double payload() const noexcept { return payload_; }  // kg, what the sensor carries
@@ -88,26 +96,27 @@ class CellSource final : public StateSource {
   Controller* controller_ = nullptr;
 
   // The cycle's thread.
+  double last_sample_t_ = -1.0;  // s, the controller time of the last sample (-1: none yet)
   ScriptMotion motion_;
-  Vec6 commanded_twist_base_ = Vec6::Zero();  // the TCP's commanded twist, base axes
+  Vec6 commanded_twist_base_ = Vec6::Zero();                 // the TCP's commanded twist, base axes
   double commanded_linear_ = 0.0, commanded_angular_ = 0.0;  // m/s, rad/s: the last cycle's
-  Vec6 rest_wrench_ = Vec6::Zero();   // raw wrench at rest when RUNNING began, base axes
+  Vec6 rest_wrench_ = Vec6::Zero();  // raw wrench at rest when RUNNING began, base axes
   bool was_running_ = false;
   bool warned_mode_ = false;
   const ExternalControl* timed_program_ = nullptr;  // the program whose start times the faults
   double program_start_ = -1;                       // s, controller time it connected back
-  mutable std::mutex truth_mutex_;                  // guards truth_ and faults_
+  mutable std::mutex truth_mutex_;                  // guards truth_, physics_time_ and faults_
   sim::CellTruth truth_;
+  double physics_time_ = 0.0;        // s
   std::vector<FaultRecord> faults_;  // one per config_.faults, sized at construction
   // Injected sensor and joint faults (the cycle's thread).
   bool ft_frozen_ = false;
-  Wrench frozen_reading_, last_reading_;  // tool frame, about the TCP
-  double ft_bias_ = 0.0;                  // N, along the TCP's z
+  Wrench frozen_reading_, last_reading_;                            // tool frame, about the TCP
+  double ft_bias_ = 0.0;                                            // N, along the TCP's z
   double ft_saturation_ = std::numeric_limits<double>::infinity();  // N, each force component
-  int limit_joint_ = -1;                  // the joint with an injected position limit (0-5)
-  double limit_q_ = 0.0;                  // rad, where it is
-  double limit_direction_ = 1.0;          // the way it may not move on
-
+  int limit_joint_ = -1;          // the joint with an injected position limit (0-5)
+  double limit_q_ = 0.0;          // rad, where it is
+  double limit_direction_ = 1.0;  // the way it may not move on
 };
 
 }  // namespace smp::ursim

@@ -83,7 +83,8 @@ CLI::App* add_sweep(CLI::App& app, SweepArgs& a) {
   s->add_flag("--quiet", a.quiet, "no progress line");
   s->add_option("--traces", a.traces,
                 "afterwards, run these trials again with their trace and figures into "
-                "OUT/trials/<trial>/: none, failed or all")
+                "OUT/trials/<trial>/: none, failed or all (with --ursim: the driver's trace "
+                "and summary, recorded as the trial runs)")
       ->check(CLI::IsMember({"none", "failed", "all"}));
   s->add_option("--shard", a.shard,
                 "run only shard K of N (the trials i with i % N == K - 1) and write shard.json "
@@ -149,17 +150,11 @@ int sweep(const SweepArgs& a) {
                                        a.ursim, world_path));
       return kExitBadInput;
     }
-    if (a.traces != "none") {
-      print_error("sweep",
-                  "--traces runs trials again in lockstep, where they end the same way; "
-                  "a real-time trial over the protocols need not (run one with `smp "
-                  "ursim` and `smp run --robot`)");
-      return kExitBadInput;
-    }
     ur::RobotLoad robot = ur::load_robot_file(a.ursim);
     if (print_diagnostics(robot.diagnostics)) return 2;
     slots.emplace();
     slots->robot = *robot.robot;
+    slots->robot_path = a.ursim;
     slots->max_time = s.max_time;
     ur::quiet_client_library();  // its INFO lines are not the sweep's
   }
@@ -182,6 +177,13 @@ int sweep(const SweepArgs& a) {
     print_warning("sweep", fmt::format("{} jobs on {} cores: the trials take turns", jobs, cores));
   const std::string out = a.out.empty() ? default_out_folder(s.name) : a.out;
   fs::create_directories(out);
+#ifdef SMP_WITH_UR
+  // Over the protocols a trial cannot be run again as it ran: its trace is recorded as it runs.
+  if (slots && a.traces != "none") {
+    slots->trace_folder = (fs::path(out) / "trials").string();
+    slots->traces_of_failures_only = a.traces == "failed";
+  }
+#endif
   if (!a.quiet && shard) {
     fmt::print(
         "sweep {} shard {} ({}): {} of {} trials of {} ({} grid points): trials {} (seed "
@@ -191,10 +193,10 @@ int sweep(const SweepArgs& a) {
     std::fflush(stdout);
   } else if (!a.quiet) {
     // Without -j, say where the number of jobs came from.
-    const std::string why =
-        a.jobs > 0 ? ""
-                   : fmt::format(" (no -j: the machine's {} core{}{})", cores, cores == 1 ? "" : "s",
-                                 jobs < cores ? ", at most one per trial" : "");
+    const std::string why = a.jobs > 0 ? ""
+                                       : fmt::format(" (no -j: the machine's {} core{}{})", cores,
+                                                     cores == 1 ? "" : "s",
+                                                     jobs < cores ? ", at most one per trial" : "");
     fmt::print(
         "sweep {}: {} trials of {} ({} grid points), seeds {}..{}, {} at once{}, output in {}\n",
         s.name, total, s.skill, s.grid_points(), s.seed, s.seed + total - 1, jobs, why, out);
@@ -255,9 +257,10 @@ int sweep(const SweepArgs& a) {
   const std::vector<double>& times = t.goal_times;
   const montecarlo::Interval ci = montecarlo::wilson_interval(successes, done.size());
   const std::string time_text =
-      times.empty() ? "no insertion"
-                    : fmt::format("insertion time median {:.2f} s, p95 {:.2f} s", montecarlo::quantile(times, 0.5),
-                                  montecarlo::quantile(times, 0.95));
+      times.empty()
+          ? "no insertion"
+          : fmt::format("insertion time median {:.2f} s, p95 {:.2f} s",
+                        montecarlo::quantile(times, 0.5), montecarlo::quantile(times, 0.95));
   fmt::print(
       "sweep {}: {}/{} succeeded ({:.1f} %, 95 % interval {:.1f}-{:.1f} %), {} false goals, "
       "{}; {:.1f} trials/min with {} job{}{}{}\n",
@@ -277,8 +280,8 @@ int sweep(const SweepArgs& a) {
          montecarlo::sensitivity_lines(montecarlo::false_goal_sensitivity(s, done)))
       fmt::print("{}\n", line);
   std::fflush(stdout);
-  const bool traced =
-      a.traces == "none" || interrupted || write_traces(s, world_path, done, a, out);
+  const bool traced = a.traces == "none" || interrupted || !a.ursim.empty() ||
+                      write_traces(s, world_path, done, a, out);
   return (errors || interrupted || !traced) ? 1 : 0;
 }
 

@@ -3,10 +3,16 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "smp/trace/trace_header.h"
+#include "smp/trace/trace_recorder.h"
 #include "smp/ur/ur_run.h"
 #include "smp/ursim/emulated_cell.h"
 #include "smp/ursim/netft_server.h"
@@ -29,6 +35,25 @@ ur::UrRobotConfig slot_robot(const EmulatedUrSlots& slots, int slot) {
   return robot;
 }
 
+namespace {
+
+// The header of a trial's trace over the protocols: what ran, and where its drawn values are.
+std::vector<std::string> trial_header(const montecarlo::LoadedTrial& trial,
+                                      const EmulatedUrSlots& slots) {
+  std::vector<std::string> h = trace_preamble();
+  h.push_back(
+      fmt::format("sweep-trial: {} (seed {}) over UR's protocols, real time: its drawn "
+                  "values are results.csv's row; it cannot be run again as it ran",
+                  trial.values.index, trial.world.seed));
+  h.push_back("skill: " + trial.skill.name);
+  h.push_back("world: " + trial.world_path);
+  h.push_back("robot: " + slots.robot_path);
+  h.push_back(fmt::format("control-period: {}", ur::UrRobot::kPeriod));
+  return h;
+}
+
+}  // namespace
+
 RunSummary run_on_emulated_ur(montecarlo::LoadedTrial& trial, const EmulatedUrSlots& slots,
                               int slot) {
   const ur::UrRobotConfig robot = slot_robot(slots, slot);
@@ -46,12 +71,41 @@ RunSummary run_on_emulated_ur(montecarlo::LoadedTrial& trial, const EmulatedUrSl
     c.counts_per_torque = robot.netft.counts_per_torque;
     netft = std::make_unique<ursim::NetFtServer>(cell.emulator().controller(), c);
   }
+  const std::filesystem::path folder =
+      slots.trace_folder.empty()
+          ? std::filesystem::path()
+          : std::filesystem::path(slots.trace_folder) / fmt::format("{:03}", trial.values.index);
+  std::vector<std::string> header;
+  if (!folder.empty()) header = trial_header(trial, slots);
   RunSummary summary;
+  std::optional<RunSummary::TraceStats> traced;  // the trace's records, where one was recorded
+  bool trace_failed = false;
   try {
     ur::UrRun run(std::move(trial.skill), robot);
+    ur::UrColumns columns;
+    std::unique_ptr<TraceRecorder> trace;
+    if (!folder.empty()) {
+      std::filesystem::create_directories(folder);
+      TraceRecorder::Options o;
+      o.header = std::move(header);
+      trace = std::make_unique<TraceRecorder>((folder / "trace.csv").string(), run.skill(),
+                                              columns.columns(), std::move(o));
+    }
     RealtimeOptions options;
     options.max_time = slots.max_time;
-    summary = run.run(options);
+    ur::UrRun::Observer observe;
+    if (trace) {
+      observe = [&columns, &trace](const ControlCycle& c, const ur::UrRobot& r) {
+        columns.update(r);
+        trace->record(c);
+      };
+    }
+    summary = run.run(options, observe);
+    if (trace) {
+      trace->stop();
+      traced = RunSummary::TraceStats{trace->records(), trace->dropped()};
+      trace_failed = trace->write_failed();
+    }
   } catch (const ur::UrConnectError& e) {
     throw std::runtime_error(fmt::format("the driver on {}: {}", robot.connection.host, e.what()));
   }  // the driver has halted the arm, stopped its program and disconnected
@@ -61,6 +115,16 @@ RunSummary run_on_emulated_ur(montecarlo::LoadedTrial& trial, const EmulatedUrSl
   summary.seed = trial.world.seed;
   summary.seated = truth.seated;
   summary.insertion_depth_m = truth.depth;
+  if (!folder.empty()) {
+    summary.trace = traced;
+    if (trace_failed)
+      throw std::runtime_error(fmt::format("trial {}: its trace in {} could not be written",
+                                           trial.values.index, folder.string()));
+    if (slots.traces_of_failures_only && summary.result == "success")
+      std::filesystem::remove_all(folder);
+    else
+      write_summary((folder / "summary.json").string(), summary);
+  }
   return summary;
 }
 

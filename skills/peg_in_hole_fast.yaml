@@ -17,16 +17,18 @@ description: >
   into the hole). When the tip drops drop_depth below the landing (the guarded move reports
   contact lost: the tip is in the chamfer), the spiral stops and a push down with lateral and
   tilt compliance drives the peg in: the chamfer and the hole's wall centre it, the torque of a
-  wedged peg rights it. The goal is sensed by a distance limit: the tip goal_travel below its
-  start (2 mm above the face, 10 mm deep) is only reached on the hole's floor, pushed with at
-  least the grasp's give (the push stalls at 9.4 N).
+  wedged peg rights it. The goal is the floor: once the tool has gone floor_depth down since the
+  landing (a tip that went in untouched: clear_travel with no face, then straight_depth), the
+  push holding floor_force for 50 ms stands on it (the push stalls at 9.4 N). The depth counts
+  from the landing, not the start: a real cell's start height is not known to the 0.3 mm a
+  seated peg is (a slow servo sags 0.45 mm under the tool's weight; issue 35).
 
 settings:
   control_period: 1 ms
   bumpless_time: 50 ms
 
 parameters:
-  goal_detection: true          # false: the push goes on after the goal depth
+  goal_detection: true          # false: the push goes on standing on the floor
   approach_speed: 2 mm/s        # guarded move down toward the mating face
   contact_force: 2 N            # opposing force that counts as contact
   press_speed: 2.031 mm/s       # the guarded move's push once in contact: drops fast in the chamfer
@@ -37,13 +39,23 @@ parameters:
   search_pitch: 0.5812 mm       # radial growth per turn of the spiral (the chamfer is 0.5 mm)
   search_speed: 3.916 mm/s      # path speed of the spiral
   search_radius: 3.5 mm         # the spiral gives up here
-  drop_depth: 0.2027 mm         # travel down after landing that means the tip is in the chamfer
+  drop_depth: 0.3 mm            # travel down after landing that means the tip is in the chamfer:
+                                # past the give of a 10 N/mm grasp from 2 N to the 4.1 N stall (0.21
+                                # mm; the tune found 0.2027 mm on 20 N/mm, issue 35)
   insert_speed: 7.056 mm/s      # the push into the hole: stalls at 9.4 N (seat_admittance)
   lateral_admittance: 2 mm/s/N  # x, y, in the hole: the chamfer and the wall centre the peg
   seat_admittance: 0.75 mm/s/N  # z, in the hole
   tilt_admittance: 5 rad/s/Nm   # about x and y, in the hole: a wedged peg is righted
   upright_slack: 1.5 deg        # in the hole: the tilt the admittance may take out, from entry
-  goal_travel: 12 mm            # down from the start, 2 mm above the face: the tip on the floor
+  floor_depth: 9.4 mm           # the tool's travel down since landing on the face before the floor
+                                # may count: on the floor 9.5 mm at least (a landing 0.5 mm down the
+                                # chamfer, the push's give on a 40 N/mm grasp); 8.7 mm of the tip
+                                # at most with a 10 N/mm grasp's give (issue 35)
+  clear_travel: 4 mm            # down from the start (2 mm above the face) without contact: in the hole
+  straight_depth: 6 mm          # then this much further before the floor may count (to 9.5-10 mm)
+  floor_force: 6 N              # the push's force up the hole's axis, held 50 ms, that stands on the
+                                # floor: above the wall's friction in the hole (under 1 N), below the
+                                # stall's 9.4 N
 
 sensing:
   tare:
@@ -75,11 +87,22 @@ primitives:
     matrix:
       linear: [$lateral_admittance, $lateral_admittance, $search_admittance]
       angular: [0, 0, 0]
-  depth:                        # from the start, through the approach, search and insertion
+  below_landing:                # from the landing on the face, through the search and insertion
     type: distance_limit
-    limit: $goal_travel
+    limit: $floor_depth
     direction: [0, 0, -1]
     frame: task
+  floor:                        # the seat push from floor_depth on: its contact (floor_force held
+    type: guarded_move          # 50 ms, which the sensor's noise cannot) stands on the floor
+    direction: [0, 0, -1]
+    frame: task
+    speed: $insert_speed
+    force_threshold: $floor_force
+    debounce: 50 ms
+    stick_speed: $insert_speed
+    lost_distance: 20 mm
+    max_force: 25 N
+    max_distance: 15 mm
   spiral:
     type: spiral_search
     pitch: $search_pitch
@@ -120,38 +143,52 @@ primitives:
 
 states:
   approach:
-    run: [down, depth, approach_compliant]
+    run: [down, approach_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
       down.contact: settle
       down.no_contact: no_face
       down.over_force: over_force
+    distance: {beyond: $clear_travel, direction: [0, 0, -1], frame: task, to: straight_in}
     timeout: {after: 5 s, to: timed_out}
   settle:
-    run: [down, depth, settle_compliant]
+    run: [down, below_landing, settle_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       down.contact_lost: enter
       down.over_force: over_force
     timeout: {after: $settle_time, to: search}
   search:
-    run: [down, depth, spiral, search_compliant]
+    run: [down, below_landing, spiral, search_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       down.contact_lost: enter
       down.over_force: over_force
       spiral.limit: not_found
     timeout: {after: 30 s, to: timed_out}
   enter:
-    run: [depth, seat, seat_compliant, upright]
+    run: [below_landing, seat, seat_compliant, upright]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       seat.over_force: over_force
       seat.no_contact: no_floor
     timeout: {after: 10 s, to: timed_out}
+  straight_in:                  # no face within clear_travel: the tip went into the hole untouched
+    run: [seat, seat_compliant, upright]
+    on:
+      seat.over_force: over_force
+      seat.no_contact: no_floor
+    distance: {beyond: $straight_depth, direction: [0, 0, -1], frame: task, to: deep}
+    timeout: {after: 10 s, to: timed_out}
+  deep:                         # floor_depth below the face: a stall now stands on the floor
+    run: [floor, seat_compliant, upright]
+    on:
+      floor.contact: {to: seated, when: $goal_detection}
+      floor.over_force: over_force
+      floor.no_contact: no_floor
+    timeout: {after: 10 s, to: timed_out}
   seated:
     final: success
-    reason: peg seated (the tip goal_travel below its start, on the hole's floor)
+    reason: peg seated (the push stands on the floor floor_depth below the landing)
   no_face:
     final: failure
     reason: no contact within 15 mm down

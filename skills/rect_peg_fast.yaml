@@ -14,16 +14,19 @@ description: >
   into the hole). When the tip drops drop_depth below the landing (the guarded move reports
   contact lost: the tip is in the chamfer), the spiral stops and a push down with lateral and
   tilt compliance drives the peg in: the chamfer and the hole's wall centre it, the torque of a
-  wedged peg rights it. The goal is sensed by a distance limit: the tip goal_travel below its
-  start (2 mm above the face, 10 mm deep) is only reached on the hole's floor, pushed with at
-  least the grasp's give (the push stalls at 9.5 N).
+  wedged peg rights it, and the yaw is compliant within yaw_slack (the chamfer turns a peg that
+  meets the hole turned). The goal is the floor: once the tool has gone floor_depth down since
+  the landing (a tip that went in untouched: clear_travel with no face, then straight_depth),
+  the push holding floor_force for 50 ms stands on it (the push stalls at 9.5 N). The depth
+  counts from the landing, not the start: a real cell's start height is not known to the 0.3 mm
+  a seated peg is (a slow servo sags 0.45 mm under the tool's weight; issue 35).
 
 settings:
   control_period: 1 ms
   bumpless_time: 50 ms
 
 parameters:
-  goal_detection: true          # false: the push goes on after the goal depth
+  goal_detection: true          # false: the push goes on standing on the floor
   approach_speed: 2.652 mm/s    # guarded move down toward the mating face
   contact_force: 2 N            # opposing force that counts as contact
   press_speed: 2.338 mm/s       # the guarded move's push once in contact: drops fast in the chamfer
@@ -40,7 +43,20 @@ parameters:
   seat_admittance: 0.75 mm/s/N  # z, in the hole
   tilt_admittance: 5 rad/s/Nm   # about x and y, in the hole: a wedged peg is righted
   upright_slack: 1.5 deg        # in the hole: the tilt the admittance may take out, from entry
-  goal_travel: 12 mm            # down from the start, 2 mm above the face: the tip on the floor
+  yaw_admittance: 2 rad/s/Nm    # about z, in the hole: the chamfer's push on the corners turns a
+                                # peg that meets the hole turned (a fixture turned 1 deg: the square
+                                # fits within 0.57 deg, 2 x clearance / side; issue 35)
+  yaw_slack: 2 deg              # in the hole: the turn the yaw admittance may take, from entry
+  floor_depth: 9.4 mm           # the tool's travel down since landing on the face before the floor
+                                # may count: on the floor 9.5 mm at least (a landing 0.5 mm down the
+                                # chamfer, the push's give on a 40 N/mm grasp); 8.7 mm of the tip
+                                # at most with a 10 N/mm grasp's give (issue 35)
+  clear_travel: 4 mm            # down from the start (2 mm above the face) without contact: in the hole
+  straight_depth: 6 mm          # then this much further before the floor may count (to 9.5-10 mm)
+  floor_force: 6 N              # the push's force up the hole's axis, held 50 ms, that stands on the
+                                # floor: above the wall's friction in the hole (under 1 N), below the
+                                # stall's 9.5 N
+
 
 sensing:
   tare:
@@ -72,11 +88,22 @@ primitives:
     matrix:
       linear: [$lateral_admittance, $lateral_admittance, $search_admittance]
       angular: [0, 0, 0]
-  depth:                        # from the start, through the approach, search and insertion
+  below_landing:                # from the landing on the face, through the search and insertion
     type: distance_limit
-    limit: $goal_travel
+    limit: $floor_depth
     direction: [0, 0, -1]
     frame: task
+  floor:                        # the seat push from floor_depth on: its contact (floor_force held
+    type: guarded_move          # 50 ms, which the sensor's noise cannot) stands on the floor
+    direction: [0, 0, -1]
+    frame: task
+    speed: $insert_speed
+    force_threshold: $floor_force
+    debounce: 50 ms
+    stick_speed: $insert_speed
+    lost_distance: 20 mm
+    max_force: 25 N
+    max_distance: 15 mm
   spiral:
     type: spiral_search
     pitch: $search_pitch
@@ -107,48 +134,68 @@ primitives:
     frame: task
     matrix:
       linear: [$lateral_admittance, $lateral_admittance, $seat_admittance]
-      angular: [$tilt_admittance, $tilt_admittance, 0]
+      angular: [$tilt_admittance, $tilt_admittance, $yaw_admittance]
   upright:                      # a peg dipped over the rim is not tipped in past upright_slack
     type: orientation_hold
     axes: [1, 1, 0]
     frame: task
     free_angle: $upright_slack
     time_constant: 0.1 s
+  square:                       # the yaw admittance's turn held within yaw_slack (the sensor's
+    type: orientation_hold      # torque noise and bias would walk it)
+    axes: [0, 0, 1]
+    frame: task
+    free_angle: $yaw_slack
+    time_constant: 0.1 s
 
 states:
   approach:
-    run: [down, depth, approach_compliant]
+    run: [down, approach_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
       down.contact: settle
       down.no_contact: no_face
       down.over_force: over_force
+    distance: {beyond: $clear_travel, direction: [0, 0, -1], frame: task, to: straight_in}
     timeout: {after: 5 s, to: timed_out}
   settle:
-    run: [down, depth, settle_compliant]
+    run: [down, below_landing, settle_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       down.contact_lost: enter
       down.over_force: over_force
     timeout: {after: $settle_time, to: search}
   search:
-    run: [down, depth, spiral, search_compliant]
+    run: [down, below_landing, spiral, search_compliant]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       down.contact_lost: enter
       down.over_force: over_force
       spiral.limit: not_found
     timeout: {after: 30 s, to: timed_out}
   enter:
-    run: [depth, seat, seat_compliant, upright]
+    run: [below_landing, seat, seat_compliant, upright, square]
     on:
-      depth.limit: {to: seated, when: $goal_detection}
+      below_landing.limit: deep
       seat.over_force: over_force
       seat.no_contact: no_floor
     timeout: {after: 10 s, to: timed_out}
+  straight_in:                  # no face within clear_travel: the tip went into the hole untouched
+    run: [seat, seat_compliant, upright, square]
+    on:
+      seat.over_force: over_force
+      seat.no_contact: no_floor
+    distance: {beyond: $straight_depth, direction: [0, 0, -1], frame: task, to: deep}
+    timeout: {after: 10 s, to: timed_out}
+  deep:                         # floor_depth below the face: a stall now stands on the floor
+    run: [floor, seat_compliant, upright, square]
+    on:
+      floor.contact: {to: seated, when: $goal_detection}
+      floor.over_force: over_force
+      floor.no_contact: no_floor
+    timeout: {after: 10 s, to: timed_out}
   seated:
     final: success
-    reason: peg seated (the tip goal_travel below its start, on the hole's floor)
+    reason: peg seated (the push stands on the floor floor_depth below the landing)
   no_face:
     final: failure
     reason: no contact within 15 mm down

@@ -21,7 +21,8 @@ search:
   settle_time: {low: 0.05 s, high: 0.6 s}                        # the slide down the chamfer
   search_pitch: {low: 0.3 mm, high: 0.7 mm}                      # the spiral's growth per turn
   search_speed: {low: 2 mm/s, high: 8 mm/s, scale: log}          # its path speed
-  drop_depth: {low: 0.1 mm, high: 0.25 mm}                       # below the landing: "in"
+  drop_depth: {low: 0.1 mm, high: 0.35 mm}                       # below the landing: "in" (past a
+                                                                 # 10 N/mm grasp's give, issue 35)
   insert_speed: {low: 2 mm/s, high: 10 mm/s, scale: log}         # the push into the hole
 training:
   trials: 50

@@ -81,6 +81,39 @@ if(SMP_BUILD_TESTS)
                 SKILL=${PEG} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_peg_in_hole_off_axis
                 EXPECT_SEATED=ON
                 "SETS=start.position_error=[0.0014,-0.0014,0]|start.rotation_error=[0.0123,0.0123,0]")
+  # The fast pegs' goal counts from the landing (issue 35): a slow servo (16 ms) lets the tool sag
+  # 0.45 mm before the skill starts, so the tip on the floor with a stiff grasp left the tool
+  # short of the old goal's 12 mm from the start (timed out, seated); now it stands on the floor
+  # floor_depth below the landing. From on the axis the tip goes in untouched (straight_in). A
+  # square peg jammed 6 mm down behind a soft grasp and an 18.5 ms servo (the real-arm sweep's
+  # seed 175102) is not called seated.
+  set(PEG_FAST ${PROJECT_SOURCE_DIR}/skills/peg_in_hole_fast.yaml)
+  set(RECT_FAST ${PROJECT_SOURCE_DIR}/skills/rect_peg_fast.yaml)
+  set(sagged --world ${PROJECT_SOURCE_DIR}/worlds/peg_in_hole.yaml --seed 152008
+      --set start.position_error.x=-0.42mm --set start.position_error.y=-0.43mm
+      --set servo.weld_timeconst=16ms --set grasp.linear_stiffness=28N/mm)
+  list(JOIN sagged "|" sagged)
+  smp_cli_check(smp_run_peg_in_hole_fast_sagged_start_seats check_transition.cmake
+                SKILL=${PEG_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_peg_fast_sagged
+                EXPECT=seated FROM_STATE=deep TO_STATE=seated EVENT=floor.contact
+                "ARGS=${sagged}")
+  smp_cli_check(smp_run_peg_in_hole_fast_on_the_axis_goes_straight_in check_transition.cmake
+                SKILL=${PEG_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_peg_fast_straight_in
+                EXPECT=seated FROM_STATE=approach TO_STATE=straight_in
+                EVENT=approach/distance.limit
+                "ARGS=--world|${PROJECT_SOURCE_DIR}/worlds/peg_in_hole.yaml|--seed|1")
+  set(rect_jam --world ${PROJECT_SOURCE_DIR}/worlds/rect_peg.yaml --seed 175102
+      --set start.position_error.x=-0.62mm --set start.position_error.y=-1.956mm
+      --set start.rotation_error.x=-0.48deg --set start.rotation_error.y=-0.313deg
+      --set part.friction=0.282 --set rect_peg.clearance=0.04mm --set grasp.linear_stiffness=10.5N/mm
+      --set part.mass=49g --set servo.weld_timeconst=18.5ms --set servo.dead_time=3.8ms
+      --set receptacle.yaw=0.51deg --set receptacle.tilt_x=0.259deg --set receptacle.tilt_y=0.099deg
+      --set grasp.linear_damping=11.36 --set grasp.angular_damping=0.0577 --set grasp.slip_force=31N
+      --set grasp.slip_torque=0.833)
+  list(JOIN rect_jam "|" rect_jam)
+  smp_cli_check(smp_run_rect_peg_fast_jammed_is_not_seated check_transition.cmake
+                SKILL=${RECT_FAST} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_rect_fast_jammed
+                EXPECT=timed_out FROM_STATE=enter TO_STATE=timed_out "ARGS=${rect_jam}")
   # The fast skills (issue 15) in the corner of their physics range that stalled the first fast
   # DE-9 short of the floor: the pins at the datasheet's mating force (3.3 N a contact), the grasp
   # at half its stiffness and the walls at the highest friction. Each must seat and say so.

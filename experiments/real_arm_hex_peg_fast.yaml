@@ -1,10 +1,13 @@
 # The fast hex shaft (skills/rect_peg_fast.yaml in worlds/hex_peg.yaml) where a real arm's cell
-# differs from the cell it was tuned in (issue 35), on seeds 154000-154199 that nothing was tuned
+# differs from the cell it was tuned in (issue 35), on seeds 176000-176199 that nothing was tuned
 # on: what experiments/physics_hex_peg_fast.yaml draws, as it draws it, and per trial a slower servo
 # (2-20 ms) with a latency (0-8 ms), a fixture out of true (turned up to 1 deg, tilted 0.35 deg
 # about each of x and y), the grasp's damping and slip force and torque 40 % either side of the
 # world's (30 N, 0.6 N m), and each draw with the Lord-class sensor and with the UR e-Series' own (a
 # grid: 100 trials each).
+# Seeds 154000-154199 (the first run, of the skill before issue 35's goal from the landing) and
+# 172400-172599 and 177200-177399 (the pilots of the change) were read to change the skill, so they
+# are training.
 sweep: real_arm_hex_peg_fast
 description: >
   Hex shaft in hole, fast, with the physics, a slow servo with a latency, a misaligned fixture,
@@ -12,7 +15,7 @@ description: >
 skill: ../skills/rect_peg_fast.yaml
 world: ../worlds/hex_peg.yaml
 trials: 100
-seed: 154000
+seed: 176000
 max_time: 40 s
 parameters:
   start.position_error.x: {uniform: [-2 mm, 2 mm]}

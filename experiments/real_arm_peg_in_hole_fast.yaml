@@ -1,10 +1,12 @@
 # The fast round peg (skills/peg_in_hole_fast.yaml) where a real arm's cell differs from the cell it
-# was tuned in (issue 35), on seeds 152000-152199 that nothing was tuned on: what
+# was tuned in (issue 35), on seeds 174000-174199 that nothing was tuned on: what
 # experiments/physics_peg_in_hole_fast.yaml draws, as it draws it, and per trial a slower servo
 # (2-20 ms) with a latency (0-8 ms), a fixture out of true (turned up to 1 deg, tilted 0.35 deg
 # about each of x and y), the grasp's damping and slip force and torque 40 % either side of the
 # world's (30 N, 0.6 N m), and each draw with the Lord-class sensor and with the UR e-Series' own (a
 # grid: 100 trials each).
+# Seeds 152000-152199 (the first run, of the skill before issue 35's goal from the landing) and
+# 172000-172199 (the pilots of the change) were read to change the skill, so they are training.
 sweep: real_arm_peg_in_hole_fast
 description: >
   Round peg in hole, fast, with the physics, a slow servo with a latency, a misaligned fixture,
@@ -12,7 +14,7 @@ description: >
 skill: ../skills/peg_in_hole_fast.yaml
 world: ../worlds/peg_in_hole.yaml
 trials: 100
-seed: 152000
+seed: 174000
 max_time: 40 s
 parameters:
   start.position_error.x: {uniform: [-2 mm, 2 mm]}

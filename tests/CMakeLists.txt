@@ -18,10 +18,12 @@ target_compile_options(smp_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(smp_tests PRIVATE SMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(smp_tests DISCOVERY_TIMEOUT 60)
 # The tests that run threads (the trace's ring and writer thread, replay, the real-time runner and
-# its watchdog, the live printer of the states), alone: the ThreadSanitizer stage of CI builds
-# this instead of every test (.ci/run). Not built by default; ctest runs them in smp_tests.
+# its watchdog, a thread moved to SCHED_FIFO, the live printer of the states), alone: the
+# ThreadSanitizer stage of CI builds this instead of every test (.ci/run). Not built by default;
+# ctest runs them in smp_tests.
 set(SMP_THREAD_TEST_SOURCES trace/record_ring_test.cc trace/trace_recorder_test.cc
     trace/trace_recorder_memory_test.cc trace/replay_test.cc control/realtime_runner_test.cc
+    control/fifo_thread_test.cc
     report/live_transitions_test.cc)
 add_executable(smp_thread_tests EXCLUDE_FROM_ALL ${SMP_THREAD_TEST_SOURCES}
                support/alloc_counter.cc support/fault_injector.cc)

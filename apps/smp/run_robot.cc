@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -52,6 +53,11 @@ int run_on_robot(const RunArgs& a) {
     print_error("run", e.what());
     return 2;
   }
+  if (const int e = run->robot().state_thread_fifo_refused(); e != 0)
+    print_warning("run", fmt::format("the driver's state thread at normal priority: SCHED_FIFO {} "
+                                     "refused ({}); other work on these cores can delay a state "
+                                     "past its cycle (stale_state)",
+                                     ur::UrRobot::kStateThreadPriority, std::strerror(e)));
   fs::create_directories(out);
   const skill::SkillMachine& machine = run->skill();
   ur::UrColumns columns;

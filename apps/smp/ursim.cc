@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -44,6 +45,10 @@ CLI::App* add_ursim(CLI::App& app, UrsimArgs& a) {
               "also serve an ATI Net F/T at the flange over RDT (UDP; the cell's sensor)");
   c->add_option("--netft-port", a.netft_port, "its UDP port (default 49152)")
       ->check(CLI::Range(1, 65535));
+  c->add_option("--fifo-priority", a.fifo_priority,
+                "SCHED_FIFO priority of the controller's threads, above the driver's cycle (80); "
+                "0 normal priority (default 90)")
+      ->check(CLI::Range(0, 99));
   return c;
 }
 
@@ -86,6 +91,7 @@ int ursim(const UrsimArgs& a) {
   config.host = a.host;
   config.controller.powered_on = a.running;
   config.controller.brakes_released = a.running;
+  config.controller.fifo_priority = a.fifo_priority;
   std::optional<StopSignals> signals(std::in_place);
   std::unique_ptr<ursim::EmulatedCell> cell;
   try {
@@ -120,6 +126,11 @@ int ursim(const UrsimArgs& a) {
       tcp[0], tcp[1], tcp[2], tcp[3], tcp[4], tcp[5], source.payload(),
       a.running ? "running" : "powered off (power on and brake release from the dashboard)");
   if (netft) fmt::print("smp ursim: a Net F/T on {}:{} (RDT)\n", a.host, netft->port());
+  if (const int e = emulator.controller().fifo_refused(); e != 0)
+    fmt::print(
+        "smp ursim: the controller's threads at normal priority: SCHED_FIFO {} refused "
+        "({}); a driver on this computer may starve its 2 ms cycle\n",
+        a.fifo_priority, std::strerror(e));
   std::fflush(stdout);
   while (StopSignals::signal() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   netft.reset();

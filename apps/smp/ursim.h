@@ -10,7 +10,8 @@
 // seconds after the driver's program connects back (ursim/fault_plan.h); the truth file then
 // says when the program last commanded motion and the TCP last moved after each. Built where
 // UR's client library is (SMP_WITH_UR). --netft also serves an emulated ATI Net F/T at the
-// flange over RDT (UDP --netft-port, default 49152; ursim/netft_server.h).
+// flange over RDT (UDP --netft-port, default 49152; ursim/netft_server.h). The controller's
+// threads run at SCHED_FIFO --fifo-priority (default 90, 0 normal priority) where granted.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
@@ -29,6 +30,7 @@ struct UrsimArgs {
   std::vector<std::string> faults;       // KIND@SECONDS each
   bool netft = false;                    // also an emulated ATI Net F/T on the host
   int netft_port = 49152;
+  int fifo_priority = 90;  // SCHED_FIFO of the controller's threads; 0 normal priority
 };
 
 CLI::App* add_ursim(CLI::App& app, UrsimArgs& args);

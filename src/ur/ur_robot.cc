@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "smp/control/fifo_thread.h"
 #include "smp/spatial/wrench_transport.h"
 #include "smp/ur/ur_kinematics.h"
 
@@ -109,6 +110,7 @@ UrRobot::UrRobot(const UrRobotConfig& config)
                              std::chrono::steady_clock::now().time_since_epoch())
                              .count());
   state_thread_ = std::thread([this] { receive(); });
+  state_thread_fifo_refused_ = run_at_fifo(state_thread_, kStateThreadPriority);
 }
 
 UrRobot::~UrRobot() {

@@ -88,10 +88,12 @@ void CellSource::run_script(const Script& script, Controller& controller) {
   if (log_)
     log_(fmt::format("running '{}': connecting to {} (reverse port {})", script.name,
                      external->host, external->reverse_port));
-  auto program =
-      std::make_shared<ExternalControl>(*external, [log = log_](const std::string& text) {
+  auto program = std::make_shared<ExternalControl>(
+      *external,
+      [log = log_](const std::string& text) {
         if (log) log(text);
-      });
+      },
+      controller.fifo_priority());
   std::lock_guard lock(program_mutex_);
   program_ = std::move(program);
   controller_ = &controller;

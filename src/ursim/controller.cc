@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "smp/control/fifo_thread.h"
+
 namespace smp::ursim {
 namespace {
 
@@ -43,6 +45,7 @@ Controller::Controller(StateSource& source, ControllerConfig config)
   time_ = config_.uptime;
   published_.timestamp = config_.uptime;
   thread_ = std::thread([this] { run(); });
+  fifo_refused_ = run_at_fifo(thread_, config_.fifo_priority);
 }
 
 Controller::~Controller() {

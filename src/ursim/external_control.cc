@@ -10,12 +10,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <chrono>
 #include <cstring>
 #include <regex>
 #include <thread>
+
+#include "smp/control/fifo_thread.h"
 
 namespace smp::ursim {
 namespace {
@@ -163,9 +165,10 @@ const char* script_end_text(ScriptEnd end) noexcept {
   return "unknown";
 }
 
-ExternalControl::ExternalControl(ExternalControlScript script, Log log)
+ExternalControl::ExternalControl(ExternalControlScript script, Log log, int fifo_priority)
     : script_(std::move(script)), log_(std::move(log)) {
   thread_ = std::thread([this] { run(); });
+  run_at_fifo(thread_, fifo_priority);  // refused: Controller::fifo_refused() says so
 }
 
 ExternalControl::~ExternalControl() {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "smp/control/fifo_thread.h"
+
 namespace smp::ursim {
 
 using rtde::PackageType;
@@ -24,6 +26,7 @@ RtdeSession::RtdeSession(const Connection& connection, Controller& controller, I
       reply_(rtde::kMaxPackageSize),
       data_(rtde::kMaxPackageSize) {
   sender_ = std::thread([this] { send_loop(); });
+  run_at_fifo(sender_, controller_.fifo_priority());  // refused: Controller::fifo_refused()
 }
 
 RtdeSession::~RtdeSession() {

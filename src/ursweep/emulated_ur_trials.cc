@@ -61,6 +61,7 @@ RunSummary run_on_emulated_ur(montecarlo::LoadedTrial& trial, const EmulatedUrSl
   config.host = robot.connection.host;
   config.controller.powered_on = true;
   config.controller.brakes_released = true;
+  config.controller.fifo_priority = slots.emulator_fifo_priority;
   ursim::EmulatedCell cell(trial.world, {}, config);
   std::unique_ptr<ursim::NetFtServer> netft;  // the flange's sensor, where the robot reads one
   if (robot.link.wrench_source == ur::WrenchSource::kNetFt) {
@@ -93,6 +94,9 @@ RunSummary run_on_emulated_ur(montecarlo::LoadedTrial& trial, const EmulatedUrSl
     }
     RealtimeOptions options;
     options.max_time = slots.max_time;
+    // The trials share one process: a trial's mlockall would lock the other's set-up as it
+    // runs, and its munlockall at the end unlock the other's running cycle.
+    options.lock_memory = false;
     ur::UrRun::Observer observe;
     if (trace) {
       observe = [&columns, &trace](const ControlCycle& c, const ur::UrRobot& r) {

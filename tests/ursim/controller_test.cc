@@ -2,6 +2,8 @@
 #include "smp/ursim/controller.h"
 
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <chrono>
 #include <cmath>
@@ -164,6 +166,42 @@ TEST(Controller, ThePerPackagePathDoesNotAllocate) {
   }
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_EQ(bytes, 50 * recipe.package_size);
+}
+
+// Records the scheduling of the thread the controller samples it on.
+class SchedulingSource final : public StateSource {
+ public:
+  void sample(double, const ControllerInputs&, ControllerState&) noexcept override {
+    int policy = 0;
+    sched_param param{};
+    pthread_getschedparam(pthread_self(), &policy, &param);
+    policy_.store(policy);
+    priority_.store(param.sched_priority);
+    samples_.fetch_add(1);
+  }
+  std::atomic<int> policy_{-1}, priority_{-1};
+  std::atomic<long> samples_{0};
+};
+
+TEST(Controller, TheCycleRunsAtTheFifoPriorityAskedForWhereGranted) {
+  SchedulingSource source;
+  ControllerConfig config = quick();
+  config.fifo_priority = 90;
+  Controller c(source, config);
+  ControllerState s;
+  ASSERT_GT(c.wait_cycle(c.wait_cycle(0, 1.0, s), 1.0, s), 0u);
+  if (c.fifo_refused() != 0) GTEST_SKIP() << "SCHED_FIFO refused here: " << c.fifo_refused();
+  EXPECT_EQ(source.policy_.load(), SCHED_FIFO);
+  EXPECT_EQ(source.priority_.load(), 90);
+}
+
+TEST(Controller, TheCycleStaysAtNormalPriorityByDefault) {
+  SchedulingSource source;
+  Controller c(source, quick());
+  ControllerState s;
+  ASSERT_GT(c.wait_cycle(c.wait_cycle(0, 1.0, s), 1.0, s), 0u);
+  EXPECT_EQ(c.fifo_refused(), 0);
+  EXPECT_EQ(source.policy_.load(), SCHED_OTHER);
 }
 
 }  // namespace

@@ -46,6 +46,9 @@ void quiet_client_library() noexcept;
 class UrRobot final : public RobotIo, public Haltable {
  public:
   static constexpr double kPeriod = 0.002;  // s, the e-series controller's cycle (500 Hz)
+  // SCHED_FIFO priority of the state thread, which takes each RTDE package from UR's library
+  // (its reader at 99) and releases the cycle (RealtimeOptions::priority, 80): between the two.
+  static constexpr int kStateThreadPriority = 85;
 
   // Connects to the controller: sends the script, waits for it to connect back, starts RTDE,
   // checks the installed TCP and payload against the robot file's and that the arm runs.
@@ -74,6 +77,9 @@ class UrRobot final : public RobotIo, public Haltable {
   std::uint64_t repeated_states() const noexcept { return repeated_; }
   // The Net F/T's receiver where link.wrench_source is netft (its counts), else null.
   const NetFtReceiver* netft() const noexcept { return netft_.get(); }
+  // The error with which SCHED_FIFO was refused to the state thread (0: granted): then another
+  // program's work on the same cores can delay a state past its cycle (a stale_state).
+  int state_thread_fifo_refused() const noexcept { return state_thread_fifo_refused_; }
 
  private:
   void receive() noexcept;  // the state thread
@@ -90,6 +96,7 @@ class UrRobot final : public RobotIo, public Haltable {
   Pose sensor_T_tcp_;                     // the Net F/T's frame to the TCP's
   LatestValue<UrSample> latest_;
   std::thread state_thread_;
+  int state_thread_fifo_refused_ = 0;
 
   void stop_now() noexcept;  // sends the stop (MODE_STOPPED) now, once
 

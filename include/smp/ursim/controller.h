@@ -25,6 +25,10 @@ struct ControllerConfig {
   double brake_release_time = 0.5;  // s, from "brake release" to RUNNING (IDLE meanwhile)
   bool powered_on = false;          // start in IDLE instead of POWER_OFF
   bool brakes_released = false;     // start in RUNNING (with powered_on)
+  // SCHED_FIFO priority (1-99) of the controller's cycle, its RTDE senders and the program's
+  // reader (control/fifo_thread.h); 0 normal priority. Refused without CAP_SYS_NICE:
+  // Controller::fifo_refused() then says so.
+  int fifo_priority = 0;
 };
 
 // Where a program loaded and played through the dashboard stands.
@@ -93,6 +97,9 @@ class Controller {
   }
   void drop_rtde_clients() noexcept { rtde_drops_.fetch_add(1); }
   bool rtde_silent() const noexcept { return rtde_silent_.load(); }
+  int fifo_priority() const noexcept { return config_.fifo_priority; }
+  // The error with which SCHED_FIFO was refused to the cycle's thread (0: granted, or not asked).
+  int fifo_refused() const noexcept { return fifo_refused_; }
   std::uint64_t rtde_drops() const noexcept { return rtde_drops_.load(); }
 
  private:
@@ -124,6 +131,7 @@ class Controller {
   RtdeImpairment impairment_;
   std::atomic<std::uint64_t> rtde_drops_{0};
 
+  int fifo_refused_ = 0;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -71,8 +71,9 @@ class ExternalControl {
  public:
   using Log = std::function<void(const std::string&)>;  // textmsg()s and the emulator's notes
 
-  // Starts the script's thread: it connects back and runs the loop until it ends or stop().
-  ExternalControl(ExternalControlScript script, Log log = {});
+  // Starts the script's thread (at SCHED_FIFO `fifo_priority` where granted, 0 normal): it
+  // connects back and runs the loop until it ends or stop().
+  ExternalControl(ExternalControlScript script, Log log = {}, int fifo_priority = 0);
   ~ExternalControl();  // stop() and join
   ExternalControl(const ExternalControl&) = delete;
   ExternalControl& operator=(const ExternalControl&) = delete;

@@ -1,0 +1,14 @@
+#pragma once
+// A thread of the real-time path at SCHED_FIFO after it started (std::thread has no attributes):
+// the driver's state thread, the emulated controller's cycle and senders. Beside other work on
+// the same cores they then preempt it instead of waiting their turn.
+#include <thread>
+
+namespace smp {
+
+// Moves `thread` to SCHED_FIFO at `priority` (1-99); 0 leaves it as it is. Returns 0, or the
+// error of the refusal (EPERM without CAP_SYS_NICE), the thread then staying at normal priority.
+// No allocation.
+int run_at_fifo(std::thread& thread, int priority) noexcept;
+
+}  // namespace smp

@@ -46,8 +46,9 @@ CLI::App* add_ursim(CLI::App& app, UrsimArgs& a) {
   c->add_option("--netft-port", a.netft_port, "its UDP port (default 49152)")
       ->check(CLI::Range(1, 65535));
   c->add_option("--fifo-priority", a.fifo_priority,
-                "SCHED_FIFO priority of the controller's threads, above the driver's cycle (80); "
-                "0 normal priority (default 90)")
+                fmt::format("SCHED_FIFO priority of the controller's threads, above the driver's "
+                            "cycle (80); 0 normal priority (default {})",
+                            ursim::kControllerFifoPriority))
       ->check(CLI::Range(0, 99));
   return c;
 }

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "smp/ursim/controller.h"
+
 namespace smp::cli {
 
 struct UrsimArgs {
@@ -30,7 +32,7 @@ struct UrsimArgs {
   std::vector<std::string> faults;       // KIND@SECONDS each
   bool netft = false;                    // also an emulated ATI Net F/T on the host
   int netft_port = 49152;
-  int fifo_priority = 90;  // SCHED_FIFO of the controller's threads; 0 normal priority
+  int fifo_priority = ursim::kControllerFifoPriority;  // of the controller's threads; 0 normal
 };
 
 CLI::App* add_ursim(CLI::App& app, UrsimArgs& args);

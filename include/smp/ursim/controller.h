@@ -31,6 +31,10 @@ struct ControllerConfig {
   int fifo_priority = 0;
 };
 
+// The SCHED_FIFO priority `smp ursim` and a sweep's emulated controllers ask for: above the
+// driver's cycle (RealtimeOptions::priority, 80), below UR's library's RTDE reader (99).
+inline constexpr int kControllerFifoPriority = 90;
+
 // Where a program loaded and played through the dashboard stands.
 struct ProgramStatus {
   std::string loaded;  // the file name as loaded ("" none)

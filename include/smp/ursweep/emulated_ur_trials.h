@@ -12,6 +12,7 @@
 #include "smp/montecarlo/trial_runner.h"
 #include "smp/trace/summary.h"
 #include "smp/ur/ur_robot_config.h"
+#include "smp/ursim/controller.h"
 
 namespace smp::ursweep {
 
@@ -27,10 +28,9 @@ struct EmulatedUrSlots {
   std::string trace_folder;
   bool traces_of_failures_only = true;
   std::string robot_path;  // the robot file, named in the traces' headers
-  // SCHED_FIFO priority of each emulated controller's threads (ursim::ControllerConfig): above
-  // the driver's cycle (80), below its RTDE reader (UR's library: 99), so that the other
-  // trial's set-up does not starve a controller of its 2 ms; 0 normal priority.
-  int emulator_fifo_priority = 90;
+  // SCHED_FIFO priority of each emulated controller's threads (ursim::ControllerConfig), so that
+  // the other trial's set-up does not starve a controller of its 2 ms; 0 normal priority.
+  int emulator_fifo_priority = ursim::kControllerFifoPriority;
 
   static constexpr int kMaxWorkers = 64;  // 127.0.0.60 to 127.0.0.123; ports to 51133
 };

@@ -83,9 +83,11 @@ parameters:
   landing_force: 3 N          # the push's force on the mouth that counts as landing (1 N before
                               # issue 35: it fired on the UR e-Series sensor's noise above the
                               # mouth; the push stalls there at 8.9 N)
-  entry_depth: 1.477 mm       # travel down after landing on the mouth that means "went in" (as
-                              # skills/dconnector_25pin.yaml; at 1 mm a plug caught 2.5 mm off in x
-                              # by one end on the mouth went on to the seat push, which jammed it)
+  entry_depth: 2 mm           # travel down after landing on the mouth that means "went in" (at
+                              # 1 mm a plug caught 2.5 mm off in x by one end on the mouth went on
+                              # to the seat push, which jammed it; the tune's 1.477 mm until issue
+                              # 34: over UR's protocols, at the controller's 2 ms, a plug 0.3-1.2 mm
+                              # off the centre in x dipped that far: 3 jams in 200, seeds 186000)
   direct_depth: 4 mm          # ... or travel down from above the shell (1.7 mm above the mouth)
   search_time: 3 s            # in the light search before it widens (3.9 twist, 4.5 wiggle periods)
   wide_twist_rate: 14 deg/s   # peak; 1.7 deg either side, once the light search has not gone in
@@ -93,10 +95,12 @@ parameters:
   floor_force: 105 N          # the push's force past which the plug is on the floor: above the
                               # pins' friction and the walls' (moving: at most 89 N), below the
                               # push's stall; the correlation starts only then
-  floor_travel: 6.5 mm        # the tool's travel down in the shell before the floor may count: a
+  floor_travel: 6 mm          # the tool's travel down in the shell before the floor may count
+                              # (6.5 mm with the 1.477 mm entry_depth: the same depth); a
                               # plug on the shell's face passes floor_force after about 5 mm (the
                               # grasp's give at 105 N, 5.25 mm at its 20 kN/m), one in the shell
-                              # after 9.5-9.7 mm (4.5 mm of its own and the give)
+                              # after 9.5-9.7 mm (4.5 mm of its own and the give; these from the
+                              # 1.477 mm entry, the 2 mm one 0.5 mm deeper)
   upright_slack: 1.5 deg      # the tilt the search and the seat push may take out
   goal_threshold: 0.95        # correlation below this: constraint acquired
   goal_hold: 0.1874 s         # ... for this long (while the seat push goes on)

@@ -129,20 +129,28 @@ if(SMP_BUILD_TESTS)
                 SKILL=${DE9} OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed EXPECT=jammed
                 "ARGS=--seed|30110|--set|start.rotation_error.x=3deg|--set|start.rotation_error.y=0deg")
   # A plug caught by one end of the mouth, which the tool's turn (jam_tilt) tells: started 2.2 mm
-  # off in x and pitched 1.2 deg about y, it is caught 2.5 mm deep (with jam_tilt=30deg and
-  # jam_torque=5Nm: a FALSE GOAL 3.0 mm deep). The held-out trials' jams that this test held
-  # before (sweeps/dconnector_25pin_fast.yaml's trial 470, issue 15's trial 616) seat since
-  # issue 35's changes to the skill.
+  # off in x and pitched 1.2 deg about y, it dips its end 1.477 mm into the mouth, which the entry
+  # test then took for "in" (entry_depth until issue 34's sweeps over the protocols; floor_travel
+  # with it), and is caught 2.5 mm deep (with jam_tilt=30deg and jam_torque=5Nm: a FALSE GOAL
+  # 3.0 mm deep). With the skill's own entry_depth, 2 mm, the same start seats. The held-out
+  # trials' jams that this test held before (sweeps/dconnector_25pin_fast.yaml's trial 470, issue
+  # 15's trial 616) seat since issue 35's changes to the skill.
   set(caught_by_one_end --world ${PROJECT_SOURCE_DIR}/worlds/dconnector_25pin_fast.yaml --seed 81470
       --set dsub.clearance=0.2mm --set start.position_error.x=2.2mm
       --set start.position_error.y=0.33mm --set start.position_error.z=0.43mm
       --set start.rotation_error.x=0.5deg --set start.rotation_error.y=-1.2deg
       --set start.rotation_error.z=0.2deg)
-  list(JOIN caught_by_one_end "|" caught_by_one_end)
+  list(JOIN caught_by_one_end "|" caught_by_one_end_args)
   smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_is_jammed check_transition.cmake
                 SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
                 OUT=${CMAKE_CURRENT_BINARY_DIR}/run_jammed_25pin_fast EXPECT=jammed
-                TO_STATE=jammed EVENT=tilted.limit "ARGS=${caught_by_one_end}")
+                TO_STATE=jammed EVENT=tilted.limit
+                "ARGS=${caught_by_one_end_args}|--set|entry_depth=1.477mm|--set|floor_travel=6.5mm")
+  smp_cli_check(smp_run_dconnector_25pin_fast_caught_by_one_end_start_seats check_transition.cmake
+                SKILL=${PROJECT_SOURCE_DIR}/skills/dconnector_25pin_fast.yaml
+                OUT=${CMAKE_CURRENT_BINARY_DIR}/run_caught_start_25pin_fast EXPECT=seated
+                FROM_STATE=seating TO_STATE=mated EVENT=mated.goal
+                "ARGS=${caught_by_one_end_args}")
   # The fast DE-9 on the UR5e whose push lands on the shell's face and, with entry_depth set too
   # short (0.2 mm), reads the grasp's give as entering (the start of
   # sweeps/dconnector_9pin_fast_ur5e.yaml's first run, seed 130012, whose push read it so with

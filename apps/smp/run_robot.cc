@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "cli_support.h"
+#include "smp/control/fifo_thread.h"
 #include "smp/report/figures.h"
 #include "smp/report/live_transitions.h"
 #include "smp/skill/overrides.h"
@@ -54,10 +54,10 @@ int run_on_robot(const RunArgs& a) {
     return 2;
   }
   if (const int e = run->robot().state_thread_fifo_refused(); e != 0)
-    print_warning("run", fmt::format("the driver's state thread at normal priority: SCHED_FIFO {} "
-                                     "refused ({}); other work on these cores can delay a state "
-                                     "past its cycle (stale_state)",
-                                     ur::UrRobot::kStateThreadPriority, std::strerror(e)));
+    print_warning("run", fifo_refused_text(ur::UrRobot::kStateThreadPriority, e,
+                                           "the driver's state thread runs at normal priority, "
+                                           "and other work on these cores can delay a state past "
+                                           "its cycle (stale_state)"));
   fs::create_directories(out);
   const skill::SkillMachine& machine = run->skill();
   ur::UrColumns columns;

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "cli_support.h"
+#include "smp/control/fifo_thread.h"
 #include "smp/files/write_file.h"
 #include "smp/sim/world_file.h"
 #include "smp/ursim/cell_source.h"
@@ -128,10 +128,10 @@ int ursim(const UrsimArgs& a) {
       a.running ? "running" : "powered off (power on and brake release from the dashboard)");
   if (netft) fmt::print("smp ursim: a Net F/T on {}:{} (RDT)\n", a.host, netft->port());
   if (const int e = emulator.controller().fifo_refused(); e != 0)
-    fmt::print(
-        "smp ursim: the controller's threads at normal priority: SCHED_FIFO {} refused "
-        "({}); a driver on this computer may starve its 2 ms cycle\n",
-        a.fifo_priority, std::strerror(e));
+    fmt::print("smp ursim: {}\n",
+               fifo_refused_text(a.fifo_priority, e,
+                                 "the controller's threads run at normal priority, and a driver "
+                                 "on this computer may starve their 2 ms cycle"));
   std::fflush(stdout);
   while (StopSignals::signal() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   netft.reset();

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "smp/control/fifo_thread.h"
+
 namespace smp {
 namespace {
 
@@ -69,11 +71,9 @@ int start_thread(pthread_t& thread, void* (*fn)(void*), void* arg, int priority)
 }
 
 std::string fifo_refused(int priority, int error) {
-  return fmt::format(
-      "SCHED_FIFO priority {} refused ({}): the cycle runs at normal priority, its wake-ups at "
-      "the mercy of the machine's load; run as root, or grant CAP_SYS_NICE or an rtprio limit "
-      "(/etc/security/limits.conf: '<user> - rtprio {}')",
-      priority, std::strerror(error), priority);
+  return fifo_refused_text(priority, error,
+                           "the cycle runs at normal priority, its wake-ups at the mercy of the "
+                           "machine's load");
 }
 
 const char* options_error(const RealtimeOptions& o, double period) {

@@ -6,6 +6,7 @@
 #include <sched.h>
 
 #include <atomic>
+#include <cerrno>
 #include <future>
 #include <thread>
 
@@ -53,6 +54,15 @@ TEST(RunAtFifo, APriorityOutsideTheRangeIsRefused) {
   EXPECT_NE(run_at_fifo(probe.thread, 100), 0);  // SCHED_FIFO's range is 1-99
   probe.finish();
   EXPECT_EQ(probe.policy.load(), SCHED_OTHER);
+}
+
+TEST(FifoRefusedText, NamesThePriorityTheReasonWhatRunsSlowerAndHowToGrantIt) {
+  const std::string text = fifo_refused_text(85, EPERM, "the state thread runs at normal priority");
+  EXPECT_NE(text.find("SCHED_FIFO priority 85 refused (Operation not permitted)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("the state thread runs at normal priority"), std::string::npos) << text;
+  EXPECT_NE(text.find("'<user> - rtprio 85'"), std::string::npos) << text;
 }
 
 }  // namespace
